@@ -1,0 +1,237 @@
+"""The free body: point masses on one coordinate and the forces on them.
+
+Newton's second law, the static equilibrium, and the shift of origin that
+removes the weight and the static spring force (seed Eqs. 5-6).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ._sympify import sympify_strict
+from .errors import ModelError, NoEquilibriumError, SymvibTypeError
+from .forces import Force, Spring, as_force
+from .symbols import is_coordinate, t
+
+__all__ = ["FreeBody"]
+
+
+def _check_mass(mass: sp.Expr, x: sp.Expr, what: str) -> sp.Expr:
+    if mass.is_nonpositive or mass.is_extended_real is False:
+        raise ModelError(f"{what} must be positive, got {mass}")
+    if mass.has(x) or mass.has(t):
+        raise ModelError(f"{what} must be constant, got {mass}, which depends on {x} or t")
+    return mass
+
+
+def _rest_state(expr: sp.Expr, x: sp.Expr, position: sp.Expr) -> sp.Expr:
+    """``expr`` with the body at rest at ``position``: derivatives 0, x -> position."""
+    derivatives = sorted(expr.atoms(sp.Derivative), key=sp.count_ops, reverse=True)
+    at_rest = expr.xreplace({d: 0 for d in derivatives if d.has(x)})
+    return at_rest.xreplace({x: position})
+
+
+def _constant_part(expr: sp.Expr, x: sp.Expr) -> sp.Expr:
+    """The part of ``expr`` free of the coordinate, its derivatives and time."""
+    return sp.expand(expr).as_independent(x, t, as_Add=True)[0]
+
+
+@dataclass(frozen=True, init=False)
+class FreeBody:
+    """Point masses on one coordinate ``x`` and the forces acting on them.
+
+    Parameters
+    ----------
+    mass : expression or sequence of expressions
+        The mass (or masses) moving with ``x`` itself.
+    x : applied function
+        The coordinate ``x(t)``, from :func:`symvib.coordinate`.
+    forces : iterable of Force or expressions
+        The forces on the body, positive along ``x``; plain expressions are
+        accepted and labelled ``F1``, ``F2``, ...
+    attached : iterable of (mass, position) pairs
+        Further point masses whose position is an expression of ``x(t)`` and
+        ``t``; the eccentric mass of a rotating unbalance sits at
+        ``x + e*sin(omega*t)`` (Eq. 37).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import coordinate, spring, weight
+    >>> m, k, g, Delta = sp.symbols("m k g Delta", positive=True)
+    >>> x = coordinate("x")
+    >>> body = FreeBody(m, x, [weight(m, g), spring(k, x, offset=Delta)])
+    >>> body.equation_of_motion()
+    Eq(m*Derivative(x(t), (t, 2)), g*m - k*(Delta + x(t)))
+    >>> body.static_equilibrium()
+    {Delta: g*m/k}
+    >>> body.about_equilibrium().equation_of_motion()
+    Eq(m*Derivative(x(t), (t, 2)), -k*x(t))
+    """
+
+    mass: sp.Expr
+    x: sp.Expr
+    forces: tuple[Force, ...]
+    attached: tuple[tuple[sp.Expr, sp.Expr], ...]
+
+    def __init__(self, mass, x, forces: Iterable = (), attached: Iterable = ()) -> None:
+        if not is_coordinate(x):
+            raise SymvibTypeError(
+                f"FreeBody needs the coordinate as an applied function of t such as "
+                f"symvib.coordinate('x'), got {x!r}"
+            )
+        if isinstance(mass, (list, tuple)):
+            masses = [sympify_strict(mi, what=f"mass #{i + 1}") for i, mi in enumerate(mass)]
+            if not masses:
+                raise ModelError("FreeBody needs at least one mass, got an empty sequence")
+            for i, mi in enumerate(masses):
+                _check_mass(mi, x, f"mass #{i + 1}")
+            mass = sp.Add(*masses)
+        mass = _check_mass(sympify_strict(mass, what="mass"), x, "mass")
+        if isinstance(forces, (Force, sp.Basic, int, float)):
+            forces = [forces]
+        try:
+            forces = tuple(as_force(f, index=i) for i, f in enumerate(forces))
+        except TypeError as exc:
+            if isinstance(exc, SymvibTypeError):
+                raise
+            raise SymvibTypeError(f"forces must be an iterable of forces, got {forces!r}") from None
+        pairs = []
+        for i, pair in enumerate(attached):
+            if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
+                raise SymvibTypeError(
+                    f"attached mass #{i + 1} must be a (mass, position) pair, got {pair!r}"
+                )
+            m_i = _check_mass(sympify_strict(pair[0], what=f"attached mass #{i + 1}"), x,
+                              f"attached mass #{i + 1}")
+            p_i = sympify_strict(pair[1], what=f"position of attached mass #{i + 1}")
+            pairs.append((m_i, p_i))
+        object.__setattr__(self, "mass", mass)
+        object.__setattr__(self, "x", x)
+        object.__setattr__(self, "forces", forces)
+        object.__setattr__(self, "attached", tuple(pairs))
+
+    @property
+    def total_mass(self) -> sp.Expr:
+        """The mass of the body and all attached masses (M in Eq. 37)."""
+        return sp.Add(self.mass, *(m for m, _ in self.attached))
+
+    def net_force(self) -> sp.Expr:
+        """Return the sum of the forces on the body, ΣF."""
+        return sp.Add(*(f.expr for f in self.forces))
+
+    def equation_of_motion(self) -> sp.Equality:
+        """Return Newton's second law, ``Eq(Σ m_i p_i'', ΣF)`` (Eqs. 6, 15, 37).
+
+        The left side holds one term per mass, its position differentiated
+        twice; the right side the forces as given.
+        """
+        x = self.x
+        inertia = sp.Add(
+            self.mass * x.diff(t, 2),
+            *(m * sp.diff(p, t, 2) for m, p in self.attached),
+        )
+        return sp.Eq(inertia, self.net_force(), evaluate=False)
+
+    def _static_balance(self, position: sp.Expr) -> sp.Expr:
+        """ΣF − Σ m a with the body at rest at ``position``, time-varying loads dropped."""
+        eom = self.equation_of_motion()
+        net = _rest_state(eom.rhs - eom.lhs, self.x, position)
+        return sp.expand(net).as_independent(t, as_Add=True)[0]
+
+    def _offset_unknowns(self) -> list[sp.Symbol]:
+        found = []
+        for f in self.forces:
+            if isinstance(f, Spring) and isinstance(f.offset, sp.Symbol) and f.offset not in found:
+                found.append(f.offset)
+        return found
+
+    def static_equilibrium(self, *, solve_for=None) -> dict:
+        """Solve the balance of the constant loads at rest (Eq. 5: k Δ = m g).
+
+        With one spring whose ``offset`` is a symbol (the static deflection Δ),
+        return ``{Δ: value}``, so that ``x`` is measured from the static
+        equilibrium. Otherwise return the equilibrium position,
+        ``{x(t): value}``. ``solve_for`` picks the unknown explicitly: an
+        offset symbol or the coordinate.
+
+        Raises
+        ------
+        NoEquilibriumError
+            If constant loads act with nothing to balance them, or the balance
+            has no unique solution.
+        """
+        x = self.x
+        offsets = self._offset_unknowns()
+        if solve_for is None:
+            solve_for = offsets[0] if len(offsets) == 1 else x
+        position = sp.Dummy("x_e", real=True)
+        unknown = position if solve_for == x else solve_for
+        if solve_for != x and not isinstance(solve_for, sp.Symbol):
+            raise SymvibTypeError(f"solve_for must be a symbol or the coordinate {x}, got {solve_for!r}")
+        balance = self._static_balance(position if solve_for == x else sp.Integer(0))
+        if balance == 0:
+            return {solve_for: sp.Integer(0)}
+        if not balance.has(unknown):
+            raise NoEquilibriumError(
+                f"no static equilibrium: the constant load {balance} is not balanced by any "
+                f"force that depends on {solve_for} (is there a spring?)"
+            )
+        solutions = sp.solve(balance, unknown, dict=True)
+        if len(solutions) != 1:
+            raise NoEquilibriumError(
+                f"the static balance {balance} = 0 has {len(solutions)} solutions for "
+                f"{solve_for}, expected exactly one"
+            )
+        return {solve_for: sp.simplify(solutions[0][unknown])}
+
+    def about_equilibrium(self) -> "FreeBody":
+        """Return the body with ``x`` measured from its static equilibrium (Eq. 6).
+
+        The weight and the static spring force cancel and drop out of the
+        forces: for the seed's Fig. 2 system, ``m x'' = -k x``.
+        """
+        x = self.x
+        (unknown, value), = self.static_equilibrium().items()
+        shift = {x: x + value} if unknown == x else {unknown: value}
+        moved = [(f, f.expr.subs(shift)) for f in self.forces]
+        constants = [_constant_part(expr, x) for _, expr in moved]
+        if sp.simplify(sp.Add(*constants)) != 0:
+            raise NoEquilibriumError(
+                f"the constant loads do not cancel about the equilibrium: {sp.Add(*constants)}"
+            )
+        forces = []
+        for (force, expr), const in zip(moved, constants):
+            remaining = sp.expand(expr) - const if const != 0 else expr
+            if remaining == 0:
+                continue
+            if isinstance(force, Spring) and const != 0:
+                forces.append(Spring(force.label, -force.stiffness * x, stiffness=force.stiffness))
+            else:
+                forces.append(Force(force.label, remaining))
+        attached = [(m, p.subs(shift)) for m, p in self.attached]
+        return FreeBody(self.mass, x, forces, attached)
+
+    def has_constant_loads(self) -> bool:
+        """Whether constant loads act at ``x = 0`` at rest (weight, preload)."""
+        return self._static_balance(sp.Integer(0)) != 0
+
+    def sdof(self, *, about_equilibrium: bool = True):
+        """Return the linear model :class:`~symvib.SDOF` of this body.
+
+        By default ``x`` is first measured from the static equilibrium, so the
+        weight drops out (Eq. 6); pass ``about_equilibrium=False`` to keep the
+        constant loads in the forcing.
+
+        Raises
+        ------
+        NonlinearModelError
+            If a force is not linear in ``x``, ``x'`` (the term is named).
+        """
+        from .sdof import SDOF
+
+        body = self.about_equilibrium() if about_equilibrium and self.has_constant_loads() else self
+        return SDOF.from_equation(body.equation_of_motion(), self.x)

@@ -1,0 +1,122 @@
+"""The damping case of a linear single-degree-of-freedom model (Eqs. 22-28).
+
+The case follows from the sign of the discriminant ``c**2 - 4 m k`` of the
+characteristic equation (Eq. 18), i.e. from ζ = c/c_c against 1 (Eq. 23).
+It is decided from numbers or from the symbols' assumptions, never guessed.
+"""
+
+from __future__ import annotations
+
+import enum
+
+import sympy as sp
+
+from .errors import IndeterminateCaseError, SymvibTypeError
+
+__all__ = ["DampingCase", "as_case", "case_conditions", "damping_case"]
+
+
+class DampingCase(enum.Enum):
+    """The four cases of viscously damped free vibration."""
+
+    UNDAMPED = "undamped"                    #: ζ = 0 (Eqs. 9-10)
+    UNDERDAMPED = "underdamped"              #: 0 < ζ < 1 (Eqs. 25-26, Fig. 4)
+    CRITICALLY_DAMPED = "critically damped"  #: ζ = 1 (Eq. 28, Fig. 6)
+    OVERDAMPED = "overdamped"                #: ζ > 1 (Eq. 27, Fig. 5)
+
+    @property
+    def zeta_condition(self) -> sp.Basic:
+        """The case as a condition on the damping ratio symbol ζ."""
+        from .symbols import zeta
+
+        return {
+            DampingCase.UNDAMPED: sp.Eq(zeta, 0),
+            DampingCase.UNDERDAMPED: sp.And(zeta > 0, zeta < 1),
+            DampingCase.CRITICALLY_DAMPED: sp.Eq(zeta, 1),
+            DampingCase.OVERDAMPED: zeta > 1,
+        }[self]
+
+
+def as_case(case) -> DampingCase:
+    """Return ``case`` as a :class:`DampingCase`; names like ``"underdamped"`` are accepted."""
+    if isinstance(case, DampingCase):
+        return case
+    if isinstance(case, str):
+        key = case.strip().upper().replace(" ", "_").replace("-", "_")
+        if key == "CRITICAL":
+            key = "CRITICALLY_DAMPED"
+        if key in DampingCase.__members__:
+            return DampingCase[key]
+    raise SymvibTypeError(
+        f"case must be a DampingCase or one of {[c.value for c in DampingCase]}, got {case!r}"
+    )
+
+
+def case_conditions(model) -> dict:
+    """Return ``{DampingCase: condition}`` in the model's parameters.
+
+    With c_c = 2 sqrt(k m) (Eq. 22): undamped if c = 0, underdamped if
+    0 < c < c_c, critically damped if c = c_c, overdamped if c > c_c.
+    Conditions that the numbers already decide appear as ``True``/``False``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import SDOF
+    >>> m, c, k = sp.symbols("m c k", positive=True)
+    >>> case_conditions(SDOF(m, c, k))[DampingCase.UNDERDAMPED]
+    c < 2*sqrt(k)*sqrt(m)
+    """
+    c, cc = model.damping, model.critical_damping
+    return {
+        DampingCase.UNDAMPED: sp.Eq(c, 0),
+        DampingCase.UNDERDAMPED: sp.And(c > 0, c < cc),
+        DampingCase.CRITICALLY_DAMPED: sp.And(sp.Eq(c, cc), c > 0),
+        DampingCase.OVERDAMPED: c > cc,
+    }
+
+
+def _sign(expr: sp.Expr):
+    """-1, 0, 1 or None (unknown) for a real expression, trying harder once."""
+    for candidate in (expr, None):
+        if candidate is None:
+            candidate = sp.factor(sp.simplify(expr))
+        if candidate.is_zero:
+            return 0
+        if candidate.is_positive:
+            return 1
+        if candidate.is_negative:
+            return -1
+    return None
+
+
+def damping_case(model, values=None) -> DampingCase:
+    """Decide the damping case of ``model``, from ``values`` or from assumptions.
+
+    Parameters
+    ----------
+    model : SDOF
+    values : dict, optional
+        Values for the model's symbols (keys may be the symbols or their names).
+
+    Raises
+    ------
+    IndeterminateCaseError
+        If neither the numbers nor the assumptions decide the sign of
+        ``c**2 - 4 k m``; the message states the conditions of each case.
+    """
+    if values:
+        model = model.subs(values)
+    c = model.damping
+    disc = c**2 - 4 * model.mass * model.stiffness
+    c_sign = _sign(c)
+    if c_sign == 0:
+        return DampingCase.UNDAMPED
+    d_sign = _sign(disc)
+    if d_sign == 1:
+        return DampingCase.OVERDAMPED
+    if c_sign == 1 and d_sign == 0:
+        return DampingCase.CRITICALLY_DAMPED
+    if c_sign == 1 and d_sign == -1:
+        return DampingCase.UNDERDAMPED
+    raise IndeterminateCaseError(disc, case_conditions(model))

@@ -1,0 +1,227 @@
+"""A derivation as numbered, verified steps, from the free body to the response.
+
+Each step holds a title, the SymPy relation, a one-line justification and the
+seed equation it corresponds to. :func:`derive` builds the steps the seed note
+takes; renderings live in :mod:`symvib.latex`.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ._sympify import sympify_strict
+from ._verify import is_identically_zero
+from .body import FreeBody
+from .damping import DampingCase
+from .errors import IndeterminateCaseError, SymvibTypeError, VerificationError
+from .sdof import SDOF
+from .symbols import omega_d, omega_n, s, t, zeta
+
+__all__ = ["Step", "Derivation", "derive"]
+
+c_c = sp.Symbol("c_c", positive=True)
+f_n = sp.Symbol("f_n", positive=True)
+tau_n = sp.Symbol("tau_n", positive=True)
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step of a derivation."""
+
+    title: str
+    relation: sp.Basic
+    justification: str
+    equation: str | None = None   # the seed's equation number(s), e.g. "Eq. 18"
+
+
+@dataclass(frozen=True)
+class Derivation:
+    """An immutable, numbered sequence of steps."""
+
+    title: str
+    steps: tuple[Step, ...]
+
+    def __iter__(self):
+        return iter(self.steps)
+
+    def __len__(self) -> int:
+        return len(self.steps)
+
+    def __getitem__(self, index: int) -> Step:
+        return self.steps[index]
+
+    def to_text(self) -> str:
+        """Readable terminal text, with SymPy's pretty printer."""
+        from .latex import display
+
+        lines = [self.title, "=" * len(self.title), ""]
+        for number, step in enumerate(self.steps, 1):
+            cite = f"  [{step.equation}]" if step.equation else ""
+            lines.append(f"{number}. {step.title}{cite}")
+            lines.append(f"   {step.justification}")
+            pretty = sp.pretty(display(step.relation), use_unicode=True, wrap_line=False)
+            lines.extend("     " + line for line in pretty.splitlines())
+            lines.append("")
+        return "\n".join(lines)
+
+    def to_latex(self) -> str:
+        """An ``align`` environment, one numbered, labelled line per step."""
+        from .latex import relation_latex
+
+        rows = []
+        for number, step in enumerate(self.steps, 1):
+            tag = f"\\text{{{step.title}}}"
+            rows.append(f"  {relation_latex(step.relation)} && {tag} \\label{{eq:step{number}}}")
+        return "\\begin{align}\n" + " \\\\\n".join(rows) + "\n\\end{align}"
+
+    def to_markdown(self) -> str:
+        """Markdown with one ``$$`` block per step."""
+        from .latex import relation_latex
+
+        parts = [f"## {self.title}", ""]
+        for number, step in enumerate(self.steps, 1):
+            cite = f" ({step.equation})" if step.equation else ""
+            parts += [f"**{number}. {step.title}**{cite}: {step.justification}", "",
+                      f"$$ {relation_latex(step.relation)} $$", ""]
+        return "\n".join(parts)
+
+    def to_json(self) -> str:
+        """JSON: each step's relation as LaTeX and as ``srepr``, so it can be reloaded."""
+        from .latex import relation_latex
+
+        return json.dumps({
+            "title": self.title,
+            "steps": [
+                {"number": i, "title": st.title, "justification": st.justification,
+                 "equation": st.equation, "latex": relation_latex(st.relation),
+                 "srepr": sp.srepr(st.relation)}
+                for i, st in enumerate(self.steps, 1)
+            ],
+        }, indent=2, ensure_ascii=False)
+
+    def _repr_latex_(self) -> str:
+        return "$\\displaystyle " + self.to_latex().replace("align", "aligned") + "$"
+
+    def __str__(self) -> str:
+        return self.to_text()
+
+
+_ZETA_TEXT = {
+    DampingCase.UNDAMPED: "\u03b6 = 0",
+    DampingCase.UNDERDAMPED: "0 < \u03b6 < 1",
+    DampingCase.CRITICALLY_DAMPED: "\u03b6 = 1",
+    DampingCase.OVERDAMPED: "\u03b6 > 1",
+}
+
+
+def _forces_steps(body: FreeBody) -> list[Step]:
+    from .latex import display
+
+    total = sp.Symbol("F_net")
+    steps = [Step("Forces on the free body",
+                  sp.Eq(total, body.net_force(), evaluate=False),
+                  "; ".join(f"{f.label} {sp.sstr(display(f.expr))}" for f in body.forces)
+                  + " (each positive along x)", "Fig. 2-3")]
+    eom = body.equation_of_motion()
+    steps.append(Step("Newton's second law", eom,
+                      "mass times acceleration equals the sum of the forces",
+                      "Eq. 6" if not body.attached else "Eq. 37"))
+    if body.has_constant_loads():
+        equilibrium = body.static_equilibrium()
+        (unknown, value), = equilibrium.items()
+        steps.append(Step("Static equilibrium", sp.Eq(unknown, value, evaluate=False),
+                          "at rest the constant loads balance (k Δ = w)", "Eq. 5"))
+        shifted = body.about_equilibrium().equation_of_motion()
+        steps.append(Step("Measured from static equilibrium", shifted,
+                          "the weight and the static spring force cancel", "Eq. 6"))
+        eom = shifted
+    return steps
+
+
+def _model_steps(model: SDOF, x0, v0) -> list[Step]:
+    x = model.coordinate
+    steps = [
+        Step("Equation of motion", model.equation_of_motion(),
+             "linear, constant coefficients: m x'' + c x' + k x = F(t)", "Eq. 15"),
+        Step("Standard form", model.standard_form(),
+             "divide by m; 2 ζ ωn = c/m and ωn² = k/m", "Eq. 8"),
+        Step("Natural frequency", sp.Eq(omega_n, model.natural_frequency, evaluate=False),
+             "ωn² = k/m", "Eq. 7"),
+    ]
+    if not model.stiffness.is_zero:
+        steps += [
+            Step("Natural period", sp.Eq(tau_n, model.period, evaluate=False),
+                 "τn = 2π/ωn", "Eq. 11"),
+            Step("Natural frequency in hertz", sp.Eq(f_n, model.natural_frequency_hz,
+                                                     evaluate=False), "fn = ωn/(2π)", "Eq. 12"),
+            Step("Critical damping", sp.Eq(c_c, model.critical_damping, evaluate=False),
+                 "the damping at which the radical of Eq. 19 vanishes", "Eq. 22"),
+            Step("Damping ratio", sp.Eq(zeta, model.damping_ratio, evaluate=False),
+                 "ζ = c/c_c", "Eq. 23"),
+        ]
+    s1, s2 = model.characteristic_roots()
+    steps += [
+        Step("Characteristic equation", model.characteristic_equation(),
+             "substitute the trial solution x = e^{st} into the homogeneous equation", "Eq. 18"),
+        Step("Characteristic roots",
+             sp.Tuple(sp.Eq(sp.Symbol("s_1"), s1, evaluate=False),
+                      sp.Eq(sp.Symbol("s_2"), s2, evaluate=False)),
+             "quadratic formula", "Eq. 19"),
+    ]
+    conditions = model.case_conditions()
+    try:
+        cases = [model.damping_case()]
+    except IndeterminateCaseError:
+        cases = [case for case, cond in conditions.items() if cond is not sp.false]
+    equations = {DampingCase.UNDAMPED: "Eq. 10", DampingCase.UNDERDAMPED: "Eq. 26",
+                 DampingCase.CRITICALLY_DAMPED: "Eq. 28", DampingCase.OVERDAMPED: "Eq. 27"}
+    if len(cases) > 1:
+        steps.append(Step("Damping cases", sp.Eq(zeta, model.damping_ratio, evaluate=False),
+                          "; ".join(f"{case.value} if {_ZETA_TEXT[case]}" for case in cases),
+                          "Eqs. 25-28"))
+    else:
+        steps.append(Step("Damping case", sp.Eq(zeta, model.damping_ratio, evaluate=False),
+                          f"the model is {cases[0].value}", "Eqs. 25-28"))
+    for case in cases:
+        response = model.free_response(x0, v0, case=case)
+        check = model.free_response(x0, v0, case=case, method="dsolve")
+        if not is_identically_zero(response.rhs - check.rhs):
+            raise VerificationError(f"{case.value}: the characteristic and dsolve routes differ")
+        condition = "" if len(cases) == 1 else f" ({_ZETA_TEXT[case]})"
+        steps.append(Step(f"Free response, {case.value}{condition}", response,
+                          f"x(0) = {x0}, x'(0) = {v0}; checked in the ODE and against dsolve",
+                          equations[case]))
+    return steps
+
+
+def derive(model, **initial_conditions) -> Derivation:
+    """Derive, step by step, what the seed note derives by hand for ``model``.
+
+    Parameters
+    ----------
+    model : FreeBody or SDOF
+    x0, v0 : expression, optional
+        Initial displacement and velocity (symbols x_0, v_0 if omitted).
+
+    Returns
+    -------
+    Derivation
+    """
+    unknown = set(initial_conditions) - {"x0", "v0"}
+    if unknown:
+        raise SymvibTypeError(f"derive takes the initial conditions x0 and v0, got {sorted(unknown)}")
+    x0 = sympify_strict(initial_conditions.get("x0", sp.Symbol("x_0", real=True)), what="x0")
+    v0 = sympify_strict(initial_conditions.get("v0", sp.Symbol("v_0", real=True)), what="v0")
+    if isinstance(model, FreeBody):
+        steps = _forces_steps(model)
+        sdof = model.sdof()
+        title = "Derivation for the free body"
+    elif isinstance(model, SDOF):
+        steps, sdof, title = [], model, "Derivation for the model"
+    else:
+        raise SymvibTypeError(f"derive needs a FreeBody or an SDOF, got {type(model).__name__}")
+    steps += _model_steps(sdof, x0, v0)
+    return Derivation(title, tuple(steps))

@@ -1,0 +1,77 @@
+"""Errors raised by symvib.
+
+Every error raised on bad input derives from :class:`SymvibError` and also from
+the built-in exception that fits it, so ``except ValueError`` keeps working.
+Messages name the parameter, what was received and what was expected.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "SymvibError",
+    "SymvibTypeError",
+    "ModelError",
+    "NonlinearModelError",
+    "TimeVaryingModelError",
+    "NoEquilibriumError",
+    "IndeterminateCaseError",
+    "VerificationError",
+]
+
+
+class SymvibError(Exception):
+    """Base of every error symvib raises on bad input."""
+
+
+class SymvibTypeError(SymvibError, TypeError):
+    """A value of the wrong type: a string where an expression belongs, ..."""
+
+
+class ModelError(SymvibError, ValueError):
+    """A model that is not physical or not of the form symvib handles."""
+
+
+class NonlinearModelError(ModelError):
+    """The equation of motion has a term that is not linear in x, x', x''."""
+
+    def __init__(self, term, message: str | None = None) -> None:
+        self.term = term
+        super().__init__(
+            message
+            or f"the equation of motion is nonlinear: the term {term} is not linear "
+            "in the coordinate and its derivatives"
+        )
+
+
+class TimeVaryingModelError(ModelError):
+    """A coefficient of x, x' or x'' depends on time."""
+
+
+class NoEquilibriumError(ModelError):
+    """The constant loads admit no (unique) static equilibrium."""
+
+
+class IndeterminateCaseError(SymvibError, ValueError):
+    """The damping case cannot be decided from the numbers or assumptions given."""
+
+    def __init__(self, discriminant, conditions=None) -> None:
+        self.discriminant = discriminant
+        self.conditions = conditions or {}
+        stated = "; ".join(
+            f"{case.value} if {cond}" for case, cond in self.conditions.items() if cond is not False
+            and str(cond) != "False"
+        )
+        super().__init__(
+            f"cannot decide the damping case: the sign of the discriminant {discriminant} "
+            "is not known from the values or assumptions given"
+            + (f" ({stated})" if stated else "")
+            + "; pass values=..., give the symbols assumptions, or choose case=..."
+        )
+
+
+class VerificationError(SymvibError, ArithmeticError):
+    """A derived result failed its own check (substitution into its equation).
+
+    This signals a defect in symvib or an input outside what it supports; it is
+    raised instead of returning a result that has not been verified.
+    """

@@ -1,0 +1,156 @@
+"""Forces on a body and the elements that produce them.
+
+Convention, stated once for all of symvib: a force is the force *on the body*,
+positive along the coordinate ``x`` (the seed takes x positive downward, so the
+weight is ``+m g`` and a stretched spring pulls back with ``-k x``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from ._sympify import sympify_strict
+from .errors import SymvibTypeError
+from .symbols import is_coordinate, t
+
+__all__ = ["Force", "Spring", "Damper", "as_force", "spring", "damper", "weight", "harmonic_force"]
+
+#: Standard gravity as a positive symbol; pass a number to ``weight`` for values.
+g = sp.Symbol("g", positive=True)
+
+
+@dataclass(frozen=True)
+class Force:
+    """A labelled force acting on the body, positive along the coordinate.
+
+    Parameters
+    ----------
+    label : str
+        What the force is ("spring", "weight", ...), used in derivations.
+    expr : sympy expression
+        The force as a function of the coordinate, its derivatives and ``t``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> Force("push", sp.Symbol("P"))
+    Force(label='push', expr=P)
+    """
+
+    label: str
+    expr: sp.Expr
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.label, str) or not self.label:
+            raise SymvibTypeError(f"a force's label must be a non-empty string, got {self.label!r}")
+        object.__setattr__(self, "expr", sympify_strict(self.expr, what=f"force {self.label!r}"))
+
+
+@dataclass(frozen=True)
+class Spring(Force):
+    """A linear spring's restoring force ``-k (x + offset)``; built by :func:`spring`."""
+
+    stiffness: sp.Expr = field(default=sp.Integer(0), kw_only=True)
+    offset: sp.Expr = field(default=sp.Integer(0), kw_only=True)
+
+
+@dataclass(frozen=True)
+class Damper(Force):
+    """A viscous dashpot's force ``-c x'``; built by :func:`damper`."""
+
+    coefficient: sp.Expr = field(default=sp.Integer(0), kw_only=True)
+
+
+def as_force(value, *, index: int = 0) -> Force:
+    """Return ``value`` as a :class:`Force`; a plain expression gets a generic label."""
+    if isinstance(value, Force):
+        return value
+    if isinstance(value, (sp.core.relational.Relational, str, bool)) or not (
+        isinstance(value, (sp.Basic, int, float)) or hasattr(value, "__float__")
+    ):
+        raise SymvibTypeError(
+            f"force #{index + 1} must be a Force or a SymPy expression, got "
+            f"{type(value).__name__} {value!r}"
+        )
+    return Force(f"F{index + 1}", value)
+
+
+def _require_coordinate(x, what: str) -> None:
+    if not is_coordinate(x):
+        raise SymvibTypeError(
+            f"{what} needs the coordinate as an applied function of t such as "
+            f"symvib.coordinate('x'), got {x!r}"
+        )
+
+
+def spring(k, x, offset=0) -> Spring:
+    """Return the restoring force ``-k (x + offset)`` of a linear spring.
+
+    Parameters
+    ----------
+    k : expression
+        Stiffness (Hooke's law, F = k x, N/m).
+    x : applied function
+        The coordinate ``x(t)``.
+    offset : expression
+        The spring's extension when ``x = 0``; with ``x`` measured from the
+        unstretched length it is 0, from the static equilibrium it is the
+        static deflection Δ (Eq. 5).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import coordinate
+    >>> k, Delta = sp.symbols("k Delta", positive=True)
+    >>> spring(k, coordinate("x"), offset=Delta).expr
+    -k*(Delta + x(t))
+    """
+    _require_coordinate(x, "spring")
+    k = sympify_strict(k, what="spring stiffness k")
+    offset = sympify_strict(offset, what="spring offset")
+    return Spring("spring", -k * (x + offset), stiffness=k, offset=offset)
+
+
+def damper(c, x) -> Damper:
+    """Return the viscous damping force ``-c x'`` (Eq. 14: F_d = c x').
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import coordinate
+    >>> damper(sp.Symbol("c"), coordinate("x")).expr
+    -c*Derivative(x(t), t)
+    """
+    _require_coordinate(x, "damper")
+    c = sympify_strict(c, what="damping coefficient c")
+    return Damper("damper", -c * x.diff(t), coefficient=c)
+
+
+def weight(m, g=g) -> Force:
+    """Return the weight ``m g`` (x positive downward; Eq. 5: w = m g).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> weight(sp.Symbol("m")).expr
+    g*m
+    """
+    return Force("weight", sympify_strict(m, what="mass") * sympify_strict(g, what="gravity g"))
+
+
+def harmonic_force(F0, omega, phase=0) -> Force:
+    """Return the harmonic force ``F0 sin(omega t + phase)`` (Eq. 29).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> F0, w = sp.symbols("F_0 omega", positive=True)
+    >>> harmonic_force(F0, w).expr
+    F_0*sin(omega*t)
+    """
+    F0 = sympify_strict(F0, what="force amplitude F0")
+    omega = sympify_strict(omega, what="forcing frequency omega")
+    phase = sympify_strict(phase, what="forcing phase")
+    return Force("harmonic force", F0 * sp.sin(omega * t + phase))

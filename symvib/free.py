@@ -1,0 +1,193 @@
+"""The free response x(t) with x(0) = x0, x'(0) = v0, in every damping case.
+
+Two independent routes: the characteristic equation (Eqs. 17-28), which is
+the default, and ``sympy.dsolve``. Each result is substituted back into its
+equation and initial conditions before it is returned.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ._sympify import sympify_strict
+from ._verify import is_identically_zero, require_zero
+from .damping import DampingCase, as_case, case_conditions, damping_case
+from .errors import IndeterminateCaseError, ModelError, SymvibTypeError, VerificationError
+from .symbols import t
+
+__all__ = ["free_response", "compare_routes", "case_model"]
+
+_METHODS = ("characteristic", "dsolve")
+_FORMS = ("standard", "amplitude_phase")
+
+
+def case_model(model, case: DampingCase):
+    """The model with its damping set to what ``case`` requires (0 or c_c).
+
+    Used to verify a case-specific response of a symbolic model: the critically
+    damped formula satisfies the ODE with ``c = 2 sqrt(k m)``, not with a free ``c``.
+    """
+    if case is DampingCase.UNDAMPED:
+        return model.replace(damping=0)
+    if case is DampingCase.CRITICALLY_DAMPED:
+        return model.replace(damping=model.critical_damping)
+    return model
+
+
+def _characteristic(model, x0, v0, case: DampingCase, form: str) -> sp.Expr:
+    """The response built from the roots of m s**2 + c s + k = 0 (Eqs. 19-28)."""
+    m, c, k = model.mass, model.damping, model.stiffness
+    sigma = c / (2 * m)                                   # ζ ωn
+    if case is DampingCase.UNDAMPED:
+        wn = model.natural_frequency
+        if wn.is_zero:
+            return x0 + v0 * t
+        if form == "amplitude_phase":
+            amplitude = sp.sqrt(x0**2 + (v0 / wn) ** 2)
+            return amplitude * sp.sin(wn * t + sp.atan2(x0 * wn, v0))
+        return v0 / wn * sp.sin(wn * t) + x0 * sp.cos(wn * t)            # Eq. 10
+    if case is DampingCase.UNDERDAMPED:
+        root = sp.sqrt(4 * k * m - c**2)                                  # 2 m ωd
+        wd = root / (2 * m)                                               # Eq. 25
+        b = (2 * m * v0 + c * x0) / root                                  # (v0 + ζωn x0)/ωd
+        if form == "amplitude_phase":                                     # Eq. 26
+            amplitude = sp.sqrt(x0**2 + b**2)
+            return amplitude * sp.exp(-sigma * t) * sp.sin(wd * t + sp.atan2(x0, b))
+        return sp.exp(-sigma * t) * (x0 * sp.cos(wd * t) + b * sp.sin(wd * t))
+    if case is DampingCase.CRITICALLY_DAMPED:
+        wn = model.natural_frequency
+        return (x0 + (v0 + wn * x0) * t) * sp.exp(-wn * t)               # Eq. 28
+    root = sp.sqrt(c**2 - 4 * k * m)                                      # 2 m sqrt(ζ²-1) ωn
+    s1, s2 = (-c + root) / (2 * m), (-c - root) / (2 * m)                 # Eqs. 19, 24
+    a = (2 * m * v0 + (c + root) * x0) / (2 * root)                       # (v0 - s2 x0)/(s1 - s2)
+    b = -(2 * m * v0 + (c - root) * x0) / (2 * root)                      # (s1 x0 - v0)/(s1 - s2)
+    return a * sp.exp(s1 * t) + b * sp.exp(s2 * t)                        # Eqs. 20, 27
+
+
+def _dsolve(model, x0, v0, case: DampingCase) -> sp.Expr:
+    """The response through ``sympy.dsolve``.
+
+    A model given by numbers is solved as it stands. A symbolic one is solved in
+    the case's own positive parameters (decay rate σ, frequency ω), so that
+    dsolve sees the root structure of the case, then mapped back.
+    """
+    x = model.coordinate
+    ics = {x.subs(t, 0): x0, x.diff(t).subs(t, 0): v0}
+    exact = case_model(model, case)
+    if not (exact.mass.free_symbols | exact.damping.free_symbols | exact.stiffness.free_symbols):
+        ode = exact.mass * x.diff(t, 2) + exact.damping * x.diff(t) + exact.stiffness * x
+        return sp.dsolve(ode, x, ics=ics).rhs
+    sig, w = sp.Dummy("sigma", positive=True), sp.Dummy("omega", positive=True)
+    m, c, k = model.mass, model.damping, model.stiffness
+    if case is DampingCase.UNDAMPED:
+        if model.natural_frequency.is_zero:
+            return sp.dsolve(x.diff(t, 2), x, ics=ics).rhs
+        ode, back = x.diff(t, 2) + w**2 * x, {w: model.natural_frequency}
+    elif case is DampingCase.UNDERDAMPED:
+        ode = x.diff(t, 2) + 2 * sig * x.diff(t) + (sig**2 + w**2) * x
+        back = {sig: c / (2 * m), w: sp.sqrt(4 * k * m - c**2) / (2 * m)}
+    elif case is DampingCase.CRITICALLY_DAMPED:
+        ode, back = x.diff(t, 2) + 2 * w * x.diff(t) + w**2 * x, {w: model.natural_frequency}
+    else:
+        ode = x.diff(t, 2) + 2 * sig * x.diff(t) + (sig**2 - w**2) * x
+        back = {sig: c / (2 * m), w: sp.sqrt(c**2 - 4 * k * m) / (2 * m)}
+    return sp.dsolve(ode, x, ics=ics).rhs.xreplace(back)
+
+
+def _verify(model, expr: sp.Expr, x0, v0, case: DampingCase, route: str) -> None:
+    exact = case_model(model, case)
+    x = model.coordinate
+    residual = exact.homogeneous_lhs().subs(x, expr).doit()
+    what = f"{case.value} free response ({route})"
+    require_zero(residual, what=f"{what} in the equation of motion")
+    require_zero(expr.subs(t, 0) - x0, what=f"{what} at x(0)")
+    require_zero(sp.diff(expr, t).subs(t, 0) - v0, what=f"{what} at x'(0)")
+
+
+def _one_case(model, x0, v0, case, method, form) -> sp.Expr:
+    if method == "dsolve":
+        expr = _dsolve(model, x0, v0, case)
+    else:
+        expr = _characteristic(model, x0, v0, case, form)
+    _verify(model, expr, x0, v0, case, method)
+    return expr
+
+
+def _checked_case(model, case):
+    """The case to use: ``case`` if given (and not contradicted), else the decided one."""
+    if case is None:
+        try:
+            return damping_case(model)
+        except IndeterminateCaseError:
+            return None
+    case = as_case(case)
+    try:
+        actual = damping_case(model)
+    except IndeterminateCaseError:
+        return case
+    if actual is not case:
+        raise ModelError(f"case={case.value!r} was asked for, but the model is {actual.value}")
+    return case
+
+
+def free_response(model, x0=None, v0=None, *, case=None, method: str = "characteristic",
+                  form: str = "standard") -> sp.Equality:
+    """Return the free response ``Eq(x(t), ...)`` with x(0) = x0, x'(0) = v0.
+
+    Parameters
+    ----------
+    model : SDOF
+    x0, v0 : expression, optional
+        Initial displacement and velocity; symbols ``x_0``, ``v_0`` if omitted.
+    case : DampingCase or str, optional
+        The damping case; decided from the model if omitted. When the model
+        does not decide it, the result is a ``Piecewise`` over the cases.
+    method : {"characteristic", "dsolve"}
+        Build the response from the characteristic roots, or by ``sympy.dsolve``.
+    form : {"standard", "amplitude_phase"}
+        For the oscillating cases, ``A cos + B sin`` or ``X sin(ω t + φ)`` (Eq. 26).
+
+    Raises
+    ------
+    ModelError
+        If ``case`` contradicts the damping the model has.
+    VerificationError
+        If the result does not satisfy its equation or initial conditions.
+    """
+    if method not in _METHODS:
+        raise SymvibTypeError(f"method must be one of {_METHODS}, got {method!r}")
+    if form not in _FORMS:
+        raise SymvibTypeError(f"form must be one of {_FORMS}, got {form!r}")
+    x0 = sp.Symbol("x_0", real=True) if x0 is None else sympify_strict(x0, what="x0")
+    v0 = sp.Symbol("v_0", real=True) if v0 is None else sympify_strict(v0, what="v0")
+    for name, value in (("x0", x0), ("v0", v0)):
+        if value.has(t) or value.has(model.coordinate):
+            raise ModelError(f"{name} must be a constant, got {value}")
+    decided = _checked_case(model, case)
+    x = model.coordinate
+    if decided is not None:
+        return sp.Eq(x, _one_case(model, x0, v0, decided, method, form))
+    branches = [
+        (_one_case(model, x0, v0, c, method, form), cond)
+        for c, cond in case_conditions(model).items()
+        if cond is not sp.false
+    ]
+    return sp.Eq(x, sp.Piecewise(*branches))
+
+
+def compare_routes(model, x0=None, v0=None, *, case=None) -> bool:
+    """Check that the characteristic and dsolve routes give the same response.
+
+    Returns True, or raises :class:`VerificationError` naming the case that differs.
+    """
+    cases = [_checked_case(model, case)]
+    if cases[0] is None:
+        cases = [c for c, cond in case_conditions(model).items() if cond is not sp.false]
+    for c in cases:
+        a = free_response(model, x0, v0, case=c).rhs
+        b = free_response(model, x0, v0, case=c, method="dsolve").rhs
+        if not is_identically_zero(a - b):
+            raise VerificationError(
+                f"{c.value}: the characteristic route gives {a}, dsolve gives {b}"
+            )
+    return True

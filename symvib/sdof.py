@@ -1,0 +1,349 @@
+"""The linear single-degree-of-freedom model m x'' + c x' + k x = F(t) (Eq. 15).
+
+Identification from an equation of motion, the textbook's quantities
+(ωn, fn, τn, c_c, ζ, ωd), the standard form, and the characteristic equation.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ._sympify import sympify_strict
+from .damping import DampingCase, case_conditions, damping_case
+from .errors import ModelError, NonlinearModelError, SymvibTypeError, TimeVaryingModelError
+from .free import free_response
+from .symbols import coordinate as make_coordinate
+from .symbols import is_coordinate, omega_n, s, t, zeta
+
+__all__ = ["SDOF", "natural_frequency_from_deflection"]
+
+
+def natural_frequency_from_deflection(delta, g=sp.Symbol("g", positive=True)) -> sp.Expr:
+    """Return fn = (1/2π) sqrt(g/Δ) from the static deflection Δ (Eq. 13).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> natural_frequency_from_deflection(sp.Symbol("Delta", positive=True))
+    sqrt(g)/(2*pi*sqrt(Delta))
+    """
+    delta = sympify_strict(delta, what="static deflection")
+    if delta.is_nonpositive:
+        raise ModelError(f"static deflection must be positive, got {delta}")
+    return sp.sqrt(sympify_strict(g, what="gravity g") / delta) / (2 * sp.pi)
+
+
+def _check_coefficient(value: sp.Expr, name: str, x: sp.Expr, *, positive: bool) -> None:
+    if value.has(t):
+        raise TimeVaryingModelError(
+            f"{name} must be constant, got {value}, which depends on t (time-varying "
+            "coefficients are not a linear constant-coefficient model)"
+        )
+    if value.has(x):
+        raise NonlinearModelError(value, f"{name} must not depend on {x}, got {value}")
+    if value.is_extended_real is False:
+        raise ModelError(f"{name} must be real, got {value}")
+    if positive and value.is_nonpositive:
+        raise ModelError(f"{name} must be positive, got {value}")
+    if not positive and value.is_negative:
+        raise ModelError(f"{name} must be non-negative, got {value}")
+
+
+@dataclass(frozen=True)
+class SDOF:
+    """The linear model ``m x'' + c x' + k x = F(t)`` (Eq. 15).
+
+    Parameters
+    ----------
+    mass, damping, stiffness : expression
+        m > 0, c >= 0, k >= 0; floats are taken as exact rationals.
+    forcing : expression
+        F(t), the external force; 0 for free vibration.
+    coordinate : applied function, optional
+        The coordinate, ``x(t)`` by default.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> m, c, k = sp.symbols("m c k", positive=True)
+    >>> model = SDOF(m, c, k)
+    >>> model.natural_frequency
+    sqrt(k)/sqrt(m)
+    >>> model.damping_ratio
+    c/(2*sqrt(k)*sqrt(m))
+    >>> model.characteristic_equation()
+    Eq(c*s + k + m*s**2, 0)
+    """
+
+    mass: sp.Expr
+    damping: sp.Expr
+    stiffness: sp.Expr
+    forcing: sp.Expr = sp.Integer(0)
+    coordinate: sp.Expr | None = None
+
+    def __post_init__(self) -> None:
+        x = make_coordinate("x") if self.coordinate is None else self.coordinate
+        if not is_coordinate(x):
+            raise SymvibTypeError(
+                f"coordinate must be an applied function of t such as symvib.coordinate('x'), "
+                f"got {x!r}"
+            )
+        object.__setattr__(self, "coordinate", x)
+        for name, positive in (("mass", True), ("damping", False), ("stiffness", False)):
+            value = sympify_strict(getattr(self, name), what=name)
+            _check_coefficient(value, name, x, positive=positive)
+            object.__setattr__(self, name, value)
+        forcing = sympify_strict(self.forcing, what="forcing")
+        if forcing.has(x):
+            raise ModelError(
+                f"forcing must be a function of t only, got {forcing}, which depends on {x}; "
+                "move that term to the left side of the equation"
+            )
+        object.__setattr__(self, "forcing", forcing)
+
+    # --- construction ---------------------------------------------------
+
+    @classmethod
+    def from_equation(cls, equation, x) -> "SDOF":
+        """Identify m, c, k and F(t) in a linear constant-coefficient equation.
+
+        The equation may be arranged in any way: terms on both sides, scaled,
+        unexpanded (``m*(x'' + 2*zeta*wn*x' + wn**2*x) = F``). An overall
+        numeric factor and sign are removed, and denominators shared by the
+        coefficients are cleared, so ``x'' + (c/m) x' + (k/m) x = 0`` gives
+        back m, c and k.
+
+        Raises
+        ------
+        NonlinearModelError
+            For a term such as ``k*x**3``, ``sin(x)`` or ``x*x'`` (named).
+        TimeVaryingModelError
+            If a coefficient depends on t.
+        ModelError
+            If there is no x'' term, or the coefficients are unphysical.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symvib import coordinate, t
+        >>> x = coordinate("x")
+        >>> m, c, k, F0, w = sp.symbols("m c k F_0 omega", positive=True)
+        >>> eq = sp.Eq(x.diff(t, 2) + c/m*x.diff(t) + k/m*x, F0/m*sp.sin(w*t))
+        >>> SDOF.from_equation(eq, x)
+        SDOF(mass=m, damping=c, stiffness=k, forcing=F_0*sin(omega*t), coordinate=x(t))
+        """
+        if not is_coordinate(x):
+            raise SymvibTypeError(f"x must be the coordinate as an applied function of t, got {x!r}")
+        if isinstance(equation, sp.Equality):
+            expr = equation.lhs - equation.rhs
+        elif isinstance(equation, sp.Expr):
+            expr = equation
+        else:
+            raise SymvibTypeError(
+                f"equation must be a SymPy Eq or an expression equal to zero, got "
+                f"{type(equation).__name__} {equation!r}"
+            )
+        expr = sympify_strict(expr, what="equation of motion")
+        acc, vel, pos = sp.Dummy("a"), sp.Dummy("v"), sp.Dummy("u")
+        back = {acc: x.diff(t, 2), vel: x.diff(t), pos: x}
+        for d in expr.atoms(sp.Derivative):
+            if d.expr == x and (d.variables != (t,) * len(d.variables) or len(d.variables) > 2):
+                raise ModelError(
+                    f"the equation holds {d}; a single-degree-of-freedom model is of "
+                    "second order in time"
+                )
+        plain = expr.xreplace({x.diff(t, 2): acc}).xreplace({x.diff(t): vel}).xreplace({x: pos})
+        if plain.has(x):
+            raise ModelError(f"cannot read the equation {equation}: it uses {x} in an unsupported way")
+        coeffs = {acc: sp.Integer(0), vel: sp.Integer(0), pos: sp.Integer(0)}
+        rest = []
+        for term in sp.Add.make_args(sp.expand(plain)):
+            if not term.has(acc, vel, pos):
+                rest.append(term)
+                continue
+            poly = term.as_poly(acc, vel, pos)
+            if poly is None or poly.total_degree() != 1:
+                raise NonlinearModelError(term.xreplace(back))
+            (monomial, coeff), = poly.terms()
+            var = (acc, vel, pos)[monomial.index(1)]
+            if coeff.has(t):
+                raise TimeVaryingModelError(
+                    f"the coefficient {coeff} of {back[var]} depends on t; symvib handles "
+                    "constant coefficients"
+                )
+            coeffs[var] += coeff
+        ma, cv, ku = (sp.factor_terms(coeffs[v]) for v in (acc, vel, pos))
+        forcing = -sp.Add(*rest)
+        if ma == 0 or sp.simplify(ma) == 0:
+            raise ModelError(
+                f"the equation has no {x.diff(t, 2)} term: it is not a second-order "
+                "equation of motion"
+            )
+        ma, cv, ku, forcing = _normalize(ma, cv, ku, forcing)
+        return cls(ma, cv, ku, forcing, coordinate=x)
+
+    def replace(self, **changes) -> "SDOF":
+        """Return a copy with some fields changed (``dataclasses.replace``)."""
+        return dataclasses.replace(self, **changes)
+
+    def subs(self, values) -> "SDOF":
+        """Return the model with values for its symbols (keys: symbols or names)."""
+        mapping = _value_map(self, values)
+        return self.replace(**{
+            name: getattr(self, name).subs(mapping)
+            for name in ("mass", "damping", "stiffness", "forcing")
+        })
+
+    @property
+    def free_symbols(self) -> set:
+        """The symbols of the model's parameters and forcing (not t)."""
+        found = set()
+        for value in (self.mass, self.damping, self.stiffness, self.forcing):
+            found |= value.free_symbols
+        return found - {t}
+
+    # --- quantities (Eqs. 7, 11-12, 22-25) ------------------------------
+
+    @property
+    def natural_frequency(self) -> sp.Expr:
+        """ωn = sqrt(k/m), rad/s (Eq. 7)."""
+        return sp.sqrt(self.stiffness / self.mass)
+
+    @property
+    def natural_frequency_hz(self) -> sp.Expr:
+        """fn = ωn/(2π) = (1/2π) sqrt(k/m), Hz (Eq. 12)."""
+        return self.natural_frequency / (2 * sp.pi)
+
+    @property
+    def period(self) -> sp.Expr:
+        """τn = 2π sqrt(m/k) (Eq. 11)."""
+        if self.stiffness.is_zero:
+            raise ModelError("the natural period is undefined: the stiffness is zero")
+        return 2 * sp.pi * sp.sqrt(self.mass / self.stiffness)
+
+    @property
+    def critical_damping(self) -> sp.Expr:
+        """c_c = 2 m ωn = 2 sqrt(k m) (Eq. 22)."""
+        return 2 * sp.sqrt(self.stiffness * self.mass)
+
+    @property
+    def damping_ratio(self) -> sp.Expr:
+        """ζ = c/c_c (Eq. 23)."""
+        if self.stiffness.is_zero:
+            raise ModelError("the damping ratio is undefined: the stiffness is zero (c_c = 0)")
+        return self.damping / self.critical_damping
+
+    @property
+    def damped_frequency(self) -> sp.Expr:
+        """ωd = ωn sqrt(1 - ζ**2) (Eq. 25); real in the underdamped case."""
+        return self.natural_frequency * sp.sqrt(1 - self.damping_ratio**2)
+
+    def symbol_values(self) -> dict:
+        """``{ζ: ..., ωn: ...}``: the textbook symbols in this model's parameters."""
+        return {zeta: self.damping_ratio, omega_n: self.natural_frequency}
+
+    # --- equations --------------------------------------------------------
+
+    def homogeneous_lhs(self) -> sp.Expr:
+        """``m x'' + c x' + k x``, the left side of Eqs. 15-16."""
+        x = self.coordinate
+        return self.mass * x.diff(t, 2) + self.damping * x.diff(t) + self.stiffness * x
+
+    def equation_of_motion(self) -> sp.Equality:
+        """``Eq(m x'' + c x' + k x, F(t))`` (Eq. 15)."""
+        return sp.Eq(self.homogeneous_lhs(), self.forcing, evaluate=False)
+
+    def standard_form(self, *, symbolic: bool = False) -> sp.Equality:
+        """``Eq(x'' + 2ζωn x' + ωn² x, F(t)/m)`` (Eq. 8 when undamped).
+
+        Written with the model's own parameters (2ζωn = c/m, ωn² = k/m) by
+        default; with ``symbolic=True`` in the symbols ζ and ωn.
+        """
+        x = self.coordinate
+        m, c, k = self.mass, self.damping, self.stiffness
+        if symbolic:
+            lhs = x.diff(t, 2) + 2 * zeta * omega_n * x.diff(t) + omega_n**2 * x
+        else:
+            lhs = x.diff(t, 2) + c / m * x.diff(t) + k / m * x
+        return sp.Eq(lhs, self.forcing / m, evaluate=False)
+
+    def characteristic_equation(self) -> sp.Equality:
+        """``Eq(m s² + c s + k, 0)``, from the trial solution x = e^{st} (Eqs. 17-18)."""
+        return sp.Eq(self.mass * s**2 + self.damping * s + self.stiffness, 0, evaluate=False)
+
+    def characteristic_roots(self, *, form: str = "parameters") -> tuple:
+        """The roots (s1, s2) of the characteristic equation.
+
+        ``form="parameters"``: s = -c/(2m) ± sqrt((c/2m)² - k/m) (Eq. 19);
+        ``form="zeta"``: s = (-ζ ± sqrt(ζ² - 1)) ωn (Eq. 24) in the symbols ζ,
+        ωn, written (-ζ ± i sqrt(1 - ζ²)) ωn when the model is underdamped (Eq. 25).
+        """
+        if form == "parameters":
+            m, c, k = self.mass, self.damping, self.stiffness
+            root = sp.sqrt((c / (2 * m)) ** 2 - k / m)
+            return (-c / (2 * m) + root, -c / (2 * m) - root)
+        if form == "zeta":
+            try:
+                underdamped = self.damping_case() is DampingCase.UNDERDAMPED
+            except Exception:  # noqa: BLE001 - undecided case: the general form
+                underdamped = False
+            root = sp.I * sp.sqrt(1 - zeta**2) if underdamped else sp.sqrt(zeta**2 - 1)
+            return ((-zeta + root) * omega_n, (-zeta - root) * omega_n)
+        raise SymvibTypeError(f"form must be 'parameters' or 'zeta', got {form!r}")
+
+    # --- damping case and free response -----------------------------------
+
+    def damping_case(self, values=None) -> DampingCase:
+        """The damping case, decided from ``values`` or from assumptions.
+
+        See :func:`symvib.damping.damping_case`.
+        """
+        return damping_case(self, values)
+
+    def case_conditions(self) -> dict:
+        """``{DampingCase: condition}``; see :func:`symvib.damping.case_conditions`."""
+        return case_conditions(self)
+
+    def free_response(self, x0=None, v0=None, case=None, method: str = "characteristic",
+                      *, form: str = "standard") -> sp.Equality:
+        """The free response ``Eq(x(t), ...)``; see :func:`symvib.free.free_response`."""
+        return free_response(self, x0, v0, case=case, method=method, form=form)
+
+
+def _normalize(ma, cv, ku, forcing):
+    """Clear shared denominators, a numeric factor and a leading minus sign."""
+    dens = [sp.fraction(sp.together(v))[1] for v in (ma, cv, ku)]
+    common = sp.lcm_list(dens) if any(d != 1 for d in dens) else sp.Integer(1)
+    if common.has(t):
+        common = sp.Integer(1)
+    values = [sp.cancel(v * common) if v != 0 else v for v in (ma, cv, ku)]
+    forcing = sp.expand(forcing * common) if common != 1 else forcing
+    content, _ = sp.Add(*values).as_content_primitive()
+    if content not in (0, 1):
+        values = [v / content for v in values]
+        forcing = sp.expand(forcing / content)
+    if values[0].could_extract_minus_sign() or values[0].is_negative:
+        values = [-v for v in values]
+        forcing = -forcing
+    values = [sp.factor_terms(v) for v in values]
+    return (*values, forcing)
+
+
+def _value_map(model, values) -> dict:
+    """``values`` with names resolved to the model's symbols and numbers made exact."""
+    if not isinstance(values, dict):
+        raise SymvibTypeError(f"values must be a dict of symbol -> value, got {values!r}")
+    by_name = {str(sym): sym for sym in model.free_symbols}
+    mapping = {}
+    for key, value in values.items():
+        if isinstance(key, str):
+            if key not in by_name:
+                raise ModelError(f"the model has no symbol named {key!r}; it has {sorted(by_name)}")
+            key = by_name[key]
+        elif not isinstance(key, sp.Symbol):
+            raise SymvibTypeError(f"values keys must be symbols or names, got {key!r}")
+        mapping[key] = sympify_strict(value, what=f"value of {key}")
+    return mapping
