@@ -43,7 +43,7 @@ def coordinate(name: str = "x") -> sp.Expr:
     """
     if not isinstance(name, str) or not name.isidentifier():
         raise SymvibTypeError(f"coordinate name must be an identifier string, got {name!r}")
-    return sp.Function(name, real=True)(t)
+    return sp.Function(name)(t)
 
 
 def is_coordinate(x) -> bool:
