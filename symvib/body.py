@@ -34,6 +34,12 @@ def _rest_state(expr: sp.Expr, x: sp.Expr, position: sp.Expr) -> sp.Expr:
     return at_rest.xreplace({x: position})
 
 
+def _shift(expr: sp.Expr, x: sp.Expr, value: sp.Expr) -> sp.Expr:
+    """``expr`` with ``x -> x + value`` for a constant ``value``; ``x'``, ``x''`` unchanged."""
+    keep = {d: d for d in expr.atoms(sp.Derivative) if d.expr == x}
+    return expr.xreplace({**keep, x: x + value})
+
+
 def _constant_part(expr: sp.Expr, x: sp.Expr) -> sp.Expr:
     """The part of ``expr`` free of the coordinate, its derivatives and time."""
     return sp.expand(expr).as_independent(x, t, as_Add=True)[0]
@@ -91,6 +97,11 @@ class FreeBody:
                 _check_mass(mi, x, f"mass #{i + 1}")
             mass = sp.Add(*masses)
         mass = _check_mass(sympify_strict(mass, what="mass"), x, "mass")
+        if isinstance(forces, str):
+            raise SymvibTypeError(
+                f"forces must be an iterable of forces, got the string {forces!r}; "
+                "parse text with symvib.parse(...) first"
+            )
         if isinstance(forces, (Force, sp.Basic, int, float)):
             forces = [forces]
         try:
@@ -99,11 +110,16 @@ class FreeBody:
             if isinstance(exc, SymvibTypeError):
                 raise
             raise SymvibTypeError(f"forces must be an iterable of forces, got {forces!r}") from None
+        if isinstance(attached, (str, sp.Basic)) or not isinstance(attached, Iterable):
+            raise SymvibTypeError(
+                f"attached must be an iterable of (mass, position) pairs, got {attached!r}"
+            )
         pairs = []
         for i, pair in enumerate(attached):
             if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
                 raise SymvibTypeError(
-                    f"attached mass #{i + 1} must be a (mass, position) pair, got {pair!r}"
+                    f"attached mass #{i + 1} must be a (mass, position) pair such as "
+                    f"(m, x + e*sin(omega*t)), got {pair!r}; attached takes a list of pairs"
                 )
             m_i = _check_mass(sympify_strict(pair[0], what=f"attached mass #{i + 1}"), x,
                               f"attached mass #{i + 1}")
@@ -162,29 +178,47 @@ class FreeBody:
         ------
         NoEquilibriumError
             If constant loads act with nothing to balance them, or the balance
-            has no unique solution.
+            has no unique solution, or does not involve ``solve_for``.
+        SymvibTypeError
+            If ``solve_for`` is neither a symbol nor the coordinate.
         """
         x = self.x
         offsets = self._offset_unknowns()
         if solve_for is None:
             solve_for = offsets[0] if len(offsets) == 1 else x
-        position = sp.Dummy("x_e", real=True)
-        unknown = position if solve_for == x else solve_for
         if solve_for != x and not isinstance(solve_for, sp.Symbol):
             raise SymvibTypeError(f"solve_for must be a symbol or the coordinate {x}, got {solve_for!r}")
+        position = sp.Dummy("x_e", real=True)
+        unknown = position if solve_for == x else solve_for
         balance = self._static_balance(position if solve_for == x else sp.Integer(0))
-        if balance == 0:
-            return {solve_for: sp.Integer(0)}
+        shown = balance.xreplace({position: x})
+        if balance == 0 and unknown is position:
+            return {x: sp.Integer(0)}
         if not balance.has(unknown):
+            if unknown is position:
+                raise NoEquilibriumError(
+                    f"no static equilibrium: the constant load {balance} is not balanced by any "
+                    f"force that depends on {x} (is there a spring?)"
+                )
             raise NoEquilibriumError(
-                f"no static equilibrium: the constant load {balance} is not balanced by any "
-                f"force that depends on {solve_for} (is there a spring?)"
+                f"the static balance {shown} = 0 does not involve {solve_for}, so it does not "
+                f"fix {solve_for}"
             )
-        solutions = sp.solve(balance, unknown, dict=True)
-        if len(solutions) != 1:
+        try:
+            solutions = sp.solve(balance, unknown, dict=True)
+        except NotImplementedError:
             raise NoEquilibriumError(
-                f"the static balance {balance} = 0 has {len(solutions)} solutions for "
-                f"{solve_for}, expected exactly one"
+                f"cannot solve the static balance {shown} = 0 for {solve_for}"
+            ) from None
+        if not solutions:
+            raise NoEquilibriumError(
+                f"the static balance {shown} = 0 has no real solution for {solve_for}"
+            )
+        if len(solutions) > 1:
+            found = ", ".join(str(sol[unknown]) for sol in solutions)
+            raise NoEquilibriumError(
+                f"the static balance {shown} = 0 has no unique solution for {solve_for} "
+                f"(found {found})"
             )
         return {solve_for: sp.simplify(solutions[0][unknown])}
 
@@ -196,23 +230,32 @@ class FreeBody:
         """
         x = self.x
         (unknown, value), = self.static_equilibrium().items()
-        shift = {x: x + value} if unknown == x else {unknown: value}
-        moved = [(f, f.expr.subs(shift)) for f in self.forces]
+
+        def move(expr: sp.Expr) -> sp.Expr:
+            return _shift(expr, x, value) if unknown == x else expr.subs(unknown, value)
+
+        moved = [(f, move(f.expr)) for f in self.forces]
         constants = [_constant_part(expr, x) for _, expr in moved]
-        if sp.simplify(sp.Add(*constants)) != 0:
+        residual = sp.simplify(sp.Add(*constants))
+        if residual != 0:
             raise NoEquilibriumError(
-                f"the constant loads do not cancel about the equilibrium: {sp.Add(*constants)}"
+                f"cannot measure {x} from the static equilibrium: the constant forces there "
+                f"sum to {residual}, not 0 (is an attached mass accelerating steadily?)"
             )
         forces = []
         for (force, expr), const in zip(moved, constants):
             remaining = sp.expand(expr) - const if const != 0 else expr
             if remaining == 0:
                 continue
-            if isinstance(force, Spring) and const != 0:
-                forces.append(Spring(force.label, -force.stiffness * x, stiffness=force.stiffness))
+            if remaining == force.expr:
+                forces.append(force)
+            elif isinstance(force, Spring) and force.stiffness != 0:
+                k = force.stiffness
+                offset = sp.expand(-remaining / k - x)
+                forces.append(Spring(force.label, -k * (x + offset), stiffness=k, offset=offset))
             else:
                 forces.append(Force(force.label, remaining))
-        attached = [(m, p.subs(shift)) for m, p in self.attached]
+        attached = [(m, move(p)) for m, p in self.attached]
         return FreeBody(self.mass, x, forces, attached)
 
     def has_constant_loads(self) -> bool:
@@ -230,8 +273,18 @@ class FreeBody:
         ------
         NonlinearModelError
             If a force is not linear in ``x``, ``x'`` (the term is named).
+        NoEquilibriumError
+            If constant loads act with no static equilibrium to measure from.
         """
         from .sdof import SDOF
 
-        body = self.about_equilibrium() if about_equilibrium and self.has_constant_loads() else self
+        model = SDOF.from_equation(self.equation_of_motion(), self.x)
+        if not (about_equilibrium and self.has_constant_loads()):
+            return model
+        try:
+            body = self.about_equilibrium()
+        except NoEquilibriumError as exc:
+            raise NoEquilibriumError(
+                f"{exc}; pass about_equilibrium=False to keep the constant loads in the forcing"
+            ) from None
         return SDOF.from_equation(body.equation_of_motion(), self.x)

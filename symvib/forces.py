@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ._sympify import sympify_strict
-from .errors import SymvibTypeError
+from .errors import ModelError, SymvibTypeError
 from .symbols import is_coordinate, t
 
 __all__ = ["Force", "Spring", "Damper", "as_force", "spring", "damper", "weight", "harmonic_force"]
@@ -55,12 +55,25 @@ class Spring(Force):
     stiffness: sp.Expr = field(default=sp.Integer(0), kw_only=True)
     offset: sp.Expr = field(default=sp.Integer(0), kw_only=True)
 
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        stiffness = _constant(self.stiffness, "spring stiffness k", sign="nonnegative",
+                              hint=_AS_EXPRESSION)
+        object.__setattr__(self, "stiffness", stiffness)
+        object.__setattr__(self, "offset", sympify_strict(self.offset, what="spring offset"))
+
 
 @dataclass(frozen=True)
 class Damper(Force):
     """A viscous dashpot's force ``-c x'``; built by :func:`damper`."""
 
     coefficient: sp.Expr = field(default=sp.Integer(0), kw_only=True)
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        coefficient = _constant(self.coefficient, "damping coefficient c", sign="nonnegative",
+                                hint=_AS_EXPRESSION)
+        object.__setattr__(self, "coefficient", coefficient)
 
 
 def as_force(value, *, index: int = 0) -> Force:
@@ -75,6 +88,26 @@ def as_force(value, *, index: int = 0) -> Force:
             f"{type(value).__name__} {value!r}"
         )
     return Force(f"F{index + 1}", value)
+
+
+_AS_EXPRESSION = "; write a nonlinear or time-varying force as a plain expression"
+
+
+def _constant(value, what: str, *, sign: str = "any", hint: str = "") -> sp.Expr:
+    """``value`` sympified and checked: free of t (hence of x(t)), of the given ``sign``.
+
+    ``sign`` is ``"any"``, ``"nonnegative"`` or ``"positive"``; a value whose sign
+    the assumptions leave open is accepted.
+    """
+    value = sympify_strict(value, what=what)
+    if value.has(t):
+        moving = sorted(map(str, value.atoms(sp.core.function.AppliedUndef)))
+        on = f"the coordinate {', '.join(moving)}" if moving else "t"
+        raise ModelError(f"{what} must be constant, got {value}, which depends on {on}{hint}")
+    wrong = {"any": False, "nonnegative": value.is_negative, "positive": value.is_nonpositive}
+    if wrong[sign]:
+        raise ModelError(f"{what} must be {sign.replace('nonn', 'non-n')}, got {value}")
+    return value
 
 
 def _require_coordinate(x, what: str) -> None:
@@ -97,7 +130,14 @@ def spring(k, x, offset=0) -> Spring:
     offset : expression
         The spring's extension when ``x = 0``; with ``x`` measured from the
         unstretched length it is 0, from the static equilibrium it is the
-        static deflection Δ (Eq. 5).
+        static deflection Δ (Eq. 5). It may depend on t (a moving support).
+
+    Raises
+    ------
+    SymvibTypeError
+        If ``x`` is not a coordinate, or a value is a string or not an expression.
+    ModelError
+        If ``k`` is negative, depends on t or ``x``, or is NaN or infinite.
 
     Examples
     --------
@@ -108,13 +148,20 @@ def spring(k, x, offset=0) -> Spring:
     -k*(Delta + x(t))
     """
     _require_coordinate(x, "spring")
-    k = sympify_strict(k, what="spring stiffness k")
+    k = _constant(k, "spring stiffness k", sign="nonnegative", hint=_AS_EXPRESSION)
     offset = sympify_strict(offset, what="spring offset")
     return Spring("spring", -k * (x + offset), stiffness=k, offset=offset)
 
 
 def damper(c, x) -> Damper:
     """Return the viscous damping force ``-c x'`` (Eq. 14: F_d = c x').
+
+    Raises
+    ------
+    SymvibTypeError
+        If ``x`` is not a coordinate, or ``c`` is a string or not an expression.
+    ModelError
+        If ``c`` is negative, depends on t or ``x``, or is NaN or infinite.
 
     Examples
     --------
@@ -124,12 +171,17 @@ def damper(c, x) -> Damper:
     -c*Derivative(x(t), t)
     """
     _require_coordinate(x, "damper")
-    c = sympify_strict(c, what="damping coefficient c")
+    c = _constant(c, "damping coefficient c", sign="nonnegative", hint=_AS_EXPRESSION)
     return Damper("damper", -c * x.diff(t), coefficient=c)
 
 
 def weight(m, g=g) -> Force:
     """Return the weight ``m g`` (x positive downward; Eq. 5: w = m g).
+
+    Raises
+    ------
+    ModelError
+        If ``m`` is not positive or not constant.
 
     Examples
     --------
@@ -137,11 +189,17 @@ def weight(m, g=g) -> Force:
     >>> weight(sp.Symbol("m")).expr
     g*m
     """
-    return Force("weight", sympify_strict(m, what="mass") * sympify_strict(g, what="gravity g"))
+    m = _constant(m, "mass", sign="positive")
+    return Force("weight", m * sympify_strict(g, what="gravity g"))
 
 
 def harmonic_force(F0, omega, phase=0) -> Force:
     """Return the harmonic force ``F0 sin(omega t + phase)`` (Eq. 29).
+
+    Raises
+    ------
+    ModelError
+        If ``omega`` is not positive, or a value depends on t or is NaN or infinite.
 
     Examples
     --------
@@ -150,7 +208,7 @@ def harmonic_force(F0, omega, phase=0) -> Force:
     >>> harmonic_force(F0, w).expr
     F_0*sin(omega*t)
     """
-    F0 = sympify_strict(F0, what="force amplitude F0")
-    omega = sympify_strict(omega, what="forcing frequency omega")
-    phase = sympify_strict(phase, what="forcing phase")
+    F0 = _constant(F0, "force amplitude F0")
+    omega = _constant(omega, "forcing frequency omega", sign="positive")
+    phase = _constant(phase, "forcing phase")
     return Force("harmonic force", F0 * sp.sin(omega * t + phase))

@@ -18,6 +18,20 @@ class HarmonicMotion:
     """The harmonic motion ``x = A sin(ω t)``: the projection of a point moving
     round a circle of radius A at angular speed ω (Fig. 1, Eq. 1).
 
+    Parameters
+    ----------
+    amplitude : expression
+        A, nonzero and constant.
+    omega : expression
+        ω > 0, constant.
+
+    Raises
+    ------
+    SymvibTypeError
+        If a value is a string or not an expression.
+    ModelError
+        If A is zero, ω is not positive, a value depends on t, or is NaN or infinite.
+
     Examples
     --------
     >>> import sympy as sp
@@ -37,7 +51,12 @@ class HarmonicMotion:
     def __post_init__(self) -> None:
         amplitude = sympify_strict(self.amplitude, what="amplitude A")
         omega = sympify_strict(self.omega, what="angular frequency omega")
-        if omega.is_nonpositive:
+        for name, value in (("amplitude A", amplitude), ("angular frequency omega", omega)):
+            if value.has(t):
+                raise ModelError(f"{name} must be constant, got {value}, which depends on t")
+        if amplitude.is_zero:
+            raise ModelError("amplitude A must be nonzero, got 0 (a body at rest has no phase)")
+        if omega.is_nonpositive or omega.is_extended_real is False:
             raise ModelError(f"angular frequency omega must be positive, got {omega}")
         object.__setattr__(self, "amplitude", amplitude)
         object.__setattr__(self, "omega", omega)
@@ -69,6 +88,7 @@ class HarmonicMotion:
 
     def shifted(self, lead) -> sp.Expr:
         """``A sin(ωt + lead)``, unevaluated, as the seed writes Eqs. 3-4."""
+        lead = sympify_strict(lead, what="phase lead")
         return self.amplitude * sp.sin(sp.Add(self.omega * t, lead, evaluate=False), evaluate=False)
 
     @property

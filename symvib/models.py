@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from .body import FreeBody
-from .errors import SymvibTypeError
+from .errors import ModelError, SymvibTypeError
 from .forces import damper, harmonic_force, spring, weight
 from .symbols import coordinate, omega, t
 
@@ -71,10 +71,22 @@ MODELS: dict[str, StandardModel] = {
 
 
 def get_model(name: str) -> StandardModel:
-    """Return the standard model called ``name`` (see :data:`MODELS`)."""
-    try:
-        return MODELS[name]
-    except (KeyError, TypeError):
-        raise SymvibTypeError(
-            f"no standard model named {name!r}; choose one of {sorted(MODELS)}"
-        ) from None
+    """Return the standard model called ``name`` (see :data:`MODELS`).
+
+    Raises
+    ------
+    SymvibTypeError
+        If ``name`` is not a string.
+    ModelError
+        If there is no standard model of that name.
+
+    Examples
+    --------
+    >>> get_model("unbalance").figure
+    'Fig. 10'
+    """
+    if not isinstance(name, str):
+        raise SymvibTypeError(f"a model name must be a string, got {type(name).__name__} {name!r}")
+    if name not in MODELS:
+        raise ModelError(f"no standard model named {name!r}; choose one of {sorted(MODELS)}")
+    return MODELS[name]
