@@ -11,7 +11,7 @@ import enum
 
 import sympy as sp
 
-from .errors import IndeterminateCaseError, SymvibTypeError
+from .errors import IndeterminateCaseError, ModelError, SymvibTypeError
 
 __all__ = ["DampingCase", "as_case", "case_conditions", "damping_case"]
 
@@ -38,15 +38,24 @@ class DampingCase(enum.Enum):
 
 
 def as_case(case) -> DampingCase:
-    """Return ``case`` as a :class:`DampingCase`; names like ``"underdamped"`` are accepted."""
+    """Return ``case`` as a :class:`DampingCase`; names like ``"underdamped"`` are accepted.
+
+    Case, spaces, hyphens and underscores do not matter (``"over-damped"``,
+    ``"critically damped"``, ``"CRITICALLY_DAMPED"``); ``"critical"`` is critically damped.
+
+    Examples
+    --------
+    >>> as_case("Under-damped")
+    <DampingCase.UNDERDAMPED: 'underdamped'>
+    """
     if isinstance(case, DampingCase):
         return case
     if isinstance(case, str):
-        key = case.strip().upper().replace(" ", "_").replace("-", "_")
-        if key == "CRITICAL":
-            key = "CRITICALLY_DAMPED"
-        if key in DampingCase.__members__:
-            return DampingCase[key]
+        key = "".join(case.split()).upper().replace("-", "").replace("_", "")
+        names = {name.replace("_", ""): member for name, member in DampingCase.__members__.items()}
+        names["CRITICAL"] = DampingCase.CRITICALLY_DAMPED
+        if key in names:
+            return names[key]
     raise SymvibTypeError(
         f"case must be a DampingCase or one of {[c.value for c in DampingCase]}, got {case!r}"
     )
@@ -57,7 +66,8 @@ def case_conditions(model) -> dict:
 
     With c_c = 2 sqrt(k m) (Eq. 22): undamped if c = 0, underdamped if
     0 < c < c_c, critically damped if c = c_c, overdamped if c > c_c.
-    Conditions that the numbers already decide appear as ``True``/``False``.
+    Conditions that the numbers already decide appear as ``True``/``False``;
+    without a spring (k = 0, so c_c = 0) only undamped and overdamped remain.
 
     Examples
     --------
@@ -68,10 +78,11 @@ def case_conditions(model) -> dict:
     c < 2*sqrt(k)*sqrt(m)
     """
     c, cc = model.damping, model.critical_damping
+    no_spring = bool(cc.is_zero)
     return {
         DampingCase.UNDAMPED: sp.Eq(c, 0),
-        DampingCase.UNDERDAMPED: sp.And(c > 0, c < cc),
-        DampingCase.CRITICALLY_DAMPED: sp.And(sp.Eq(c, cc), c > 0),
+        DampingCase.UNDERDAMPED: sp.false if no_spring else sp.And(c > 0, c < cc),
+        DampingCase.CRITICALLY_DAMPED: sp.false if no_spring else sp.And(sp.Eq(c, cc), c > 0),
         DampingCase.OVERDAMPED: c > cc,
     }
 
@@ -104,9 +115,20 @@ def damping_case(model, values=None) -> DampingCase:
     IndeterminateCaseError
         If neither the numbers nor the assumptions decide the sign of
         ``c**2 - 4 k m``; the message states the conditions of each case.
+    ModelError
+        If ``values`` names a symbol the model does not hold (a value that
+        would silently change nothing, e.g. for a symbol with other assumptions).
     """
     if values:
-        model = model.subs(values)
+        known = model.free_symbols
+        numeric = model.subs(values)
+        for key in values:
+            if isinstance(key, sp.Symbol) and key not in known:
+                names = sorted(str(sym) for sym in known)
+                hint = (f" (its {key.name} is a symbol with other assumptions; pass the name "
+                        f"{key.name!r} or the model's own symbol)" if key.name in names else "")
+                raise ModelError(f"the model has no symbol {key}{hint}; it has {names}")
+        model = numeric
     c = model.damping
     disc = c**2 - 4 * model.mass * model.stiffness
     c_sign = _sign(c)

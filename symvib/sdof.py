@@ -13,7 +13,13 @@ import sympy as sp
 
 from ._sympify import sympify_strict
 from .damping import DampingCase, case_conditions, damping_case
-from .errors import ModelError, NonlinearModelError, SymvibTypeError, TimeVaryingModelError
+from .errors import (
+    IndeterminateCaseError,
+    ModelError,
+    NonlinearModelError,
+    SymvibTypeError,
+    TimeVaryingModelError,
+)
 from .free import free_response
 from .symbols import coordinate as make_coordinate
 from .symbols import is_coordinate, omega_n, s, t, zeta
@@ -31,19 +37,29 @@ def natural_frequency_from_deflection(delta, g=sp.Symbol("g", positive=True)) ->
     sqrt(g)/(2*pi*sqrt(Delta))
     """
     delta = sympify_strict(delta, what="static deflection")
-    if delta.is_nonpositive:
-        raise ModelError(f"static deflection must be positive, got {delta}")
-    return sp.sqrt(sympify_strict(g, what="gravity g") / delta) / (2 * sp.pi)
+    g = sympify_strict(g, what="gravity g")
+    for name, value in (("static deflection", delta), ("gravity g", g)):
+        if value.is_nonpositive or value.is_extended_real is False:
+            raise ModelError(f"{name} must be positive, got {value}")
+        if value.has(t) or any(isinstance(f, sp.core.function.AppliedUndef)
+                               for f in value.atoms(sp.Function)):
+            raise ModelError(f"{name} must be a constant, got {value}")
+    return sp.sqrt(g / delta) / (2 * sp.pi)
+
+
+def _uses_coordinate(expr: sp.Expr, x: sp.Expr) -> bool:
+    """Whether ``expr`` involves the coordinate: x(t), or x at another time such as x(t - 1)."""
+    return expr.has(x) or any(f.func == x.func for f in expr.atoms(sp.core.function.AppliedUndef))
 
 
 def _check_coefficient(value: sp.Expr, name: str, x: sp.Expr, *, positive: bool) -> None:
+    if _uses_coordinate(value, x):
+        raise NonlinearModelError(value, f"{name} must not depend on {x}, got {value}")
     if value.has(t):
         raise TimeVaryingModelError(
             f"{name} must be constant, got {value}, which depends on t (time-varying "
             "coefficients are not a linear constant-coefficient model)"
         )
-    if value.has(x):
-        raise NonlinearModelError(value, f"{name} must not depend on {x}, got {value}")
     if value.is_extended_real is False:
         raise ModelError(f"{name} must be real, got {value}")
     if positive and value.is_nonpositive:
@@ -97,9 +113,10 @@ class SDOF:
             _check_coefficient(value, name, x, positive=positive)
             object.__setattr__(self, name, value)
         forcing = sympify_strict(self.forcing, what="forcing")
-        if forcing.has(x):
+        if _uses_coordinate(forcing, x):
             raise ModelError(
-                f"forcing must be a function of t only, got {forcing}, which depends on {x}; "
+                f"forcing must be a function of t only, got {forcing}, which involves the "
+                f"coordinate {x.func}; "
                 "move that term to the left side of the equation"
             )
         object.__setattr__(self, "forcing", forcing)
@@ -111,10 +128,13 @@ class SDOF:
         """Identify m, c, k and F(t) in a linear constant-coefficient equation.
 
         The equation may be arranged in any way: terms on both sides, scaled,
-        unexpanded (``m*(x'' + 2*zeta*wn*x' + wn**2*x) = F``). An overall
-        numeric factor and sign are removed, and denominators shared by the
-        coefficients are cleared, so ``x'' + (c/m) x' + (k/m) x = 0`` gives
-        back m, c and k.
+        unexpanded (``m*(x'' + 2*zeta*wn*x' + wn**2*x) = F``). Symbolic
+        denominators of the coefficients are cleared, so
+        ``x'' + (c/m) x' + (k/m) x = 0`` gives back m, c and k; when every
+        coefficient is symbolic, a numeric factor of them all and an overall
+        sign are removed (``2*(m x'' + c x' + k x) = 2 F`` gives m, c, k).
+        Plain numbers are kept as written: ``2 x'' + 4 x' + 6 x = 8`` is
+        m = 2, c = 4, k = 6.
 
         Raises
         ------
@@ -123,7 +143,8 @@ class SDOF:
         TimeVaryingModelError
             If a coefficient depends on t.
         ModelError
-            If there is no x'' term, or the coefficients are unphysical.
+            If there is no x'' term, a derivative above the second, x at another
+            time than t (``x(t - 1)``, ``x(0)``), or unphysical coefficients.
 
         Examples
         --------
@@ -147,6 +168,8 @@ class SDOF:
                 f"{type(equation).__name__} {equation!r}"
             )
         expr = sympify_strict(expr, what="equation of motion")
+        # carry out derivatives written unevaluated, such as d/dt (x + Δ) or d²/dt² (m x)
+        expr = expr.replace(lambda a: isinstance(a, sp.Derivative) and a.has(x), lambda d: d.doit())
         acc, vel, pos = sp.Dummy("a"), sp.Dummy("v"), sp.Dummy("u")
         back = {acc: x.diff(t, 2), vel: x.diff(t), pos: x}
         for d in expr.atoms(sp.Derivative):
@@ -155,9 +178,14 @@ class SDOF:
                     f"the equation holds {d}; a single-degree-of-freedom model is of "
                     "second order in time"
                 )
+        elsewhere = [a for a in expr.atoms(sp.core.function.AppliedUndef, sp.Subs)
+                     if a != x and _uses_coordinate(a, x)]
+        if elsewhere:
+            raise ModelError(
+                f"the equation holds {elsewhere[0]}, the coordinate at another time than t; "
+                f"symvib handles {x} and its derivatives at the same time t"
+            )
         plain = expr.xreplace({x.diff(t, 2): acc}).xreplace({x.diff(t): vel}).xreplace({x: pos})
-        if plain.has(x):
-            raise ModelError(f"cannot read the equation {equation}: it uses {x} in an unsupported way")
         coeffs = {acc: sp.Integer(0), vel: sp.Integer(0), pos: sp.Integer(0)}
         rest = []
         for term in sp.Add.make_args(sp.expand(plain)):
@@ -190,7 +218,11 @@ class SDOF:
         return dataclasses.replace(self, **changes)
 
     def subs(self, values) -> "SDOF":
-        """Return the model with values for its symbols (keys: symbols or names)."""
+        """Return the model with values for its symbols (keys: symbols or names).
+
+        As with SymPy's ``subs``, a symbol the model does not hold changes
+        nothing; an unknown name raises :class:`~symvib.errors.ModelError`.
+        """
         mapping = _value_map(self, values)
         return self.replace(**{
             name: getattr(self, name).subs(mapping)
@@ -220,8 +252,7 @@ class SDOF:
     @property
     def period(self) -> sp.Expr:
         """τn = 2π sqrt(m/k) (Eq. 11)."""
-        if self.stiffness.is_zero:
-            raise ModelError("the natural period is undefined: the stiffness is zero")
+        self._require_stiffness("the natural period is undefined: the stiffness is zero")
         return 2 * sp.pi * sp.sqrt(self.mass / self.stiffness)
 
     @property
@@ -232,14 +263,18 @@ class SDOF:
     @property
     def damping_ratio(self) -> sp.Expr:
         """ζ = c/c_c (Eq. 23)."""
-        if self.stiffness.is_zero:
-            raise ModelError("the damping ratio is undefined: the stiffness is zero (c_c = 0)")
+        self._require_stiffness("the damping ratio is undefined: the stiffness is zero (c_c = 0)")
         return self.damping / self.critical_damping
 
     @property
     def damped_frequency(self) -> sp.Expr:
         """ωd = ωn sqrt(1 - ζ**2) (Eq. 25); real in the underdamped case."""
+        self._require_stiffness("the damped frequency is undefined: the stiffness is zero")
         return self.natural_frequency * sp.sqrt(1 - self.damping_ratio**2)
+
+    def _require_stiffness(self, message: str) -> None:
+        if self.stiffness.is_zero:
+            raise ModelError(message)
 
     def symbol_values(self) -> dict:
         """``{ζ: ..., ωn: ...}``: the textbook symbols in this model's parameters."""
@@ -260,12 +295,21 @@ class SDOF:
         """``Eq(x'' + 2ζωn x' + ωn² x, F(t)/m)`` (Eq. 8 when undamped).
 
         Written with the model's own parameters (2ζωn = c/m, ωn² = k/m) by
-        default; with ``symbolic=True`` in the symbols ζ and ωn.
+        default; with ``symbolic=True`` in the symbols ζ and ωn (without the
+        ζ term when c = 0, as Eq. 8).
+
+        Raises
+        ------
+        ModelError
+            For ``symbolic=True`` when the stiffness is zero (ζ is undefined).
         """
         x = self.coordinate
         m, c, k = self.mass, self.damping, self.stiffness
         if symbolic:
-            lhs = x.diff(t, 2) + 2 * zeta * omega_n * x.diff(t) + omega_n**2 * x
+            self._require_stiffness("the standard form has no zeta, omega_n symbols: the "
+                                    "stiffness is zero, so zeta = c/c_c is undefined")
+            damping_term = 0 if c.is_zero else 2 * zeta * omega_n * x.diff(t)
+            lhs = x.diff(t, 2) + damping_term + omega_n**2 * x
         else:
             lhs = x.diff(t, 2) + c / m * x.diff(t) + k / m * x
         return sp.Eq(lhs, self.forcing / m, evaluate=False)
@@ -280,15 +324,22 @@ class SDOF:
         ``form="parameters"``: s = -c/(2m) ± sqrt((c/2m)² - k/m) (Eq. 19);
         ``form="zeta"``: s = (-ζ ± sqrt(ζ² - 1)) ωn (Eq. 24) in the symbols ζ,
         ωn, written (-ζ ± i sqrt(1 - ζ²)) ωn when the model is underdamped (Eq. 25).
+
+        Raises
+        ------
+        ModelError
+            For ``form="zeta"`` when the stiffness is zero (ζ is undefined).
         """
         if form == "parameters":
             m, c, k = self.mass, self.damping, self.stiffness
             root = sp.sqrt((c / (2 * m)) ** 2 - k / m)
             return (-c / (2 * m) + root, -c / (2 * m) - root)
         if form == "zeta":
+            self._require_stiffness("the roots have no zeta form: the stiffness is zero, so "
+                                    "zeta = c/c_c is undefined")
             try:
                 underdamped = self.damping_case() is DampingCase.UNDERDAMPED
-            except Exception:  # noqa: BLE001 - undecided case: the general form
+            except IndeterminateCaseError:  # undecided case: the general form
                 underdamped = False
             root = sp.I * sp.sqrt(1 - zeta**2) if underdamped else sp.sqrt(zeta**2 - 1)
             return ((-zeta + root) * omega_n, (-zeta - root) * omega_n)
@@ -312,17 +363,46 @@ class SDOF:
         """The free response ``Eq(x(t), ...)``; see :func:`symvib.free.free_response`."""
         return free_response(self, x0, v0, case=case, method=method, form=form)
 
+    # --- forced response (symvib.forced) ---
+
+    def steady_state(self):
+        """The harmonic steady state (Eqs. 30-34); see :func:`symvib.forced.steady_state`."""
+        from .forced import steady_state
+
+        return steady_state(self)
+
+    def response(self, x0=None, v0=None, case=None) -> sp.Equality:
+        """The total response ``Eq(x(t), ...)``; see :func:`symvib.forced.response`."""
+        from .forced import response
+
+        return response(self, x0, v0, case=case)
+
+    def nondimensional_steady_state(self, index=None):
+        """X and φ in r = ω/ωn and ζ (Eqs. 35-36, 40-41); see
+        :func:`symvib.forced.nondimensional_steady_state`."""
+        from .forced import nondimensional_steady_state
+
+        return nondimensional_steady_state(self, index)
+
 
 def _normalize(ma, cv, ku, forcing):
-    """Clear shared denominators, a numeric factor and a leading minus sign."""
-    dens = [sp.fraction(sp.together(v))[1] for v in (ma, cv, ku)]
-    common = sp.lcm_list(dens) if any(d != 1 for d in dens) else sp.Integer(1)
-    if common.has(t):
-        common = sp.Integer(1)
-    values = [sp.cancel(v * common) if v != 0 else v for v in (ma, cv, ku)]
-    forcing = sp.expand(forcing * common) if common != 1 else forcing
-    content, _ = sp.Add(*values).as_content_primitive()
-    if content not in (0, 1):
+    """Clear symbolic denominators, a shared numeric factor and a leading minus sign.
+
+    Numeric denominators and factors are left alone unless every coefficient is
+    symbolic: in ``2 x'' + 4 x' + 6 x = 8`` the numbers are the parameters.
+    """
+    # symbolic part of each denominator: x'' + c/(2 m) x' gives m, not 2 m
+    dens = [sp.fraction(sp.together(v))[1].as_content_primitive()[1] for v in (ma, cv, ku)]
+    common = sp.lcm_list(dens)
+    values = [ma, cv, ku]
+    if common != 1:
+        values = [sp.cancel(v * common) for v in values]
+        forcing = sp.expand(forcing * common)
+    nonzero = [v for v in values if v != 0]
+    content = values[0].as_content_primitive()[0]
+    if content != 1 and not any(v.is_number for v in nonzero) and all(
+        (v.as_content_primitive()[0] / content).is_integer for v in nonzero
+    ):
         values = [v / content for v in values]
         forcing = sp.expand(forcing / content)
     if values[0].could_extract_minus_sign() or values[0].is_negative:
