@@ -19,13 +19,27 @@ __all__ = ["free_response", "compare_routes", "case_model"]
 
 _METHODS = ("characteristic", "dsolve")
 _FORMS = ("standard", "amplitude_phase")
+_NEEDS = {
+    DampingCase.UNDAMPED: "c = 0",
+    DampingCase.UNDERDAMPED: "0 < c < 2*sqrt(k*m)",
+    DampingCase.CRITICALLY_DAMPED: "c = 2*sqrt(k*m) > 0",
+    DampingCase.OVERDAMPED: "c > 2*sqrt(k*m)",
+}
 
 
 def case_model(model, case: DampingCase):
-    """The model with its damping set to what ``case`` requires (0 or c_c).
+    """Return the model with its damping set to what ``case`` requires (0 or c_c).
 
     Used to verify a case-specific response of a symbolic model: the critically
     damped formula satisfies the ODE with ``c = 2 sqrt(k m)``, not with a free ``c``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import SDOF, DampingCase
+    >>> m, c, k = sp.symbols("m c k", positive=True)
+    >>> case_model(SDOF(m, c, k), DampingCase.CRITICALLY_DAMPED).damping
+    2*sqrt(k)*sqrt(m)
     """
     if case is DampingCase.UNDAMPED:
         return model.replace(damping=0)
@@ -35,29 +49,33 @@ def case_model(model, case: DampingCase):
 
 
 def _characteristic(model, x0, v0, case: DampingCase, form: str) -> sp.Expr:
-    """The response built from the roots of m s**2 + c s + k = 0 (Eqs. 19-28)."""
+    """The response built from the roots of m s**2 + c s + k = 0 (Eqs. 19-28).
+
+    The discriminant's common factors are taken out of its root, so that a
+    model written with ζ and ωn reads 2 ωn sqrt(ζ² - 1), as in Eq. 27.
+    """
     m, c, k = model.mass, model.damping, model.stiffness
     sigma = c / (2 * m)                                   # ζ ωn
     if case is DampingCase.UNDAMPED:
         wn = model.natural_frequency
         if wn.is_zero:
             return x0 + v0 * t
-        if form == "amplitude_phase":
+        if form == "amplitude_phase" and (x0, v0) != (0, 0):           # atan2(0, 0) is nan
             amplitude = sp.sqrt(x0**2 + (v0 / wn) ** 2)
             return amplitude * sp.sin(wn * t + sp.atan2(x0 * wn, v0))
         return v0 / wn * sp.sin(wn * t) + x0 * sp.cos(wn * t)            # Eq. 10
     if case is DampingCase.UNDERDAMPED:
-        root = sp.sqrt(4 * k * m - c**2)                                  # 2 m ωd
+        root = sp.sqrt(sp.factor_terms(4 * k * m - c**2))                 # 2 m ωd
         wd = root / (2 * m)                                               # Eq. 25
         b = (2 * m * v0 + c * x0) / root                                  # (v0 + ζωn x0)/ωd
-        if form == "amplitude_phase":                                     # Eq. 26
+        if form == "amplitude_phase" and (x0, v0) != (0, 0):             # Eq. 26
             amplitude = sp.sqrt(x0**2 + b**2)
             return amplitude * sp.exp(-sigma * t) * sp.sin(wd * t + sp.atan2(x0, b))
         return sp.exp(-sigma * t) * (x0 * sp.cos(wd * t) + b * sp.sin(wd * t))
     if case is DampingCase.CRITICALLY_DAMPED:
         wn = model.natural_frequency
         return (x0 + (v0 + wn * x0) * t) * sp.exp(-wn * t)               # Eq. 28
-    root = sp.sqrt(c**2 - 4 * k * m)                                      # 2 m sqrt(ζ²-1) ωn
+    root = sp.sqrt(sp.factor_terms(c**2 - 4 * k * m))                     # 2 m sqrt(ζ²-1) ωn
     s1, s2 = (-c + root) / (2 * m), (-c - root) / (2 * m)                 # Eqs. 19, 24
     a = (2 * m * v0 + (c + root) * x0) / (2 * root)                       # (v0 - s2 x0)/(s1 - s2)
     b = -(2 * m * v0 + (c - root) * x0) / (2 * root)                      # (s1 x0 - v0)/(s1 - s2)
@@ -85,12 +103,12 @@ def _dsolve(model, x0, v0, case: DampingCase) -> sp.Expr:
         ode, back = x.diff(t, 2) + w**2 * x, {w: model.natural_frequency}
     elif case is DampingCase.UNDERDAMPED:
         ode = x.diff(t, 2) + 2 * sig * x.diff(t) + (sig**2 + w**2) * x
-        back = {sig: c / (2 * m), w: sp.sqrt(4 * k * m - c**2) / (2 * m)}
+        back = {sig: c / (2 * m), w: sp.sqrt(sp.factor_terms(4 * k * m - c**2)) / (2 * m)}
     elif case is DampingCase.CRITICALLY_DAMPED:
         ode, back = x.diff(t, 2) + 2 * w * x.diff(t) + w**2 * x, {w: model.natural_frequency}
     else:
         ode = x.diff(t, 2) + 2 * sig * x.diff(t) + (sig**2 - w**2) * x
-        back = {sig: c / (2 * m), w: sp.sqrt(c**2 - 4 * k * m) / (2 * m)}
+        back = {sig: c / (2 * m), w: sp.sqrt(sp.factor_terms(c**2 - 4 * k * m)) / (2 * m)}
     return sp.dsolve(ode, x, ics=ics).rhs.xreplace(back)
 
 
@@ -114,7 +132,10 @@ def _one_case(model, x0, v0, case, method, form) -> sp.Expr:
 
 
 def _checked_case(model, case):
-    """The case to use: ``case`` if given (and not contradicted), else the decided one."""
+    """The case to use: ``case`` if given (and not contradicted), else the decided one.
+
+    ``None`` when no case is given and the model does not decide one.
+    """
     if case is None:
         try:
             return damping_case(model)
@@ -124,10 +145,29 @@ def _checked_case(model, case):
     try:
         actual = damping_case(model)
     except IndeterminateCaseError:
+        if case_conditions(model)[case] is sp.false:
+            raise ModelError(
+                f"case={case.value!r} was asked for, but the assumptions on the model's "
+                f"symbols exclude it: it needs {_NEEDS[case]}, and c = {model.damping}"
+            ) from None
         return case
     if actual is not case:
         raise ModelError(f"case={case.value!r} was asked for, but the model is {actual.value}")
     return case
+
+
+def _initial_value(value, name: str, model) -> sp.Expr:
+    """``value`` as an exact real constant, or the symbol ``name`` if omitted."""
+    if value is None:
+        return sp.Symbol({"x0": "x_0", "v0": "v_0"}[name], real=True)
+    value = sympify_strict(value, what=name)
+    if value.has(t, model.coordinate) or t.name in {str(sym) for sym in value.free_symbols}:
+        raise ModelError(
+            f"{name} must be a constant (the value at t = 0), got {value}, which depends on time t"
+        )
+    if value.is_extended_real is False:
+        raise ModelError(f"{name} must be real, got {value}")
+    return value
 
 
 def free_response(model, x0=None, v0=None, *, case=None, method: str = "characteristic",
@@ -138,31 +178,69 @@ def free_response(model, x0=None, v0=None, *, case=None, method: str = "characte
     ----------
     model : SDOF
     x0, v0 : expression, optional
-        Initial displacement and velocity; symbols ``x_0``, ``v_0`` if omitted.
+        Initial displacement and velocity, real constants; symbols ``x_0``,
+        ``v_0`` if omitted.
     case : DampingCase or str, optional
         The damping case; decided from the model if omitted. When the model
-        does not decide it, the result is a ``Piecewise`` over the cases.
+        does not decide it, the result is a ``Piecewise`` over the cases its
+        assumptions allow.
     method : {"characteristic", "dsolve"}
         Build the response from the characteristic roots, or by ``sympy.dsolve``.
     form : {"standard", "amplitude_phase"}
-        For the oscillating cases, ``A cos + B sin`` or ``X sin(ω t + φ)`` (Eq. 26).
+        For the oscillating cases, ``A cos + B sin`` or ``X sin(ω t + φ)``
+        (Eq. 26); the critically damped and overdamped responses have no such
+        form and keep the standard one. Only the characteristic route builds
+        the amplitude-phase form.
+
+    Returns
+    -------
+    Equality
+        ``Eq(x(t), response)``, verified by substitution into the equation of
+        motion of its case and into both initial conditions.
 
     Raises
     ------
+    SymvibTypeError
+        For an unknown ``method``, ``form`` or ``case``, ``form="amplitude_phase"``
+        with ``method="dsolve"``, or initial conditions that are not
+        expressions (strings, ...).
     ModelError
-        If ``case`` contradicts the damping the model has.
+        If ``case`` contradicts the damping the model has (or its assumptions
+        allow), or ``x0``, ``v0`` depend on time or are not real.
     VerificationError
         If the result does not satisfy its equation or initial conditions.
+
+    Notes
+    -----
+    Undamped: x = (v0/ωn) sin ωn t + x0 cos ωn t (Eq. 10), and x0 + v0 t when
+    k = 0. Underdamped: x = e^{-ζωn t} (x0 cos ωd t + (v0 + ζωn x0)/ωd sin ωd t),
+    or X e^{-ζωn t} sin(ωd t + φ) (Eqs. 25-26). Critically damped:
+    x = (x0 + (v0 + ωn x0) t) e^{-ωn t} (Eq. 28). Overdamped:
+    x = A e^{s1 t} + B e^{s2 t} with s1,2 = (-ζ ± sqrt(ζ² - 1)) ωn (Eqs. 24, 27).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import SDOF
+    >>> m, k = sp.symbols("m k", positive=True)
+    >>> free_response(SDOF(m, 0, k), 1, 0)
+    Eq(x(t), cos(sqrt(k)*t/sqrt(m)))
+    >>> free_response(SDOF(1, 2, 1), 1, 0)
+    Eq(x(t), (t + 1)*exp(-t))
+    >>> free_response(SDOF(1, 0, 4), 1, 2, form="amplitude_phase")
+    Eq(x(t), sqrt(2)*sin(2*t + pi/4))
     """
     if method not in _METHODS:
         raise SymvibTypeError(f"method must be one of {_METHODS}, got {method!r}")
     if form not in _FORMS:
         raise SymvibTypeError(f"form must be one of {_FORMS}, got {form!r}")
-    x0 = sp.Symbol("x_0", real=True) if x0 is None else sympify_strict(x0, what="x0")
-    v0 = sp.Symbol("v_0", real=True) if v0 is None else sympify_strict(v0, what="v0")
-    for name, value in (("x0", x0), ("v0", v0)):
-        if value.has(t) or value.has(model.coordinate):
-            raise ModelError(f"{name} must be a constant, got {value}")
+    if method == "dsolve" and form != "standard":
+        raise SymvibTypeError(
+            f"form={form!r} is built by method='characteristic'; method='dsolve' gives "
+            "the form sympy.dsolve returns (form='standard')"
+        )
+    x0 = _initial_value(x0, "x0", model)
+    v0 = _initial_value(v0, "v0", model)
     decided = _checked_case(model, case)
     x = model.coordinate
     if decided is not None:
@@ -178,7 +256,31 @@ def free_response(model, x0=None, v0=None, *, case=None, method: str = "characte
 def compare_routes(model, x0=None, v0=None, *, case=None) -> bool:
     """Check that the characteristic and dsolve routes give the same response.
 
-    Returns True, or raises :class:`VerificationError` naming the case that differs.
+    Parameters
+    ----------
+    model : SDOF
+    x0, v0 : expression, optional
+        Initial conditions, as for :func:`free_response`.
+    case : DampingCase or str, optional
+        The case to compare; all the cases the model allows if it decides none.
+
+    Returns
+    -------
+    bool
+        True.
+
+    Raises
+    ------
+    VerificationError
+        Naming the case whose two responses differ.
+    ModelError
+        If ``case`` contradicts the model.
+
+    Examples
+    --------
+    >>> from symvib import SDOF
+    >>> compare_routes(SDOF(1, 3, 1), 1, 0)
+    True
     """
     cases = [_checked_case(model, case)]
     if cases[0] is None:

@@ -1,0 +1,182 @@
+"""Property-based tests of symvib.free over random exact models of every damping case.
+
+Models are drawn so that their case is known by construction: with m, c > 0
+and k = λ c²/(4m) for a rational λ, ζ² = 1/λ, so λ > 1 is underdamped, λ = 1
+exactly critical (c = 2√(km) with km a perfect square) and λ < 1 overdamped;
+c = 0 is undamped; k = 0 is the free mass. For each, the response must satisfy
+m ẍ + c ẋ + kx = 0 (Eq. 16) and x(0) = x0, ẋ(0) = v0 exactly, and agree with
+``scipy.integrate.solve_ivp`` (DOP853, rtol = atol = 1e-12) to 1e-8 of the
+response scale |x0| + |v0|/ωn on a grid over two natural periods.
+"""
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.integrate import solve_ivp
+
+from symvib import SDOF, DampingCase, t
+
+U, UD, CD, OD = (DampingCase.UNDAMPED, DampingCase.UNDERDAMPED,
+                 DampingCase.CRITICALLY_DAMPED, DampingCase.OVERDAMPED)
+
+#: relative tolerance of the comparison with the numerical integration
+TOLERANCE = 1e-8
+#: solve_ivp's own tolerances (relative; absolute ones are scaled by the response)
+INTEGRATOR_TOLERANCE = 1e-12
+
+positive = st.builds(sp.Rational, st.integers(1, 40), st.integers(1, 12))
+signed = st.builds(sp.Rational, st.integers(-40, 40), st.integers(1, 12))
+
+
+@st.composite
+def lambdas(draw, case):
+    """λ = 1/ζ² as an exact rational on the side of 1 that ``case`` needs."""
+    if case is CD:
+        return sp.Integer(1)
+    den = draw(st.integers(1, 20))
+    if case is UD:
+        return sp.Rational(draw(st.integers(den + 1, den + 60)), den)
+    return sp.Rational(draw(st.integers(1, den)), den + draw(st.integers(1, 40)))
+
+
+@st.composite
+def models(draw, case):
+    """An exact model (m, c, k) whose damping case is ``case`` by construction."""
+    m = draw(positive)
+    if case is U:
+        return SDOF(m, 0, draw(positive))
+    c = draw(positive)
+    return SDOF(m, c, draw(lambdas(case)) * c**2 / (4 * m))
+
+
+@st.composite
+def free_masses(draw):
+    """k = 0: a free mass, with a damper (c > 0, overdamped) or without (c = 0, undamped)."""
+    return SDOF(draw(positive), draw(st.one_of(st.just(sp.Integer(0)), positive)), 0)
+
+
+def exactly_zero(expr) -> bool:
+    """Whether an exact expression in t is zero (expansion, then simplification)."""
+    expanded = sp.expand(expr)
+    return expanded == 0 or sp.simplify(expanded) == 0
+
+
+def horizon(model) -> float:
+    """Two natural periods, or for k = 0 four time constants m/c (1 s without a damper)."""
+    if model.stiffness != 0:
+        return float(4 * sp.pi / model.natural_frequency)
+    return 4 * float(model.mass / model.damping) if model.damping != 0 else 1.0
+
+
+def scale(model, x0, v0, end: float) -> float:
+    """The response scale |x0| + |v0|/ωn (|x0| + |v0| T for a free mass), never 0."""
+    if model.stiffness != 0:
+        size = abs(float(x0)) + abs(float(v0)) / float(model.natural_frequency)
+    else:
+        size = abs(float(x0)) + abs(float(v0)) * end
+    return size or 1.0
+
+
+def integrate(model, x0, v0, times, size):
+    """x(t) from solve_ivp on m ẍ + c ẋ + kx = 0, x(0) = x0, ẋ(0) = v0.
+
+    The step is capped at 1/50 of the horizon: t_eval reads DOP853's dense
+    output, which over the very long steps a slowly decaying response allows
+    is only good to ~1e-7, far less than the steps themselves.
+    """
+    m, c, k = (float(p) for p in (model.mass, model.damping, model.stiffness))
+    solution = solve_ivp(
+        lambda _, y: [y[1], -(c * y[1] + k * y[0]) / m],
+        (0.0, times[-1]), [float(x0), float(v0)], method="DOP853", t_eval=times,
+        rtol=INTEGRATOR_TOLERANCE, atol=INTEGRATOR_TOLERANCE * size, max_step=times[-1] / 50,
+    )
+    assert solution.success, solution.message
+    return solution.y[0]
+
+
+def evaluate(expr, times):
+    """The response evaluated by numpy through lambdify, broadcast over the grid."""
+    return np.broadcast_to(sp.lambdify(t, expr, "numpy")(times), times.shape)
+
+
+def assert_exact_solution(model, expr, x0, v0):
+    """Eq. 16 and both initial conditions hold exactly."""
+    m, c, k = model.mass, model.damping, model.stiffness
+    assert exactly_zero(m * expr.diff(t, 2) + c * expr.diff(t) + k * expr)
+    assert exactly_zero(expr.subs(t, 0) - x0)
+    assert exactly_zero(expr.diff(t).subs(t, 0) - v0)
+
+
+def assert_matches_integration(model, expr, x0, v0):
+    """The closed form agrees with solve_ivp on a grid, to TOLERANCE of the response scale."""
+    end = horizon(model)
+    times = np.linspace(0.0, end, 201)
+    size = scale(model, x0, v0, end)
+    np.testing.assert_allclose(evaluate(expr, times), integrate(model, x0, v0, times, size),
+                               rtol=0, atol=TOLERANCE * size)
+
+
+@pytest.mark.parametrize("case", [U, UD, CD, OD])
+@settings(max_examples=40, deadline=None)
+@given(data=st.data(), x0=signed, v0=signed)
+def test_response_is_exact_and_matches_integration(case, data, x0, v0):
+    """Every case: the response solves Eq. 16 with its ICs exactly and matches solve_ivp."""
+    model = data.draw(models(case))
+    assert model.damping_case() is case
+    response = model.free_response(x0, v0)
+    assert not response.rhs.has(sp.Float, sp.nan, sp.zoo)
+    assert_exact_solution(model, response.rhs, x0, v0)
+    assert_matches_integration(model, response.rhs, x0, v0)
+
+
+@settings(max_examples=25, deadline=None)
+@given(model=free_masses(), x0=signed, v0=signed)
+def test_free_mass_is_exact_and_matches_integration(model, x0, v0):
+    """k = 0, with or without a damper: exact, and matching solve_ivp."""
+    response = model.free_response(x0, v0)
+    assert_exact_solution(model, response.rhs, x0, v0)
+    assert_matches_integration(model, response.rhs, x0, v0)
+
+
+@pytest.mark.parametrize("case", [U, UD])
+@settings(max_examples=20, deadline=None)
+@given(data=st.data(), x0=signed, v0=signed)
+def test_amplitude_phase_matches_integration(case, data, x0, v0):
+    """Eq. 26: the amplitude-phase form is exact and matches solve_ivp too."""
+    model = data.draw(models(case))
+    polar = model.free_response(x0, v0, form="amplitude_phase").rhs
+    assert_exact_solution(model, polar, x0, v0)
+    assert_matches_integration(model, polar, x0, v0)
+
+
+@pytest.mark.parametrize("case", [U, UD, CD, OD])
+@settings(max_examples=8, deadline=None)
+@given(data=st.data(), x0=signed, v0=signed)
+def test_dsolve_route_equals_characteristic_route(case, data, x0, v0):
+    """The sympy.dsolve route gives exactly the same function as the characteristic route."""
+    model = data.draw(models(case))
+    a = model.free_response(x0, v0).rhs
+    b = model.free_response(x0, v0, method="dsolve").rhs
+    assert exactly_zero(a - b)
+
+
+m_, k_ = sp.symbols("m k", positive=True)
+c_ = sp.Symbol("c", nonnegative=True)
+#: the all-case response of the symbolic model, built once
+PIECEWISE = SDOF(m_, c_, k_).free_response(sp.Symbol("x_0", real=True), sp.Symbol("v_0", real=True))
+
+
+@pytest.mark.parametrize("case", [U, UD, CD, OD])
+@settings(max_examples=12, deadline=None)
+@given(data=st.data(), x0=signed, v0=signed)
+def test_piecewise_at_the_numbers_matches_integration(case, data, x0, v0):
+    """The symbolic model's Piecewise, at the drawn numbers, is that model's response."""
+    model = data.draw(models(case))
+    values = {m_: model.mass, c_: model.damping, k_: model.stiffness,
+              sp.Symbol("x_0", real=True): x0, sp.Symbol("v_0", real=True): v0}
+    expr = PIECEWISE.rhs.subs(values)
+    assert not isinstance(expr, sp.Piecewise)
+    assert exactly_zero(expr - model.free_response(x0, v0).rhs)
+    assert_matches_integration(model, expr, x0, v0)
