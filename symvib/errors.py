@@ -16,6 +16,10 @@ __all__ = [
     "NoEquilibriumError",
     "IndeterminateCaseError",
     "VerificationError",
+    "UnsupportedForcingError",
+    "NonHarmonicForcingError",
+    "ResonanceError",
+    "ParseError",
 ]
 
 
@@ -74,4 +78,41 @@ class VerificationError(SymvibError, ArithmeticError):
 
     This signals a defect in symvib or an input outside what it supports; it is
     raised instead of returning a result that has not been verified.
+    """
+
+
+class UnsupportedForcingError(ModelError):
+    """A forcing outside what an exact evaluation supports (the term is named).
+
+    Raised by :func:`symvib.excitation.duhamel_response` for a forcing that is
+    not a sum of ``t**n * exp(a*t) * (sin or cos)(b*t)`` terms.
+    """
+
+
+class NonHarmonicForcingError(ModelError):
+    """A forcing term that is not a constant or a sinusoid of ω t + ψ (the term is named).
+
+    Raised by :func:`symvib.forced.steady_state` and :func:`symvib.forced.response`.
+    """
+
+    def __init__(self, term, forcing=None) -> None:
+        self.term = term
+        self.forcing = forcing
+        within = f" of the forcing {forcing}" if forcing is not None and forcing != term else ""
+        super().__init__(
+            f"the term {term}{within} is not harmonic: the steady state needs a constant "
+            "plus terms F0*sin(omega*t + psi) or F0*cos(omega*t + psi); for a general "
+            "forcing use the convolution (Duhamel) integral"
+        )
+
+
+class ResonanceError(ModelError):
+    """An undamped system driven at its natural frequency, where no steady state exists."""
+
+
+class ParseError(SymvibError, ValueError):
+    """Text that :func:`symvib.parse` refuses: not a formula, unsafe, or too large.
+
+    The message names the problem (the construct, the name or the bound) and,
+    where it helps, the position in the text.
     """

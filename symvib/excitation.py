@@ -1,0 +1,783 @@
+"""Excitations beyond the seed's harmonic force: base motion, steps, impulses, any F(t).
+
+* Base excitation y(t) = Y sin ωt, the spring and damper acting on x - y:
+  absolute and relative motion, displacement and force transmissibility.
+* The frequency and value of the peak of the transmissibility (those of
+  Eqs. 35 and 40 are :func:`symvib.magnification_peak`, :func:`symvib.unbalance_peak`).
+* The step and impulse responses in every damping case, and the response to a
+  general forcing by the convolution (Duhamel) integral.
+
+Every response is substituted back into its equation of motion and initial
+conditions before it is returned.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ._sympify import sympify_strict
+from ._verify import require_zero
+from .body import FreeBody
+from .damping import DampingCase, as_case, case_conditions, damping_case
+from .errors import (
+    IndeterminateCaseError,
+    ModelError,
+    ResonanceError,
+    SymvibTypeError,
+    UnsupportedForcingError,
+)
+from .forced import ResonancePeak
+from .forces import Force
+from .free import case_model, free_response
+from .symbols import coordinate as make_coordinate
+from .symbols import is_coordinate, t
+
+__all__ = [
+    "BaseExcitationResponse",
+    "BaseExcitation",
+    "displacement_transmissibility",
+    "force_transmissibility",
+    "transmissibility_phase",
+    "relative_motion_ratio",
+    "relative_motion_phase",
+    "peak_of_transmissibility",
+    "step_response",
+    "impulse_response",
+    "duhamel_response",
+]
+
+
+def _nonnegative(value, what: str) -> sp.Expr:
+    expr = sympify_strict(value, what=what)
+    if expr.is_negative or expr.is_extended_real is False:
+        raise ModelError(f"{what} must be a non-negative real number, got {expr}")
+    return expr
+
+
+def _ratio_and_zeta(r, zeta) -> tuple:
+    return (_nonnegative(r, "frequency ratio r"), _nonnegative(zeta, "damping ratio zeta"))
+
+
+def _off_resonance(r, zeta, what: str) -> tuple:
+    """r and ζ, refusing the undamped resonance r = 1, ζ = 0, where ``what`` is undefined."""
+    r, zeta = _ratio_and_zeta(r, zeta)
+    if zeta.is_zero and (r - 1).is_zero:
+        raise ResonanceError(
+            f"the {what} is undefined at r = 1 with zeta = 0: the undamped system at "
+            "resonance has no steady state"
+        )
+    return r, zeta
+
+
+# --- base excitation: nondimensional curves --------------------------------------
+
+
+def displacement_transmissibility(r, zeta) -> sp.Expr:
+    """Return X/Y = sqrt(1 + (2ζr)²) / sqrt((1 - r²)² + (2ζr)²) for base motion Y sin ωt.
+
+    The amplitude of the absolute motion of a mass whose base moves
+    harmonically, the spring and damper acting on x - y.
+
+    Raises
+    ------
+    ModelError
+        If r or ζ is negative.
+    ResonanceError
+        At the undamped resonance r = 1, ζ = 0 (unbounded).
+
+    Examples
+    --------
+    >>> from symvib import r, zeta
+    >>> displacement_transmissibility(r, zeta)
+    sqrt(4*r**2*zeta**2 + 1)/sqrt(4*r**2*zeta**2 + (1 - r**2)**2)
+    """
+    r, zeta = _off_resonance(r, zeta, "transmissibility")
+    return sp.sqrt(1 + (2 * zeta * r) ** 2) / sp.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
+
+
+def force_transmissibility(r, zeta) -> sp.Expr:
+    """Return F_T/F0, the force passed to the foundation per unit harmonic force F0.
+
+    The spring and damper pass F_T = k x + c x' of a mass driven by
+    F0 sin ωt (Eq. 29); its amplitude ratio is the same expression as the
+    displacement transmissibility X/Y, and lags the force by
+    :func:`transmissibility_phase`.
+
+    Examples
+    --------
+    >>> force_transmissibility(0, 0)
+    1
+    """
+    return displacement_transmissibility(r, zeta)
+
+
+def transmissibility_phase(r, zeta) -> sp.Expr:
+    """Return the lag, in [0, π], of x behind y (and of F_T behind the force).
+
+    Raises
+    ------
+    ResonanceError
+        At r = 1 with ζ = 0, where the phase is undefined.
+
+    Notes
+    -----
+    X/Y = (1 + 2iζr)/(1 - r² + 2iζr), whose argument is minus
+    atan2(2ζr³, 1 - r² + (2ζr)²); atan2 keeps the lag in [0, π].
+
+    Examples
+    --------
+    >>> from symvib import r, zeta
+    >>> transmissibility_phase(r, zeta)
+    atan2(2*r**3*zeta, 4*r**2*zeta**2 - r**2 + 1)
+    >>> transmissibility_phase(2, 0)
+    pi
+    """
+    r, zeta = _off_resonance(r, zeta, "phase")
+    return sp.atan2(2 * zeta * r**3, 1 - r**2 + (2 * zeta * r) ** 2)
+
+
+def relative_motion_ratio(r, zeta) -> sp.Expr:
+    """Return Z/Y = r² / sqrt((1 - r²)² + (2ζr)²) for the relative motion z = x - y.
+
+    The same curve as the unbalance ratio M X/(m e) of Eq. 40: both are
+    driven by a force proportional to ω²; its peak is :func:`symvib.unbalance_peak`.
+
+    Raises
+    ------
+    ModelError
+        If r or ζ is negative.
+    ResonanceError
+        At r = 1, ζ = 0 (unbounded).
+
+    Examples
+    --------
+    >>> from symvib import r, zeta
+    >>> relative_motion_ratio(r, zeta)
+    r**2/sqrt(4*r**2*zeta**2 + (1 - r**2)**2)
+    """
+    r, zeta = _off_resonance(r, zeta, "relative motion ratio")
+    return r**2 / sp.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
+
+
+def relative_motion_phase(r, zeta) -> sp.Expr:
+    """Return the lag, in [0, π], of z = x - y behind y: atan2(2ζr, 1 - r²) (as Eq. 36).
+
+    Raises
+    ------
+    ResonanceError
+        At r = 1 with ζ = 0, where the phase is undefined.
+
+    Examples
+    --------
+    >>> relative_motion_phase(1, 1)
+    pi/2
+    """
+    r, zeta = _off_resonance(r, zeta, "phase")
+    return sp.atan2(2 * zeta * r, 1 - r**2)
+
+
+# --- base excitation: the model ---------------------------------------------------
+
+
+@dataclass(frozen=True)
+class BaseExcitationResponse:
+    """The steady response ``amplitude * sin(ω t - phase)`` to base motion ``Y sin ωt``.
+
+    Attributes
+    ----------
+    amplitude : Expr
+        The amplitude (X or Z).
+    phase : Expr
+        The lag behind the reference ``Y sin ωt``, in [0, π].
+    expression : Expr
+        ``amplitude * sin(omega*t - phase)``.
+    """
+
+    amplitude: sp.Expr
+    phase: sp.Expr
+    expression: sp.Expr
+
+
+@dataclass(frozen=True)
+class BaseExcitation:
+    """A mass on a spring and damper whose base moves as y(t) = Y sin ωt.
+
+    Parameters
+    ----------
+    mass, damping, stiffness : expression
+        m > 0, c >= 0, k > 0; floats are taken as exact rationals.
+    amplitude : expression
+        Y, the amplitude of the base motion.
+    frequency : expression
+        ω > 0, its angular frequency.
+    coordinate : applied function, optional
+        The absolute coordinate of the mass, ``x(t)`` by default.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> m, c, k, Y, w = sp.symbols("m c k Y omega", positive=True)
+    >>> system = BaseExcitation(m, c, k, Y, w)
+    >>> [force.expr for force in system.free_body().forces]
+    [-k*(-Y*sin(omega*t) + x(t)), -c*(-Y*omega*cos(omega*t) + Derivative(x(t), t))]
+    >>> system.sdof().forcing
+    Y*c*omega*cos(omega*t) + Y*k*sin(omega*t)
+    """
+
+    mass: sp.Expr
+    damping: sp.Expr
+    stiffness: sp.Expr
+    amplitude: sp.Expr
+    frequency: sp.Expr
+    coordinate: sp.Expr | None = None
+
+    def __post_init__(self) -> None:
+        x = make_coordinate("x") if self.coordinate is None else self.coordinate
+        if not is_coordinate(x):
+            raise SymvibTypeError(
+                "coordinate must be an applied function of t such as symvib.coordinate('x'), "
+                f"got {x!r}"
+            )
+        object.__setattr__(self, "coordinate", x)
+        names = (("mass", "mass"), ("damping", "damping"), ("stiffness", "stiffness"),
+                 ("amplitude", "base amplitude Y"), ("frequency", "base frequency omega"))
+        for name, what in names:
+            value = sympify_strict(getattr(self, name), what=what)
+            if value.has(t) or value.has(x):
+                raise ModelError(f"{what} must be a constant, got {value}")
+            if value.is_negative or value.is_extended_real is False:
+                raise ModelError(f"{what} must be a non-negative real number, got {value}")
+            object.__setattr__(self, name, value)
+        for name, what in (("mass", "mass"), ("stiffness", "stiffness"),
+                           ("frequency", "base frequency omega")):
+            if getattr(self, name).is_zero:
+                raise ModelError(f"{what} must be positive, got 0")
+
+    @property
+    def base_motion(self) -> sp.Expr:
+        """y(t) = Y sin ωt."""
+        return self.amplitude * sp.sin(self.frequency * t)
+
+    def free_body(self) -> FreeBody:
+        """Return the free body: spring -k(x - y) and damper -c(x' - y') on the mass."""
+        x, y = self.coordinate, self.base_motion
+        return FreeBody(self.mass, x, [
+            Force("spring on x - y", -self.stiffness * (x - y)),
+            Force("damper on x' - y'", -self.damping * (x.diff(t) - y.diff(t))),
+        ])
+
+    def sdof(self):
+        """Return ``SDOF(m, c, k, k Y sin ωt + c Y ω cos ωt)``."""
+        return self.free_body().sdof()
+
+    def _denominator(self) -> sp.Expr:
+        m, c, k, w = self.mass, self.damping, self.stiffness, self.frequency
+        squared = (k - m * w**2) ** 2 + (c * w) ** 2
+        if squared.is_zero or sp.simplify(squared) == 0:
+            raise ResonanceError(
+                f"an undamped base excitation at resonance (omega = {w} = sqrt(k/m)) has no "
+                "steady state: the response grows without bound"
+            )
+        return sp.sqrt(squared)
+
+    def absolute_motion(self) -> BaseExcitationResponse:
+        """Return the steady motion of the mass, x = X sin(ωt - φ), φ the lag behind y.
+
+        Notes
+        -----
+        X = Y sqrt(k² + (cω)²)/sqrt((k - mω²)² + (cω)²), which is
+        Y times :func:`displacement_transmissibility`, and
+        φ = atan2(c m ω³, k (k - mω²) + (cω)²). Verified in the equation of motion.
+
+        Raises
+        ------
+        ResonanceError
+            Undamped at ω = sqrt(k/m), where no steady state exists.
+
+        Examples
+        --------
+        >>> BaseExcitation(1, 0, 4, 1, 1).absolute_motion()
+        BaseExcitationResponse(amplitude=4/3, phase=0, expression=4*sin(t)/3)
+        """
+        m, c, k, w, Y = self.mass, self.damping, self.stiffness, self.frequency, self.amplitude
+        amplitude = Y * sp.sqrt(k**2 + (c * w) ** 2) / self._denominator()
+        phase = sp.atan2(c * m * w**3, k * (k - m * w**2) + (c * w) ** 2)
+        return self._checked(amplitude, phase, relative=False)
+
+    def relative_motion(self) -> BaseExcitationResponse:
+        """Return the steady relative motion z = x - y = Z sin(ωt - φ).
+
+        Notes
+        -----
+        m z'' + c z' + k z = m ω² Y sin ωt, so Z = m ω² Y/sqrt((k - mω²)² + (cω)²),
+        Y times :func:`relative_motion_ratio`, and φ = atan2(cω, k - mω²).
+
+        Raises
+        ------
+        ResonanceError
+            Undamped at ω = sqrt(k/m), where no steady state exists.
+
+        Examples
+        --------
+        >>> BaseExcitation(1, 0, 4, 1, 1).relative_motion()
+        BaseExcitationResponse(amplitude=1/3, phase=0, expression=sin(t)/3)
+        """
+        m, c, k, w, Y = self.mass, self.damping, self.stiffness, self.frequency, self.amplitude
+        amplitude = m * w**2 * Y / self._denominator()
+        phase = sp.atan2(c * w, k - m * w**2)
+        return self._checked(amplitude, phase, relative=True)
+
+    def _checked(self, amplitude, phase, *, relative: bool) -> BaseExcitationResponse:
+        w = self.frequency
+        expression = amplitude * sp.sin(w * t - phase)
+        x = expression + self.base_motion if relative else expression
+        model = self.sdof()
+        residual = model.homogeneous_lhs().subs(model.coordinate, x).doit() - model.forcing
+        what = "relative" if relative else "absolute"
+        for label, at in (("sin", sp.pi / (2 * w)), ("cos", sp.Integer(0))):
+            require_zero(residual.subs(t, at),
+                         what=f"{what} base-excitation steady state ({label} part)")
+        return BaseExcitationResponse(amplitude, phase, expression)
+
+
+# --- the peak of the transmissibility ---------------------------------------------
+
+
+def peak_of_transmissibility(zeta) -> ResonancePeak:
+    """Return the peak of the transmissibility T = X/Y = F_T/F0.
+
+    The peaks of Eq. 35 and Eq. 40 (and of Z/Y, the same curve as Eq. 40)
+    are :func:`symvib.magnification_peak` and :func:`symvib.unbalance_peak`.
+
+    Parameters
+    ----------
+    zeta : expression
+        The damping ratio, ζ > 0.
+
+    Returns
+    -------
+    ResonancePeak
+        With w = sqrt(1 + 8ζ²): ``ratio = sqrt(2/(1 + w))`` (below 1) and
+        ``value = (1 + w)^{3/2}/(2√2 ζ sqrt(3 + w))``. Unlike Eqs. 35 and 40,
+        T has a peak for every ζ > 0 (it tends to r = 0, T = 1 as ζ grows);
+        ``condition`` is ζ > 0 when the assumptions do not decide it.
+
+    Raises
+    ------
+    ResonanceError
+        For ζ = 0: T is unbounded at r = 1.
+    ModelError
+        For a negative ζ.
+
+    Notes
+    -----
+    dT²/d(r²) = 0 gives 4ζ² r⁴ + 2r² - 2 = 0, so r² = 2/(1 + w). The value
+    is (1 + w)/sqrt((w - 1)(w + 3)), written without the cancellation in
+    w - 1 = 8ζ²/(1 + w).
+
+    Examples
+    --------
+    >>> peak = peak_of_transmissibility(1)
+    >>> peak.ratio, peak.value
+    (sqrt(2)/2, 2*sqrt(3)/3)
+    """
+    zeta = _nonnegative(zeta, "damping ratio zeta")
+    if zeta.is_zero:
+        raise ResonanceError(
+            "an undamped system (zeta = 0) has no finite peak: the transmissibility is "
+            "unbounded at r = 1"
+        )
+    w = sp.sqrt(1 + 8 * zeta**2)
+    value = (1 + w) ** sp.Rational(3, 2) / (2 * sp.sqrt(2) * zeta * sp.sqrt(3 + w))
+    condition = sp.true if zeta.is_positive else sp.Gt(zeta, 0)
+    return ResonancePeak(sp.sqrt(2 / (1 + w)), value, condition)
+
+
+# --- step, impulse and convolution responses ------------------------------------
+
+
+def _decided_case(model, case):
+    """``case`` checked against the model, the model's own case, or None if undecided."""
+    if case is None:
+        try:
+            return damping_case(model)
+        except IndeterminateCaseError:
+            return None
+    case = as_case(case)
+    try:
+        actual = damping_case(model)
+    except IndeterminateCaseError:
+        return case
+    if actual is not case:
+        raise ModelError(f"case={case.value!r} was asked for, but the model is {actual.value}")
+    return case
+
+
+def _per_case(model, case, build) -> sp.Expr:
+    """``build(case)`` for the model's case, or a Piecewise over the cases allowed."""
+    decided = _decided_case(model, case)
+    if decided is not None:
+        return build(decided)
+    return sp.Piecewise(*[
+        (build(c), cond) for c, cond in case_conditions(model).items() if cond is not sp.false
+    ])
+
+
+def _verify_response(model, case, expr, forcing, x0, v0, what) -> None:
+    exact = case_model(model, case)
+    x = model.coordinate
+    residual = exact.homogeneous_lhs().subs(x, expr).doit() - forcing
+    label = f"{case.value} {what}"
+    require_zero(residual, what=f"{label} in the equation of motion")
+    require_zero(expr.subs(t, 0) - x0, what=f"{label} at x(0)")
+    require_zero(sp.diff(expr, t).subs(t, 0) - v0, what=f"{label} at x'(0)")
+
+
+def _constant(value, what: str, default: sp.Expr) -> sp.Expr:
+    if value is None:
+        return default
+    value = sympify_strict(value, what=what)
+    if value.has(t):
+        raise ModelError(f"{what} must be a constant, got {value}, which depends on time t")
+    return value
+
+
+def step_response(model, magnitude=None, *, case=None) -> sp.Equality:
+    """Return the response to a constant force F0 applied at t = 0 from rest.
+
+    Parameters
+    ----------
+    model : SDOF
+        Its own forcing is ignored; k must be positive.
+    magnitude : expression, optional
+        F0; the symbol ``F_0`` if omitted.
+    case : DampingCase or str, optional
+        As for :meth:`SDOF.free_response`: decided from the model if omitted,
+        a ``Piecewise`` over the cases if the model does not decide it.
+
+    Returns
+    -------
+    Equality
+        ``Eq(x(t), F0/k + x_free(t))`` with x(0) = 0, x'(0) = 0; the free part
+        starts from x0 = -F0/k. Verified by substitution.
+
+    Raises
+    ------
+    ModelError
+        If the stiffness is zero (no static deflection to settle to).
+
+    Examples
+    --------
+    >>> from symvib import SDOF
+    >>> step_response(SDOF(1, 0, 4), 8)
+    Eq(x(t), 2 - 2*cos(2*t))
+    """
+    f0 = _constant(magnitude, "step magnitude F0", sp.Symbol("F_0", real=True))
+    if model.stiffness.is_zero:
+        raise ModelError("the step response needs a positive stiffness k, got k = 0")
+    static = f0 / model.stiffness
+
+    def build(c: DampingCase) -> sp.Expr:
+        expr = static + free_response(model, -static, 0, case=c).rhs
+        _verify_response(model, c, expr, f0, 0, 0, "step response")
+        return expr
+
+    return sp.Eq(model.coordinate, _per_case(model, case, build))
+
+
+def impulse_response(model, impulse=1, *, case=None) -> sp.Equality:
+    """Return the response to an impulse Î at t = 0 from rest: x(0) = 0, x'(0) = Î/m.
+
+    Parameters
+    ----------
+    model : SDOF
+        Its own forcing is ignored.
+    impulse : expression
+        Î, the impulse ∫F dt delivered at t = 0 (1 by default).
+    case : DampingCase or str, optional
+        As for :meth:`SDOF.free_response`.
+
+    Returns
+    -------
+    Equality
+        ``Eq(x(t), Î h(t))``, the free response from x(0) = 0, x'(0) = Î/m,
+        verified by substitution. With Î = 1 this is h(t), the kernel of
+        :func:`duhamel_response`.
+
+    Raises
+    ------
+    ModelError
+        If ``impulse`` depends on time or ``case`` contradicts the model.
+
+    Examples
+    --------
+    >>> from symvib import SDOF
+    >>> impulse_response(SDOF(1, 2, 1))
+    Eq(x(t), t*exp(-t))
+    """
+    impulse = _constant(impulse, "impulse", sp.Integer(1))
+    v0 = impulse / model.mass
+
+    def build(c: DampingCase) -> sp.Expr:
+        expr = free_response(model, 0, v0, case=c).rhs
+        _verify_response(model, c, expr, 0, 0, v0, "impulse response")
+        return expr
+
+    return sp.Eq(model.coordinate, _per_case(model, case, build))
+
+
+def _distributed(expr: sp.Expr) -> list:
+    """The terms of ``expr`` multiplied out, denominators left alone (unlike ``expand``)."""
+    if expr.is_Add:
+        return [term for arg in expr.args for term in _distributed(arg)]
+    factors = []
+    if expr.is_Mul:
+        factors = list(expr.args)
+    elif expr.is_Pow and expr.exp.is_Integer and expr.exp > 1 and expr.base.is_Add:
+        factors = [expr.base] * int(expr.exp)
+    if not factors:
+        return [expr]
+    terms = [sp.Integer(1)]
+    for factor in factors:
+        terms = [a * b for a in terms for b in _distributed(factor)]
+    return terms
+
+
+def _exp_polynomial_terms(expr: sp.Expr, var: sp.Symbol, *, what: str) -> list:
+    """``expr`` as ``[(coefficient, n, λ), ...]``, meaning Σ coefficient · var^n · e^{λ var}.
+
+    Raises :class:`UnsupportedForcingError` naming the first term that is not
+    of that form.
+    """
+    terms = []
+    for term in _distributed(expr.rewrite(sp.exp)):
+        coefficient, dependent = term.as_independent(var, as_Add=False)
+        power, rate = 0, sp.Integer(0)
+        for factor in sp.Mul.make_args(sp.powsimp(dependent, combine="exp")):
+            base, exponent = factor.as_base_exp()
+            if base == var and exponent.is_Integer and exponent > 0:
+                power += int(exponent)
+                continue
+            if isinstance(factor, sp.exp):
+                argument = sp.expand(factor.args[0])
+                slope = argument.coeff(var)
+                offset = sp.expand(argument - slope * var)
+                if not slope.has(var) and not offset.has(var):
+                    rate += slope
+                    coefficient *= sp.exp(offset)
+                    continue
+            if factor.has(var):
+                raise UnsupportedForcingError(
+                    f"{what} has the term {term.xreplace({var: t})}, which is not of the form "
+                    "t**n * exp(a*t) * (sin or cos)(b*t); the convolution integral is evaluated "
+                    "exactly for sums of such terms only (pass unevaluated=True for the Integral)"
+                )
+            coefficient *= factor
+        terms.append((coefficient, power, sp.expand(rate)))
+    return terms
+
+
+def _is_zero(rate: sp.Expr, back: dict) -> bool:
+    """Whether an exponent is zero; undecided raises :class:`ModelError`.
+
+    Decided in the case's own parameters first (a decay rate σ > 0, ...), then
+    in the model's (so a forcing at exactly sqrt(k/m) is seen to resonate).
+    """
+    zero = rate.is_zero
+    if zero is None and back:
+        zero = sp.simplify(rate.xreplace(back)).is_zero
+    if zero is None:
+        zero = sp.simplify(rate).is_zero
+    if zero is None:
+        shown = rate.xreplace(back) if back else rate
+        raise ModelError(
+            f"cannot decide whether the forcing resonates with the system: whether {shown} = 0 "
+            "is not known from the values or assumptions given; give numbers or assumptions"
+        )
+    return zero
+
+
+def _moment(n: int, rate: sp.Expr, back: dict) -> list:
+    """∫_0^t τ^n e^{rate τ} dτ as ``[(coefficient, power of t, exponent), ...]``."""
+    if _is_zero(rate, back):
+        return [(sp.Rational(1, n + 1), n + 1, sp.Integer(0))]
+    falling = [sp.Integer(math.factorial(n) // math.factorial(n - j)) for j in range(n + 1)]
+    terms = [((-1) ** j * falling[j] / rate ** (j + 1), n - j, rate) for j in range(n + 1)]
+    return terms + [(-((-1) ** n) * falling[n] / rate ** (n + 1), 0, sp.Integer(0))]
+
+
+def _real_form(terms: dict) -> sp.Expr:
+    """The real part of Σ A t^p e^{(α + iβ) t} over ``{(p, α + iβ): A}``, as exp, cos, sin."""
+    parts: dict = {}
+    for (power, exponent), amplitude in terms.items():
+        alpha, beta = (sp.expand(part) for part in exponent.as_real_imag())
+        re_a, im_a = sp.expand_complex(amplitude).as_real_imag()
+        if beta.could_extract_minus_sign():
+            beta, im_a = -beta, -im_a
+        cos_part, sin_part = parts.get((power, alpha, beta), (0, 0))
+        parts[(power, alpha, beta)] = (cos_part + re_a, sin_part - im_a)
+    total = sp.Integer(0)
+    for (power, alpha, beta), (cos_part, sin_part) in parts.items():
+        envelope = t**power * sp.exp(alpha * t)
+        total += sp.factor(sp.cancel(cos_part)) * envelope * sp.cos(beta * t)
+        total += sp.factor(sp.cancel(sin_part)) * envelope * sp.sin(beta * t)
+    return total
+
+
+def _tidy(expr: sp.Expr) -> sp.Expr:
+    """Each coefficient of the time-dependent factors of ``expr`` over one factored denominator."""
+    groups: dict = {}
+    for term in sp.Add.make_args(expr):
+        dependent = sp.Mul(*(f for f in sp.Mul.make_args(term) if f.has(t)))
+        groups[dependent] = groups.get(dependent, 0) + term / dependent
+    return sp.Add(*(sp.factor(sp.cancel(sp.together(sp.expand(coefficient)))) * dependent
+                    for dependent, coefficient in groups.items()))
+
+
+def _real_symbols(*exprs) -> dict:
+    """``{symbol: real dummy}`` for the symbols not known to be real."""
+    found = set().union(*(e.free_symbols for e in exprs)) - {t}
+    return {s_: sp.Dummy(s_.name, real=True) for s_ in found if not s_.is_extended_real}
+
+
+def _convolution(forcing: sp.Expr, kernel: sp.Expr, back: dict) -> sp.Expr:
+    """∫_0^t F(τ) h(t - τ) dτ, exactly, for exponential-polynomial F."""
+    tau = sp.Dummy("tau", real=True)
+    _exp_polynomial_terms(forcing.subs(t, tau), tau, what="the forcing")   # names a bad term
+    integrand = forcing.subs(t, tau) * kernel.subs(t, t - tau)
+    collected: dict = {}
+    for coefficient, n, rate in _exp_polynomial_terms(integrand, tau, what="the integrand"):
+        for amplitude, power, exponent in _exp_polynomial_terms(coefficient, t, what="the kernel"):
+            for a_j, p_j, rate_j in _moment(n, rate, back):
+                key = (power + p_j, sp.expand(exponent + rate_j))
+                collected[key] = collected.get(key, 0) + amplitude * a_j
+    return _real_form(collected)
+
+
+def _kernel(model, case: DampingCase) -> tuple:
+    """``(h, model_h, back)``: the unit impulse response in the case's own parameters.
+
+    For a model given by numbers, h is :func:`impulse_response` and ``back`` is
+    empty. Otherwise h is written in positive parameters of the case (decay
+    rate σ, frequencies ωn, ωd, decay rates p, q of the overdamped modes), so
+    that SymPy sees the structure of the roots; ``model_h`` is the model in
+    those parameters and ``back`` maps them to the model's.
+    """
+    from .sdof import SDOF
+
+    m, c, k = model.mass, model.damping, model.stiffness
+    if not (m.free_symbols | c.free_symbols | k.free_symbols):
+        return impulse_response(model, 1, case=case).rhs, case_model(model, case), {}
+    x = model.coordinate
+    if case is DampingCase.UNDAMPED and k.is_zero:
+        return t / m, SDOF(m, 0, 0, coordinate=x), {}
+    if case in (DampingCase.UNDAMPED, DampingCase.CRITICALLY_DAMPED):
+        wn = sp.Dummy("omega_n", positive=True)
+        back = {wn: model.natural_frequency}
+        if case is DampingCase.UNDAMPED:
+            return sp.sin(wn * t) / (m * wn), SDOF(m, 0, m * wn**2, coordinate=x), back
+        return t * sp.exp(-wn * t) / m, SDOF(m, 2 * m * wn, m * wn**2, coordinate=x), back
+    if case is DampingCase.UNDERDAMPED:
+        sigma, wd = sp.Dummy("sigma", positive=True), sp.Dummy("omega_d", positive=True)
+        back = {sigma: c / (2 * m), wd: sp.sqrt(4 * k * m - c**2) / (2 * m)}
+        h = sp.exp(-sigma * t) * sp.sin(wd * t) / (m * wd)
+        return h, SDOF(m, 2 * m * sigma, m * (sigma**2 + wd**2), coordinate=x), back
+    slow = sp.Dummy("p", **({"positive": True} if k.is_positive else {"nonnegative": True}))
+    fast = sp.Dummy("q", positive=True)
+    root = sp.sqrt(c**2 - 4 * k * m)
+    back = {slow: (c - root) / (2 * m), fast: (c + root) / (2 * m)}
+    h = (sp.exp(-slow * t) - sp.exp(-fast * t)) / (m * (fast - slow))
+    return h, SDOF(m, m * (slow + fast), m * slow * fast, coordinate=x), back
+
+
+def duhamel_response(model, forcing=None, x0=0, v0=0, *, case=None,
+                     unevaluated: bool = False) -> sp.Equality:
+    """Return x(t) = x_free(t) + ∫_0^t F(τ) h(t - τ) dτ, the convolution (Duhamel) integral.
+
+    Parameters
+    ----------
+    model : SDOF
+    forcing : expression, optional
+        F(t) for t >= 0; the model's own forcing if omitted.
+    x0, v0 : expression
+        Initial displacement and velocity (from rest by default).
+    case : DampingCase or str, optional
+        As for :meth:`SDOF.free_response`.
+    unevaluated : bool
+        Return the integral as an unevaluated ``sympy.Integral`` (any forcing,
+        not verified) instead of evaluating it.
+
+    Returns
+    -------
+    Equality
+        ``Eq(x(t), ...)``; h is :func:`impulse_response` with Î = 1. When
+        evaluated, the result is verified in the equation of motion and the
+        initial conditions.
+
+    Raises
+    ------
+    UnsupportedForcingError
+        If the integral is to be evaluated and F(t) is not a sum of terms
+        t^n e^{at} (sin or cos)(bt) (polynomials, exponentials, harmonics and
+        their products), the terms whose integral symvib evaluates exactly
+        and in bounded time. Nothing is left silently unevaluated.
+    ModelError
+        If the forcing depends on the coordinate, or whether it resonates with
+        the system (a forcing exponent equal to a characteristic root) is
+        undecided.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import SDOF
+    >>> duhamel_response(SDOF(1, 0, 1), 1)
+    Eq(x(t), 1 - cos(t))
+    >>> duhamel_response(SDOF(1, 0, 1), sp.cos(t))
+    Eq(x(t), t*sin(t)/2)
+    """
+    if not isinstance(unevaluated, bool):
+        raise SymvibTypeError(f"unevaluated must be True or False, got {unevaluated!r}")
+    x = model.coordinate
+    forcing = model.forcing if forcing is None else sympify_strict(forcing, what="forcing")
+    if forcing.has(x):
+        raise ModelError(
+            f"forcing must be a function of t only, got {forcing}, which depends on {x}"
+        )
+    x0 = _constant(x0, "x0", sp.Integer(0))
+    v0 = _constant(v0, "v0", sp.Integer(0))
+
+    if unevaluated:
+        def build(c: DampingCase) -> sp.Expr:
+            tau = sp.Symbol("tau", real=True)
+            if tau in forcing.free_symbols | model.free_symbols:
+                tau = sp.Dummy("tau", real=True)
+            kernel = impulse_response(model, 1, case=c).rhs
+            free = free_response(model, x0, v0, case=c).rhs if (x0, v0) != (0, 0) else 0
+            return free + sp.Integral(forcing.subs(t, tau) * kernel.subs(t, t - tau), (tau, 0, t))
+
+        return sp.Eq(x, _per_case(model, case, build))
+
+    real = _real_symbols(forcing, x0, v0, model.mass, model.damping, model.stiffness)
+    to_user = {d: s_ for s_, d in real.items()}
+    real_model = model.subs(real) if real else model
+    real_forcing, rx0, rv0 = (e.xreplace(real) for e in (forcing, x0, v0))
+    parameters = set().union(*(getattr(real_model, name).free_symbols
+                               for name in ("mass", "damping", "stiffness")))
+
+    def build(c: DampingCase) -> sp.Expr:
+        kernel, kernel_model, back = _kernel(real_model, c)
+        forced = _convolution(real_forcing, kernel, back)
+        if real_forcing.free_symbols & parameters:
+            forced = _tidy(forced.xreplace(back))                  # verified in the model's terms
+            _verify_response(real_model, c, forced, real_forcing, 0, 0, "convolution integral")
+        else:                                                     # in the case's own terms
+            _verify_response(kernel_model, c, forced, real_forcing, 0, 0, "convolution integral")
+            forced = _tidy(forced.xreplace(back))
+        if (rx0, rv0) != (0, 0):
+            forced += free_response(real_model, rx0, rv0, case=c).rhs
+        return forced
+
+    return sp.Eq(x, _per_case(real_model, case, build).xreplace(to_user))

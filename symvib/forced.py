@@ -1,0 +1,971 @@
+"""Forced harmonic vibration: steady state, total response, nondimensional forms.
+
+The model ``m x'' + c x' + k x = F(t)`` driven by ``F0 sin(ω t + ψ)`` (Eq. 29;
+``cos`` and sums of harmonics by superposition) has the steady state
+``x_p = X sin(ω t + ψ - φ)`` (Eq. 30) with
+
+    X = F0 / sqrt((k - m ω²)² + (c ω)²)        (Eq. 31, 33)
+    φ = atan2(c ω, k - m ω²)  in [0, π]         (Eq. 32, 34)
+
+and in the frequency ratio r = ω/ωn and the damping ratio ζ
+
+    X k / F0 = 1 / sqrt((1 - r²)² + (2 ζ r)²)    (Eq. 35)
+    φ = atan2(2 ζ r, 1 - r²)                     (Eq. 36)
+
+For the rotating unbalance F0 = m e ω² (Eq. 37), which gives Eqs. 38-41.
+The total response adds the transient of the model's damping case, fitted so
+that the sum meets the initial conditions; an undamped model driven at ω = ωn
+gets the secular solution ``-F0 t cos(ωn t + ψ) / (2 m ωn)``. Every result is
+substituted back into its equation (and initial conditions) before it is
+returned.
+
+:func:`forced_steps` gives the rows a derivation shows for a forced model.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+
+import sympy as sp
+from sympy.simplify.fu import TR8
+
+from ._sympify import sympify_strict
+from ._verify import is_identically_zero
+from .damping import DampingCase, as_case, case_conditions, damping_case
+from .errors import (
+    IndeterminateCaseError,
+    ModelError,
+    NonHarmonicForcingError,
+    ResonanceError,
+    VerificationError,
+)
+from .free import case_model, free_response
+from .symbols import r as r_symbol
+from .symbols import t
+from .symbols import zeta as zeta_symbol
+
+__all__ = [
+    "HarmonicResponse",
+    "SteadyState",
+    "NondimensionalForm",
+    "ResonancePeak",
+    "steady_state",
+    "response",
+    "nondimensional_steady_state",
+    "magnification_factor",
+    "phase_angle",
+    "unbalance_ratio",
+    "magnification_peak",
+    "unbalance_peak",
+    "forced_steps",
+]
+
+
+# --- nondimensional curves (Eqs. 35, 36, 40) ------------------------------
+
+
+def _ratio_and_zeta(r, zeta) -> tuple[sp.Expr, sp.Expr]:
+    r = sympify_strict(r, what="frequency ratio r")
+    zeta = sympify_strict(zeta, what="damping ratio zeta")
+    for name, value in (("frequency ratio r", r), ("damping ratio zeta", zeta)):
+        if value.is_extended_real is False:
+            raise ModelError(f"{name} must be real, got {value}")
+        if value.is_negative:
+            raise ModelError(f"{name} must be non-negative, got {value}")
+    if zeta.is_zero and (r - 1).is_zero:
+        raise ResonanceError(
+            "an undamped system (zeta = 0) at resonance (r = 1) has no steady state: the "
+            "amplitude grows without bound (x = -F0 t cos(wn t)/(2 m wn)); use SDOF.response()"
+        )
+    return r, zeta
+
+
+def _denominator(r: sp.Expr, zeta: sp.Expr) -> sp.Expr:
+    return sp.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
+
+
+def magnification_factor(r, zeta) -> sp.Expr:
+    """Return the magnification factor X k / F0 (Eq. 35).
+
+    Parameters
+    ----------
+    r : expression
+        The frequency ratio ω/ωn, r >= 0.
+    zeta : expression
+        The damping ratio ζ >= 0.
+
+    Returns
+    -------
+    sympy.Expr
+        ``1 / sqrt((1 - r**2)**2 + (2*zeta*r)**2)``.
+
+    Raises
+    ------
+    ModelError
+        If r or ζ is negative or not real.
+    ResonanceError
+        For ζ = 0 at r = 1, where the amplitude is unbounded.
+
+    Notes
+    -----
+    The steady amplitude over the static deflection F0/k, seed Eq. 35.
+
+    Examples
+    --------
+    >>> from symvib import r, zeta
+    >>> magnification_factor(r, zeta)
+    1/sqrt(4*r**2*zeta**2 + (1 - r**2)**2)
+    >>> magnification_factor(1, zeta)
+    1/(2*zeta)
+    >>> magnification_factor(0.5, 0)
+    4/3
+    """
+    r, zeta = _ratio_and_zeta(r, zeta)
+    return 1 / _denominator(r, zeta)
+
+
+def phase_angle(r, zeta) -> sp.Expr:
+    """Return the phase lag φ of the steady state behind the force (Eq. 36).
+
+    Parameters
+    ----------
+    r : expression
+        The frequency ratio ω/ωn, r >= 0.
+    zeta : expression
+        The damping ratio ζ >= 0.
+
+    Returns
+    -------
+    sympy.Expr
+        ``atan2(2*zeta*r, 1 - r**2)``, in [0, π]: 0 at r = 0, π/2 at r = 1,
+        tending to π above resonance.
+
+    Raises
+    ------
+    ModelError
+        If r or ζ is negative or not real.
+    ResonanceError
+        For ζ = 0 at r = 1, where the phase is undefined.
+
+    Notes
+    -----
+    Seed Eq. 36 reads tan φ = 2ζr/(1 - r²); the two-argument arctangent keeps
+    φ in [0, π], as the seed's Fig. 9 draws it.
+
+    Examples
+    --------
+    >>> from symvib import r, zeta
+    >>> phase_angle(r, zeta)
+    atan2(2*r*zeta, 1 - r**2)
+    >>> phase_angle(1, 0.1)
+    pi/2
+    >>> phase_angle(2, 0)
+    pi
+    """
+    r, zeta = _ratio_and_zeta(r, zeta)
+    return sp.atan2(2 * zeta * r, 1 - r**2)
+
+
+def unbalance_ratio(r, zeta) -> sp.Expr:
+    """Return the rotating-unbalance amplitude ratio M X / (m e) (Eq. 40).
+
+    Parameters
+    ----------
+    r : expression
+        The frequency ratio ω/ωn, r >= 0.
+    zeta : expression
+        The damping ratio ζ >= 0.
+
+    Returns
+    -------
+    sympy.Expr
+        ``r**2 / sqrt((1 - r**2)**2 + (2*zeta*r)**2)``; 1/(2ζ) at r = 1 and
+        tending to 1 for r >> 1.
+
+    Raises
+    ------
+    ModelError
+        If r or ζ is negative or not real.
+    ResonanceError
+        For ζ = 0 at r = 1.
+
+    Notes
+    -----
+    The phase is that of Eq. 36 (seed Eq. 41): :func:`phase_angle`.
+
+    Examples
+    --------
+    >>> from symvib import r, zeta
+    >>> unbalance_ratio(r, zeta)
+    r**2/sqrt(4*r**2*zeta**2 + (1 - r**2)**2)
+    >>> unbalance_ratio(1, zeta)
+    1/(2*zeta)
+    """
+    r, zeta = _ratio_and_zeta(r, zeta)
+    return r**2 / _denominator(r, zeta)
+
+
+@dataclass(frozen=True)
+class ResonancePeak:
+    """The maximum of a response curve: at ``ratio`` = ω/ωn it takes ``value``.
+
+    ``condition`` is where the curve has that peak (ζ < 1/√2), ``True`` when
+    the numbers decide it.
+    """
+
+    ratio: sp.Expr
+    value: sp.Expr
+    condition: sp.Basic = sp.true
+
+    def _repr_latex_(self) -> str:
+        return (f"$\\displaystyle r_{{peak}} = {sp.latex(self.ratio)},\\quad "
+                f"\\text{{peak}} = {sp.latex(self.value)}$")
+
+
+def _peak(zeta, curve: str, falls: str) -> tuple[sp.Expr, sp.Basic]:
+    zeta = sympify_strict(zeta, what="damping ratio zeta")
+    if zeta.is_extended_real is False or zeta.is_negative:
+        raise ModelError(f"damping ratio zeta must be real and non-negative, got {zeta}")
+    if zeta.is_zero:
+        raise ResonanceError(
+            f"an undamped system (zeta = 0) has no finite peak: the {curve} is unbounded at r = 1"
+        )
+    condition = sp.And(zeta > 0, zeta < 1 / sp.sqrt(2))
+    if condition is sp.false:
+        raise ModelError(
+            f"the {curve} has no resonance peak for zeta = {zeta} >= 1/sqrt(2): it {falls}"
+        )
+    return zeta, condition
+
+
+def magnification_peak(zeta) -> ResonancePeak:
+    """Return the peak of the magnification factor (Eq. 35).
+
+    Parameters
+    ----------
+    zeta : expression
+        The damping ratio, 0 < ζ < 1/√2.
+
+    Returns
+    -------
+    ResonancePeak
+        ``ratio = sqrt(1 - 2 ζ²)``, ``value = 1/(2 ζ sqrt(1 - ζ²))``.
+
+    Raises
+    ------
+    ResonanceError
+        For ζ = 0: the curve is unbounded at r = 1.
+    ModelError
+        For ζ >= 1/√2, where the curve falls monotonically from 1 at r = 0
+        (no peak), or a negative ζ.
+
+    Notes
+    -----
+    d/dr of Eq. 35 vanishes where r² = 1 - 2ζ²; the peak lies below r = 1.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> peak = magnification_peak(sp.Rational(1, 10))
+    >>> peak.ratio, peak.value
+    (7*sqrt(2)/10, 50*sqrt(11)/33)
+    """
+    zeta, condition = _peak(zeta, "magnification factor", "falls monotonically from 1 at r = 0")
+    return ResonancePeak(sp.sqrt(1 - 2 * zeta**2), 1 / (2 * zeta * sp.sqrt(1 - zeta**2)),
+                         condition)
+
+
+def unbalance_peak(zeta) -> ResonancePeak:
+    """Return the peak of the unbalance ratio M X/(m e) (Eq. 40).
+
+    Parameters
+    ----------
+    zeta : expression
+        The damping ratio, 0 < ζ < 1/√2.
+
+    Returns
+    -------
+    ResonancePeak
+        ``ratio = 1/sqrt(1 - 2 ζ²)``, ``value = 1/(2 ζ sqrt(1 - ζ²))``.
+
+    Raises
+    ------
+    ResonanceError
+        For ζ = 0: the curve is unbounded at r = 1.
+    ModelError
+        For ζ >= 1/√2, where the curve rises monotonically towards 1 (no
+        peak), or a negative ζ.
+
+    Notes
+    -----
+    The peak lies above r = 1 (seed, worked example of Fig. 11).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> peak = unbalance_peak(sp.Rational(1, 10))
+    >>> peak.ratio, peak.value
+    (5*sqrt(2)/7, 50*sqrt(11)/33)
+    """
+    zeta, condition = _peak(zeta, "unbalance ratio", "rises monotonically towards 1")
+    return ResonancePeak(1 / sp.sqrt(1 - 2 * zeta**2), 1 / (2 * zeta * sp.sqrt(1 - zeta**2)),
+                         condition)
+
+
+# --- the forcing as harmonics -----------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Harmonic:
+    """One harmonic of the forcing, F0 sin(ω t + ψ)."""
+
+    amplitude: sp.Expr
+    frequency: sp.Expr
+    phase: sp.Expr
+
+    def force(self, frequency=None) -> sp.Expr:
+        w = self.frequency if frequency is None else frequency
+        return self.amplitude * sp.sin(w * t + self.phase)
+
+
+def _sinusoid(dep: sp.Expr):
+    """``(ω, ψ)`` with ``dep = sin(ω t + ψ)`` (``cos`` as ψ + π/2), or None."""
+    if not isinstance(dep, (sp.sin, sp.cos)):
+        return None
+    arg = dep.args[0]
+    w = sp.diff(arg, t)
+    offset = sp.expand(arg - w * t)
+    if w.has(t) or offset.has(t):
+        return None
+    return w, (offset if isinstance(dep, sp.sin) else offset + sp.pi / 2)
+
+
+def _check_frequency(w: sp.Expr, term: sp.Expr) -> None:
+    if w.is_extended_real is False:
+        raise ModelError(f"the forcing term {term} has the frequency {w}, which is not real")
+    if w.is_negative:
+        raise ModelError(
+            f"the forcing term {term} has the frequency {w}, which is negative; write the "
+            "forcing with a positive frequency omega > 0"
+        )
+    if not w.is_positive:
+        raise ModelError(
+            f"cannot tell that the frequency {w} of the forcing term {term} is positive "
+            "(omega = 0 is a static load, omega < 0 a reversed one); declare its symbols "
+            "positive=True"
+        )
+
+
+def _split_forcing(forcing: sp.Expr) -> tuple[sp.Expr, tuple[_Harmonic, ...]]:
+    """The constant part of ``forcing`` and its harmonics, one per frequency."""
+    static = sp.Integer(0)
+    found: list[tuple[sp.Expr, sp.Expr, sp.Expr]] = []
+    pending = [(term, None) for term in sp.Add.make_args(sp.expand(forcing))]
+    while pending:
+        term, origin = pending.pop(0)              # origin: the term it was rewritten from
+        if not term.has(t):
+            static += term
+            continue
+        coeff, dep = term.as_independent(t, as_Add=False)
+        parsed = _sinusoid(dep)
+        if parsed is None:
+            linear = TR8(dep) if origin is None else dep    # products, powers to sums, once
+            if linear != dep:
+                pending += [(part, term) for part in sp.Add.make_args(sp.expand(coeff * linear))]
+                continue
+            raise NonHarmonicForcingError(term if origin is None else origin, forcing)
+        if coeff.is_extended_real is False:
+            raise ModelError(f"the forcing must be real, got the term {term}")
+        _check_frequency(parsed[0], term)
+        found.append((coeff, *parsed))
+    harmonics = []
+    for w in _distinct(w for _, w, _ in found):
+        same = [(a, p) for a, w2, p in found if w2 == w]
+        harmonics.append(_combine(same, w))
+    return static, tuple(h for h in harmonics if not h.amplitude.is_zero)
+
+
+def _distinct(values) -> list:
+    seen: list = []
+    for v in values:
+        if v not in seen:
+            seen.append(v)
+    return sorted(seen, key=lambda v: (not v.is_number, float(v) if v.is_number else 0, str(v)))
+
+
+def _combine(terms, w) -> _Harmonic:
+    """One harmonic from several of the same frequency (phasor sum), amplitude >= 0."""
+    if len(terms) == 1:
+        (amplitude, phase), = terms
+    else:
+        re = sp.simplify(sp.Add(*(a * sp.cos(p) for a, p in terms)))
+        im = sp.simplify(sp.Add(*(a * sp.sin(p) for a, p in terms)))
+        amplitude, phase = sp.sqrt(re**2 + im**2), sp.atan2(im, re)
+    if amplitude.is_negative:                        # -F sin(θ) = F sin(θ ± π)
+        amplitude = -amplitude
+        phase = phase - sp.pi if phase.is_positive else phase + sp.pi
+    return _Harmonic(amplitude, w, phase)
+
+
+# --- steady state (Eqs. 30-34, 38-39) -----------------------------------------
+
+
+@dataclass(frozen=True)
+class HarmonicResponse:
+    """The steady response X sin(ω t + ψ - φ) to one harmonic F0 sin(ω t + ψ).
+
+    Attributes
+    ----------
+    force_amplitude, frequency, force_phase : expression
+        F0 (>= 0 when its sign is known), ω > 0 and ψ of the force.
+    amplitude : expression
+        X = F0 / sqrt((k - m ω²)² + (c ω)²) (Eq. 31).
+    phase : expression
+        φ = atan2(c ω, k - m ω²), the lag behind the force, in [0, π] (Eq. 32).
+    expression : expression
+        x_p(t) (Eq. 30).
+    """
+
+    force_amplitude: sp.Expr
+    frequency: sp.Expr
+    force_phase: sp.Expr
+    amplitude: sp.Expr
+    phase: sp.Expr
+    expression: sp.Expr
+
+    @property
+    def force(self) -> sp.Expr:
+        """F0 sin(ω t + ψ)."""
+        return self.force_amplitude * sp.sin(self.frequency * t + self.force_phase)
+
+    def _repr_latex_(self) -> str:
+        return (f"$\\displaystyle X = {sp.latex(self.amplitude)},\\quad "
+                f"\\phi = {sp.latex(self.phase)}$")
+
+
+@dataclass(frozen=True)
+class NondimensionalForm:
+    """A steady state in r = ω/ωn and ζ (Eqs. 35-36, 40-41).
+
+    Attributes
+    ----------
+    static_deflection : expression
+        F0/k, with ω written as r ωn (for the unbalance m e r²/M).
+    magnification : expression
+        X k/F0 = :func:`magnification_factor` (r, ζ) (Eq. 35).
+    amplitude : expression
+        X = static_deflection · magnification, in r and ζ.
+    phase : expression
+        φ = :func:`phase_angle` (r, ζ) (Eq. 36).
+    values : dict
+        ``{r: ω/ωn, ζ: c/c_c}`` in the model's parameters; substituting them
+        gives back the dimensional forms.
+    """
+
+    static_deflection: sp.Expr
+    magnification: sp.Expr
+    amplitude: sp.Expr
+    phase: sp.Expr
+    values: dict = field(hash=False)
+
+    def _repr_latex_(self) -> str:
+        return (f"$\\displaystyle X = {sp.latex(self.amplitude)},\\quad "
+                f"\\phi = {sp.latex(self.phase)}$")
+
+
+@dataclass(frozen=True)
+class SteadyState:
+    """The steady-state response of a harmonically forced model (Eqs. 30-34).
+
+    Attributes
+    ----------
+    model : SDOF
+    components : tuple of HarmonicResponse
+        One per forcing frequency, in increasing frequency.
+    static : expression
+        The static deflection F/k under the constant part of the forcing.
+    condition : sympy boolean
+        Where the result holds: ``True``, or for an undamped model whose
+        frequency is symbolic, ω ≠ ωn.
+
+    The single-harmonic attributes ``amplitude``, ``phase``, ``frequency``,
+    ``force_amplitude`` and ``force_phase`` belong to the one harmonic
+    component; ``expression`` is the sum x_p(t) of all.
+    """
+
+    model: object = field(repr=False)
+    components: tuple[HarmonicResponse, ...]
+    static: sp.Expr = sp.Integer(0)
+    condition: sp.Basic = sp.true
+
+    @property
+    def expression(self) -> sp.Expr:
+        """x_p(t) = F/k + Σ X sin(ω t + ψ - φ) (Eq. 30)."""
+        return self.static + sp.Add(*(c.expression for c in self.components))
+
+    def _only(self) -> HarmonicResponse:
+        if len(self.components) != 1:
+            raise ModelError(
+                f"the forcing has {len(self.components)} harmonic components (frequencies "
+                f"{[c.frequency for c in self.components]}); take one from .components"
+            )
+        return self.components[0]
+
+    @property
+    def amplitude(self) -> sp.Expr:
+        """X (Eq. 31) of the single harmonic component."""
+        return self._only().amplitude
+
+    @property
+    def phase(self) -> sp.Expr:
+        """φ (Eq. 32), the lag behind the force in [0, π], of the single component."""
+        return self._only().phase
+
+    @property
+    def frequency(self) -> sp.Expr:
+        """ω of the single harmonic component."""
+        return self._only().frequency
+
+    @property
+    def force_amplitude(self) -> sp.Expr:
+        """F0 of the single harmonic component."""
+        return self._only().force_amplitude
+
+    @property
+    def force_phase(self) -> sp.Expr:
+        """ψ of the single harmonic component (F0 sin(ω t + ψ))."""
+        return self._only().force_phase
+
+    def nondimensional(self, index: int | None = None) -> NondimensionalForm:
+        """X and φ of a component in r = ω/ωn and ζ (Eqs. 35-36, 40-41).
+
+        ``index`` picks the component; by default the only one.
+        """
+        part = self._only() if index is None else self.components[index]
+        return _nondimensional(self.model, part)
+
+    def _repr_latex_(self) -> str:
+        x = sp.Symbol(f"{self.model.coordinate.func.__name__}_p")
+        body = f"{sp.latex(x)}(t) = {sp.latex(self.expression)}"
+        if len(self.components) == 1:
+            body += (f",\\quad X = {sp.latex(self.amplitude)},"
+                     f"\\quad \\phi = {sp.latex(self.phase)}")
+        return f"$\\displaystyle {body}$"
+
+
+def _response_to(harmonic: _Harmonic, model) -> HarmonicResponse:
+    m, c, k = model.mass, model.damping, model.stiffness
+    F0, w, psi = harmonic.amplitude, harmonic.frequency, harmonic.phase
+    detuning = k - m * w**2
+    amplitude = F0 / sp.sqrt(detuning**2 + (c * w) ** 2)              # Eq. 31
+    phase = sp.atan2(c * w, detuning)                                  # Eq. 32, in [0, π]
+    if c.is_zero and detuning.is_zero is None:                         # undamped, ω ≠ ωn
+        expression = F0 / detuning * sp.sin(w * t + psi)
+    else:
+        expression = amplitude * sp.sin(w * t + psi - phase)          # Eq. 30
+    return HarmonicResponse(F0, w, psi, amplitude, phase, expression)
+
+
+def _detuned(harmonic: _Harmonic, model):
+    """Whether k - m ω² is nonzero: True, False (ω = ωn) or None (undecided)."""
+    detuning = model.stiffness - model.mass * harmonic.frequency**2
+    if detuning.is_zero is None and sp.cancel(sp.expand(detuning)) == 0:
+        return False
+    return None if detuning.is_zero is None else not detuning.is_zero
+
+
+def _resonance_condition(harmonic: _Harmonic, model) -> sp.Basic:
+    return sp.Eq(harmonic.frequency, model.natural_frequency)
+
+
+def _static(load: sp.Expr, model) -> sp.Expr:
+    if load == 0:
+        return sp.Integer(0)
+    if model.stiffness.is_zero:
+        raise ModelError(
+            f"the constant force {load} on a model without a spring (k = 0) has no static "
+            "steady state: the mass drifts away; use SDOF.response()"
+        )
+    return load / model.stiffness
+
+
+def _require_zero(expr: sp.Expr, *, what: str) -> None:
+    """Raise VerificationError unless ``expr`` vanishes.
+
+    Exact first: the sines and cosines expanded into those of single angles and
+    the whole brought over one denominator, whose numerator must expand to 0;
+    for the beats form (``sinc``) in half angles. Then symvib's general check.
+    """
+    if expr == 0:
+        return
+    if expr.has(sp.sinc):
+        if _vanishes_as_trig_polynomial(expr.replace(sp.sinc, lambda u: sp.sin(u) / u), half=True):
+            return
+    elif _vanishes_as_trig_polynomial(expr):
+        return
+    if not is_identically_zero(expr.replace(sp.sinc, lambda u: sp.sin(u) / u)):
+        raise VerificationError(f"{what}: the residual {sp.expand(expr)} is not zero")
+
+
+def _vanishes_as_trig_polynomial(expr: sp.Expr, *, half: bool = False) -> bool:
+    """Whether the numerator of ``expr``, trig-expanded, is the zero polynomial.
+
+    With ``half``, t = 2τ first, so that every angle of the beats form is a
+    whole multiple of ωτ, ωnτ or ψ, and cos² = 1 − sin² makes the polynomial
+    in the sines and cosines canonical.
+    """
+    if half:
+        expr = expr.xreplace({t: 2 * sp.Dummy("tau", positive=True)})
+    expanded = sp.expand(sp.expand_trig(sp.expand(expr)))
+    if expanded == 0:
+        return True
+    numerator = sp.expand(sp.numer(sp.together(expanded)))
+    if half:
+        numerator = sp.expand(numerator.replace(
+            lambda e: e.is_Pow and isinstance(e.base, sp.cos) and e.exp.is_Integer and e.exp >= 2,
+            lambda e: sp.cos(e.base.args[0]) ** (e.exp % 2)
+            * (1 - sp.sin(e.base.args[0]) ** 2) ** (e.exp // 2),
+        ))
+    return numerator == 0
+
+
+def _residual(model, expr: sp.Expr, force: sp.Expr) -> sp.Expr:
+    m, c, k = model.mass, model.damping, model.stiffness
+    return m * sp.diff(expr, t, 2) + c * sp.diff(expr, t) + k * expr - force
+
+
+def _check_decomposition(model, static, harmonics) -> None:
+    rebuilt = static + sp.Add(*(h.force() for h in harmonics))
+    _require_zero(rebuilt - model.forcing, what="the harmonics of the forcing")
+
+
+def steady_state(model) -> SteadyState:
+    """Return the steady-state response to harmonic forcing (Eqs. 30-34).
+
+    Parameters
+    ----------
+    model : SDOF
+        Forcing: a constant plus terms ``F0 sin(ω t + ψ)`` or ``F0 cos(ω t + ψ)``
+        (products and powers of sines are rewritten as sums first).
+
+    Returns
+    -------
+    SteadyState
+        ``.amplitude`` X, ``.phase`` φ in [0, π], ``.expression`` x_p(t).
+
+    Raises
+    ------
+    NonHarmonicForcingError
+        For a forcing term that is not a sinusoid of ω t + ψ, named.
+    ResonanceError
+        For an undamped model driven at its natural frequency.
+    ModelError
+        For a frequency that is not known to be positive, a constant force
+        without a spring, or a complex forcing.
+    VerificationError
+        If the result does not satisfy the equation of motion.
+
+    Notes
+    -----
+    X = F0 / sqrt((k - m ω²)² + (c ω)²) (Eq. 31), φ = atan2(c ω, k - m ω²)
+    (Eq. 32, the seed's tan φ = c ω/(k - m ω²) read in [0, π]), and
+    x_p = X sin(ω t + ψ - φ) (Eq. 30). A negative F0 becomes F0 > 0 with ψ
+    shifted by π. With an undamped model and a symbolic ω, the result holds for
+    ω ≠ ωn (see ``condition``) and ``expression`` is written
+    F0 sin(ω t + ψ)/(k - m ω²).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import SDOF, t
+    >>> m, c, k, F0, w = sp.symbols("m c k F_0 omega", positive=True)
+    >>> ss = steady_state(SDOF(m, c, k, F0 * sp.sin(w * t)))
+    >>> ss.amplitude
+    F_0/sqrt(c**2*omega**2 + (k - m*omega**2)**2)
+    >>> ss.phase
+    atan2(c*omega, k - m*omega**2)
+    >>> steady_state(SDOF(1, 0, 4, 3 * sp.cos(t))).expression
+    cos(t)
+    """
+    static, harmonics = _split_forcing(model.forcing)
+    _check_decomposition(model, static, harmonics)
+    conditions = []
+    parts = []
+    for h in harmonics:
+        undamped, detuned = model.damping.is_zero, _detuned(h, model)
+        if undamped and detuned is False:
+            raise ResonanceError(
+                f"the undamped model is driven at its natural frequency omega = "
+                f"{h.frequency} = omega_n: there is no steady state, the amplitude grows "
+                f"without bound (x = -F0 t cos(omega_n t + psi)/(2 m omega_n)); use "
+                "SDOF.response()"
+            )
+        if undamped is not False and detuned is not True:
+            cond = sp.Ne(h.frequency, model.natural_frequency)
+            conditions.append(cond if undamped else sp.Or(sp.Ne(model.damping, 0), cond))
+        part = _response_to(h, model)
+        _require_zero(_residual(model, part.expression, h.force()),
+                      what=f"the steady state {part.expression} in the equation of motion")
+        parts.append(part)
+    return SteadyState(model, tuple(parts), _static(static, model), sp.And(*conditions))
+
+
+def _nondimensional(model, part: HarmonicResponse) -> NondimensionalForm:
+    wn, k = model.natural_frequency, model.stiffness
+    if k.is_zero:
+        raise ModelError(
+            "the model has no spring (k = 0): the natural frequency is zero and the "
+            "frequency ratio r = omega/omega_n is undefined"
+        )
+    w = part.frequency
+    static = part.force_amplitude / k
+    if isinstance(w, sp.Symbol):
+        static = sp.simplify(static.xreplace({w: r_symbol * wn}))
+    magnification = magnification_factor(r_symbol, zeta_symbol)
+    return NondimensionalForm(static, magnification, static * magnification,
+                              phase_angle(r_symbol, zeta_symbol),
+                              {r_symbol: w / wn, zeta_symbol: model.damping_ratio})
+
+
+def nondimensional_steady_state(model, index: int | None = None) -> NondimensionalForm:
+    """Return the model's steady X and φ in r = ω/ωn and ζ (Eqs. 35-36, 40-41).
+
+    Parameters
+    ----------
+    model : SDOF
+        Harmonically forced, with k > 0.
+    index : int, optional
+        Which harmonic component, when the forcing has several.
+
+    Returns
+    -------
+    NondimensionalForm
+
+    Raises
+    ------
+    ModelError
+        If k = 0 (no natural frequency), or several components and no ``index``.
+
+    Notes
+    -----
+    X = (F0/k) / sqrt((1 - r²)² + (2ζr)²) (Eq. 35), φ = atan2(2ζr, 1 - r²)
+    (Eq. 36); for the rotating unbalance F0/k = (m e/M) r², so
+    M X/(m e) = r²/sqrt(...) (Eq. 40).
+
+    Examples
+    --------
+    >>> from symvib import models
+    >>> form = nondimensional_steady_state(models.unbalance().sdof())
+    >>> form.static_deflection
+    e*m*r**2/M
+    >>> form.amplitude
+    e*m*r**2/(M*sqrt(4*r**2*zeta**2 + (1 - r**2)**2))
+    """
+    return steady_state(model).nondimensional(index)
+
+
+# --- total response -----------------------------------------------------------
+
+
+def _cases(model, case) -> list[tuple[DampingCase, sp.Basic]]:
+    """The damping case(s) to build, each with the condition under which it holds."""
+    try:
+        actual = damping_case(model)
+    except IndeterminateCaseError:
+        actual = None
+    if case is not None:
+        case = as_case(case)
+        if actual is not None and actual is not case:
+            raise ModelError(f"case={case.value!r} was asked for, but the model is {actual.value}")
+        return [(case, sp.true)]
+    if actual is not None:
+        return [(actual, sp.true)]
+    return [(c, cond) for c, cond in case_conditions(model).items() if cond is not sp.false]
+
+
+def _particular_options(harmonic: _Harmonic, model) -> list[tuple[sp.Expr, sp.Expr, sp.Basic]]:
+    """``[(x_p, force, condition)]`` for one harmonic: regular, secular, or both."""
+    F0, psi = harmonic.amplitude, harmonic.phase
+    wn = model.natural_frequency
+    secular = (-F0 * t * sp.cos(wn * t + psi) / (2 * model.mass * wn),
+               harmonic.force(wn), _resonance_condition(harmonic, model))
+    detuned = _detuned(harmonic, model) if model.damping.is_zero else True
+    if detuned is False:
+        return [secular[:2] + (sp.true,)]
+    if detuned:
+        return [(_response_to(harmonic, model).expression, harmonic.force(), sp.true)]
+    return [secular, (_beats(harmonic, model), harmonic.force(), sp.true)]
+
+
+def _beats(harmonic: _Harmonic, model) -> sp.Expr:
+    """The undamped zero-state response to F0 sin(ω t + ψ), finite at every ω.
+
+    F0/(m(ωn² − ω²)) [sin(ωt + ψ) − sin ψ cos ωn t − (ω/ωn) cos ψ sin ωn t], with
+    the factor ωn − ω cancelled through sin a − sin b = 2 cos((a+b)/2) sin((a−b)/2):
+    F0/(m(ω + ωn)) [−t cos((ω + ωn)t/2 + ψ) sinc((ω − ωn)t/2) + cos ψ sin(ωn t)/ωn].
+    At ω = ωn it is the secular solution; near it, evaluators lose no digits.
+    """
+    F0, w, psi = harmonic.amplitude, harmonic.frequency, harmonic.phase
+    wn = model.natural_frequency
+    beat = -t * sp.cos((w + wn) * t / 2 + psi) * sp.sinc((w - wn) * t / 2)
+    return F0 / (model.mass * (w + wn)) * (beat + sp.cos(psi) * sp.sin(wn * t) / wn)
+
+
+def _static_particular(load: sp.Expr, model) -> sp.Expr:
+    """A particular solution for a constant load, also without a spring."""
+    if load == 0 or not model.stiffness.is_zero:
+        return _static(load, model)
+    if model.damping.is_zero:
+        return load * t**2 / (2 * model.mass)
+    return load * t / model.damping
+
+
+def _initial(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """``(expr, d expr/dt)`` at t = 0.
+
+    ``sinc(u)`` (u ∝ t, in the beats form) is replaced by 1 − u²/6 first: the
+    two agree to O(t⁴), so value and slope at t = 0 are exact.
+    """
+    smooth = expr.replace(sp.sinc, lambda u: 1 - u**2 / 6)
+    return smooth.subs(t, 0), sp.diff(smooth, t).subs(t, 0)
+
+
+def _case_branches(model, x0, v0, case: DampingCase) -> list[tuple[sp.Expr, sp.Basic]]:
+    exact = case_model(model, case)
+    static, harmonics = _split_forcing(model.forcing)
+    _check_decomposition(model, static, harmonics)
+    a, b = sp.Dummy("a", real=True), sp.Dummy("b", real=True)
+    homogeneous = free_response(model, a, b, case=case).rhs          # verified in free.py
+    fixed = _static_particular(static, exact)
+    branches = []
+    for combo in itertools.product(*(_particular_options(h, exact) for h in harmonics)):
+        particular = fixed + sp.Add(*(p for p, _, _ in combo))
+        force = static + sp.Add(*(f for _, f, _ in combo))
+        condition = sp.And(*(cond for _, _, cond in combo))
+        p0, p1 = _initial(particular)
+        start = {a: x0 - p0, b: v0 - p1}
+        total = homogeneous.xreplace(start) + particular
+        what = f"{case.value} forced response"
+        # m h'' + c h' + k h = 0 for every a, b (checked in free.py), so the total
+        # satisfies the equation of motion exactly when its particular part does.
+        _require_zero(_residual(exact, particular, force),
+                      what=f"{what}: the particular solution in the equation of motion")
+        at_zero, slope = _initial(total)
+        _require_zero(at_zero - x0, what=f"{what} at x(0)")
+        _require_zero(slope - v0, what=f"{what} at x'(0)")
+        branches.append((total, condition))
+    return branches
+
+
+def response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
+    """Return the total response ``Eq(x(t), transient + steady state)``.
+
+    Parameters
+    ----------
+    model : SDOF
+        Forcing as for :func:`steady_state`.
+    x0, v0 : expression, optional
+        Initial displacement and velocity of the total response; symbols
+        ``x_0``, ``v_0`` if omitted.
+    case : DampingCase or str, optional
+        The damping case; decided from the model if omitted. When the model
+        does not decide it, the result is a ``Piecewise`` over the cases.
+
+    Returns
+    -------
+    sympy.Equality
+        The transient of the damping case (Eqs. 10, 26-28) with constants fitted
+        so that the sum meets x(0) = x0, x'(0) = v0, plus the steady state
+        (Eq. 30). An undamped model at ω = ωn gets the secular term
+        ``-F0 t cos(ωn t + ψ)/(2 m ωn)``; with a symbolic ω, a ``Piecewise``
+        whose first branch is ω = ωn and whose other branch is written in
+        beats (with ``sinc((ω − ωn) t/2)``), finite and accurate at and near
+        ω = ωn.
+
+    Notes
+    -----
+    The homogeneous solution comes from :func:`symvib.free.free_response`
+    (verified there for arbitrary initial conditions); the particular solution
+    of each branch is substituted into the equation of motion and the total
+    into both initial conditions before the result is returned.
+
+    Raises
+    ------
+    NonHarmonicForcingError, ModelError
+        As for :func:`steady_state`; also if ``case`` contradicts the model.
+    VerificationError
+        If a branch does not satisfy its equation or initial conditions.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import SDOF, t
+    >>> response(SDOF(1, 0, 1, sp.sin(t)), 0, 0)
+    Eq(x(t), -t*cos(t)/2 + sin(t)/2)
+    >>> response(SDOF(1, 0, 4, 3 * sp.sin(t)), 0, 0)
+    Eq(x(t), sin(t) - sin(2*t)/2)
+    """
+    x0 = sp.Symbol("x_0", real=True) if x0 is None else sympify_strict(x0, what="x0")
+    v0 = sp.Symbol("v_0", real=True) if v0 is None else sympify_strict(v0, what="v0")
+    for name, value in (("x0", x0), ("v0", v0)):
+        if value.has(t) or value.has(model.coordinate):
+            raise ModelError(f"{name} must be a constant, got {value}")
+    branches = []
+    for c, cond in _cases(model, case):
+        branches += [(expr, sp.And(cond, sub)) for expr, sub in _case_branches(model, x0, v0, c)]
+    x = model.coordinate
+    if len(branches) == 1 and branches[0][1] is sp.true:
+        return sp.Eq(x, branches[0][0])
+    return sp.Eq(x, sp.Piecewise(*branches))
+
+
+# --- derivation steps -------------------------------------------------------
+
+
+def forced_steps(model) -> list[tuple[str, sp.Basic, str, str]]:
+    """The steps of the steady-state derivation, as ``(title, relation, justification, equation)``.
+
+    Rows in the field order of :class:`symvib.derivation.Step`, so that
+    ``Step(*row)`` builds each; empty for an unforced model. Nondimensional
+    rows are added when the model has a spring and a single harmonic.
+
+    Examples
+    --------
+    >>> from symvib import models
+    >>> [row[0] for row in forced_steps(models.forced().sdof())]  # doctest: +NORMALIZE_WHITESPACE
+    ['Steady-state amplitude', 'Phase lag', 'Steady-state response',
+     'Magnification factor', 'Phase lag, nondimensional']
+    """
+    if model.forcing == 0:
+        return []
+    state = steady_state(model)
+    X, phi = sp.Symbol("X"), sp.Symbol("phi")
+    x_p = sp.Symbol(f"{model.coordinate.func.__name__}_p")
+    single = len(state.components) == 1
+    form = state.nondimensional() if single and not model.stiffness.is_zero else None
+    unbalance = form is not None and form.static_deflection.has(r_symbol) and not sp.simplify(
+        form.static_deflection / r_symbol**2).has(r_symbol)      # F0 = m e ω² (Eq. 37)
+    cite = ("Eq. 38", "Eq. 39", "Eq. 40", "Eq. 41") if unbalance else (
+        "Eq. 31", "Eq. 32", "Eq. 35", "Eq. 36")
+    rows = []
+    if single:
+        rows += [
+            ("Steady-state amplitude", sp.Eq(X, state.amplitude, evaluate=False),
+             "substitute x_p = X sin(ωt − φ) and match the sin and cos terms", cite[0]),
+            ("Phase lag", sp.Eq(phi, state.phase, evaluate=False),
+             "tan φ = cω/(k − mω²), taken in [0, π]", cite[1]),
+        ]
+    rows.append(("Steady-state response", sp.Eq(x_p, state.expression, evaluate=False),
+                 "checked in the equation of motion", "Eq. 30"))
+    if form is not None:
+        scale = form.static_deflection / r_symbol**2 if unbalance else form.static_deflection
+        curve = unbalance_ratio(r_symbol, zeta_symbol) if unbalance else form.magnification
+        rows += [
+            ("Unbalance ratio" if unbalance else "Magnification factor",
+             sp.Eq(X / scale, curve, evaluate=False),
+             f"r = ω/ωn = {sp.sstr(form.values[r_symbol])}, ζ = c/c_c", cite[2]),
+            ("Phase lag, nondimensional", sp.Eq(phi, form.phase, evaluate=False),
+             "cω/k = 2ζr", cite[3]),
+        ]
+    return rows
