@@ -194,6 +194,16 @@ def _model_steps(model: SDOF, x0, v0) -> list[Step]:
         steps.append(Step(f"Free response, {case.value}{condition}", response,
                           f"x(0) = {x0}, x'(0) = {v0}; checked in the ODE and against dsolve",
                           equations[case]))
+    if model.forcing != 0:
+        from .forced import forced_steps
+
+        steps += [Step(*row) for row in forced_steps(model)]
+        for case in cases:
+            total = model.response(x0, v0, case=case)
+            condition = "" if len(cases) == 1 else f" ({_ZETA_TEXT[case]})"
+            steps.append(Step(f"Total response, {case.value}{condition}", total,
+                              "transient plus steady state, meeting the initial conditions",
+                              "Eqs. 29-30"))
     return steps
 
 

@@ -89,3 +89,22 @@ def test_bad_input(bad, message):
     model = bad.pop("model")
     with pytest.raises(SymvibTypeError, match=message):
         derive(model, **bad)
+
+
+def test_forced_model_shows_the_steady_state_and_total_response():
+    """Eqs. 29-36: the forced model's derivation goes on to X, φ, Eq. 35 and the total response."""
+    body = models.forced()
+    d = {step.title: step for step in derive(body, x0=0, v0=0)}
+    state = body.sdof().steady_state()
+    assert d["Steady-state amplitude"].relation.rhs == state.amplitude          # Eq. 31
+    assert d["Steady-state amplitude"].equation == "Eq. 31"
+    assert d["Phase lag"].relation.rhs == state.phase                           # Eq. 32
+    assert d["Magnification factor"].equation == "Eq. 35"
+    total = d["Total response, underdamped (0 < \u03b6 < 1)"].relation
+    assert total == body.sdof().response(0, 0, case=DampingCase.UNDERDAMPED)
+
+
+def test_unbalance_model_cites_eqs_38_to_41():
+    cites = [step.equation for step in derive(models.unbalance())]
+    for eq in ("Eq. 37", "Eq. 38", "Eq. 39", "Eq. 40", "Eq. 41"):
+        assert eq in cites
