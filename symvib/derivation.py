@@ -8,7 +8,7 @@ takes; renderings live in :mod:`symvib.latex`.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import sympy as sp
 
@@ -43,6 +43,7 @@ class Derivation:
 
     title: str
     steps: tuple[Step, ...]
+    model: object = field(default=None, compare=False, repr=False)   # the FreeBody or SDOF
 
     def __iter__(self):
         return iter(self.steps)
@@ -69,24 +70,21 @@ class Derivation:
 
     def to_latex(self) -> str:
         """An ``align`` environment, one numbered, labelled line per step."""
-        from .latex import relation_latex
+        from .latex import derivation_latex
 
-        rows = []
-        for number, step in enumerate(self.steps, 1):
-            tag = f"\\text{{{step.title}}}"
-            rows.append(f"  {relation_latex(step.relation)} && {tag} \\label{{eq:step{number}}}")
-        return "\\begin{align}\n" + " \\\\\n".join(rows) + "\n\\end{align}"
+        return derivation_latex(self)
 
     def to_markdown(self) -> str:
         """Markdown with one ``$$`` block per step."""
-        from .latex import relation_latex
+        from .latex import derivation_markdown
 
-        parts = [f"## {self.title}", ""]
-        for number, step in enumerate(self.steps, 1):
-            cite = f" ({step.equation})" if step.equation else ""
-            parts += [f"**{number}. {step.title}**{cite}: {step.justification}", "",
-                      f"$$ {relation_latex(step.relation)} $$", ""]
-        return "\n".join(parts)
+        return derivation_markdown(self)
+
+    def to_document(self, *, title: str | None = None) -> str:
+        """A complete LaTeX article (forces, steps, results) that compiles with pdflatex."""
+        from .latex import derivation_document
+
+        return derivation_document(self, title=title)
 
     def to_json(self) -> str:
         """JSON: each step's relation as LaTeX and as ``srepr``, so it can be reloaded."""
@@ -105,6 +103,9 @@ class Derivation:
     def _repr_latex_(self) -> str:
         return "$\\displaystyle " + self.to_latex().replace("align", "aligned") + "$"
 
+    def _repr_markdown_(self) -> str:
+        return self.to_markdown()
+
     def __str__(self) -> str:
         return self.to_text()
 
@@ -118,13 +119,12 @@ _ZETA_TEXT = {
 
 
 def _forces_steps(body: FreeBody) -> list[Step]:
-    from .latex import display
-
     total = sp.Symbol("F_net")
+    labels = ", ".join(f.label for f in body.forces)
     steps = [Step("Forces on the free body",
                   sp.Eq(total, body.net_force(), evaluate=False),
-                  "; ".join(f"{f.label} {sp.sstr(display(f.expr))}" for f in body.forces)
-                  + " (each positive along x)", "Fig. 2-3")]
+                  f"the sum of the forces on the body ({labels}), each positive along x",
+                  "Fig. 2-3")]
     eom = body.equation_of_motion()
     steps.append(Step("Newton's second law", eom,
                       "mass times acceleration equals the sum of the forces",
@@ -234,4 +234,4 @@ def derive(model, **initial_conditions) -> Derivation:
     else:
         raise SymvibTypeError(f"derive needs a FreeBody or an SDOF, got {type(model).__name__}")
     steps += _model_steps(sdof, x0, v0)
-    return Derivation(title, tuple(steps))
+    return Derivation(title, tuple(steps), model)

@@ -1,33 +1,165 @@
-"""Notation: how relations look in text and LaTeX (ẋ, ẍ, x for x(t), ω_n, ζ)."""
+"""Notation and rendering: how relations look in text, LaTeX and Markdown.
+
+One notation everywhere: ``x`` for ``x(t)``, ẋ and ẍ for its derivatives
+(``\\dot{x}``, ``\\ddot{x}`` in LaTeX), ω_n, ζ, ω_d, F_0, c_c as subscripted
+symbols. Documents are complete LaTeX articles that compile with pdflatex.
+"""
 
 from __future__ import annotations
+
+import re
 
 import sympy as sp
 
 from .symbols import t
 
-__all__ = ["display", "relation_latex"]
+__all__ = [
+    "display", "relation_latex", "text_latex",
+    "derivation_latex", "derivation_markdown", "derivation_document",
+]
+
+
+def _coordinates(expr: sp.Basic) -> set:
+    return {f for f in expr.atoms(sp.core.function.AppliedUndef) if f.args == (t,)}
+
+
+class _Dotted(sp.Symbol):
+    """A displayed derivative such as ẋ: sorts and pretty-prints as ẋ, LaTeX ``\\dot{x}``."""
+
+    def _latex(self, printer) -> str:
+        base, mark = self.name[:-1], self.name[-1]
+        accent = "ddot" if mark == "\u0308" else "dot"
+        return f"\\{accent}{{{base}}}"
 
 
 def display(expr: sp.Basic) -> sp.Basic:
     """Replace ``x(t)`` and its time derivatives by the symbols x, ẋ, ẍ for display."""
-    functions = {f for f in expr.atoms(sp.core.function.AppliedUndef) if f.args == (t,)}
+    functions = _coordinates(expr)
     mapping = {}
     for f in functions:
         name = f.func.__name__
-        mapping[f.diff(t, 2)] = sp.Symbol(name + "\u0308")
-        mapping[f.diff(t)] = sp.Symbol(name + "\u0307")
-    shown = expr.xreplace({d: v for d, v in mapping.items() if d.is_Derivative})
+        mapping[f.diff(t, 2)] = _Dotted(name + "\u0308")
+        mapping[f.diff(t)] = _Dotted(name + "\u0307")
+    shown = expr.xreplace(mapping)
     return shown.xreplace({f: sp.Symbol(f.func.__name__) for f in functions})
 
 
 def relation_latex(expr: sp.Basic) -> str:
-    """LaTeX of a relation in textbook notation: \\dot{x}, \\ddot{x}, x."""
-    functions = {f for f in expr.atoms(sp.core.function.AppliedUndef) if f.args == (t,)}
-    names = {}
-    for f in functions:
-        name = f.func.__name__
-        names[f.diff(t, 2)] = sp.Symbol(f"\\ddot{{{name}}}")
-        names[f.diff(t)] = sp.Symbol(f"\\dot{{{name}}}")
-    shown = expr.xreplace(names).xreplace({f: sp.Symbol(f.func.__name__) for f in functions})
+    """LaTeX of a relation in textbook notation: ``\\dot{x}``, ``\\ddot{x}``, ``x``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import coordinate
+    >>> x = coordinate("x")
+    >>> m, k = sp.symbols("m k", positive=True)
+    >>> relation_latex(sp.Eq(m * x.diff(t, 2) + k * x, 0))
+    'k x + m \\\\ddot{x} = 0'
+    """
+    shown = display(expr)
     return sp.latex(shown)
+
+
+_GREEK = {
+    "ζ": r"\zeta", "ω": r"\omega", "φ": r"\phi", "ψ": r"\psi", "π": r"\pi", "Δ": r"\Delta",
+    "τ": r"\tau", "σ": r"\sigma", "β": r"\beta", "δ": r"\delta", "Σ": r"\Sigma",
+}
+_MARKS = {"ẋ": r"\dot{x}", "ẍ": r"\ddot{x}", "²": "^2", "³": "^3", "−": "-", "≥": r"\geq",
+          "≤": r"\leq", "<": "<", ">": ">", "|": "|", "≈": r"\approx", "≠": r"\neq", "·": r"\cdot", "√": r"\surd "}
+_SPECIAL = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#",
+            "_": r"\_", "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\^{}"}
+
+
+def text_latex(text: str) -> str:
+    r"""Plain text (with Greek letters and marks like ζ, ωn, ẋ, ²) as LaTeX text.
+
+    Special characters are escaped; Greek letters and marks become inline math,
+    so the result compiles with pdflatex without Unicode setup.
+
+    Examples
+    --------
+    >>> text_latex("ζ = c/c_c, ωn² = k/m")
+    '$\\zeta$ = c/c\\_c, $\\omega$n$^2$ = k/m'
+    """
+    out = []
+    for char in text:
+        if char in _GREEK:
+            out.append(f"${_GREEK[char]}$")
+        elif char in _MARKS:
+            out.append(f"${_MARKS[char]}$")
+        elif char in _SPECIAL:
+            out.append(_SPECIAL[char])
+        elif ord(char) < 128:
+            out.append(char)
+        else:
+            out.append("?")
+    return re.sub(r"\$\$", "", "".join(out))
+
+
+def derivation_latex(derivation) -> str:
+    """An ``align`` environment, one numbered, labelled line per step."""
+    rows = []
+    for number, step in enumerate(derivation.steps, 1):
+        tag = f"\\text{{{text_latex(step.title)}}}"
+        rows.append(f"  {relation_latex(step.relation)} && {tag} \\label{{eq:step{number}}}")
+    return "\\begin{align}\n" + " \\\\\n".join(rows) + "\n\\end{align}"
+
+
+def derivation_markdown(derivation) -> str:
+    """Markdown with one ``$$`` block per step, for notebooks and READMEs."""
+    parts = [f"## {derivation.title}", ""]
+    for number, step in enumerate(derivation.steps, 1):
+        cite = f" ({step.equation})" if step.equation else ""
+        parts += [f"**{number}. {step.title}**{cite}: {step.justification}", "",
+                  f"$$ {relation_latex(step.relation)} $$", ""]
+    return "\n".join(parts)
+
+
+def _force_items(model) -> list[str]:
+    forces = getattr(model, "forces", None)
+    if forces is None:
+        return []
+    items = [f"\\item {text_latex(f.label.capitalize())}: $F = {relation_latex(f.expr)}$"
+             for f in forces]
+    for mass, position in getattr(model, "attached", ()):
+        items.append(f"\\item Attached mass ${sp.latex(mass)}$ at "
+                     f"${relation_latex(position)}$")
+    return items
+
+
+def derivation_document(derivation, *, title: str | None = None) -> str:
+    """A complete LaTeX article of the derivation; compiles with pdflatex.
+
+    It holds the title, the free body's forces (for a FreeBody), one numbered
+    displayed equation per step with its justification and seed equation, and
+    long relations broken across lines by ``breqn``.
+    """
+    heading = text_latex(title or derivation.title)
+    lines = [
+        r"\documentclass[11pt]{article}",
+        r"\usepackage{amsmath,amssymb}",
+        r"\usepackage[margin=2.2cm]{geometry}",
+        r"\usepackage{breqn}",
+        f"\\title{{{heading}}}",
+        r"\author{derived by symvib}",
+        r"\date{}",
+        r"\begin{document}",
+        r"\maketitle",
+    ]
+    items = _force_items(derivation.model)
+    if items:
+        lines += [r"\section*{Free body}",
+                  r"Forces on the body, each positive along $x$:",
+                  r"\begin{itemize}", *items, r"\end{itemize}"]
+    lines.append(r"\section*{Derivation}")
+    for number, step in enumerate(derivation.steps, 1):
+        cite = f" (seed {text_latex(step.equation)})" if step.equation else ""
+        lines += [
+            f"\\paragraph{{{number}. {text_latex(step.title)}}}{cite}. "
+            f"{text_latex(step.justification)}.",
+            f"\\begin{{dmath}}[label={{eq:step{number}}}]",
+            relation_latex(step.relation),
+            r"\end{dmath}",
+        ]
+    lines.append(r"\end{document}")
+    return "\n".join(lines) + "\n"

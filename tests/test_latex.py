@@ -1,0 +1,75 @@
+"""Rendering: textbook notation, and LaTeX documents that compile with pdflatex."""
+
+import os
+import shutil
+import subprocess
+
+import pytest
+import sympy as sp
+
+from symvib import SDOF, coordinate, models, t
+from symvib.derivation import derive
+from symvib.latex import display, relation_latex, text_latex
+
+x = coordinate("x")
+m, c, k = sp.symbols("m c k", positive=True)
+
+
+@pytest.mark.parametrize("expr, expected", [
+    (sp.Eq(m * x.diff(t, 2) + c * x.diff(t) + k * x, 0), r"c \dot{x} + k x + m \ddot{x} = 0"),
+    (sp.Eq(x, sp.exp(-t)), r"x = e^{- t}"),
+    (sp.Symbol("omega_n") * sp.Symbol("zeta"), r"\omega_{n} \zeta"),
+    (sp.Symbol("F_0") / sp.Symbol("c_c"), r"\frac{F_{0}}{c_{c}}"),
+])
+def test_relation_latex_uses_textbook_notation(expr, expected):
+    assert relation_latex(expr) == expected
+
+
+def test_display_shows_dots_in_text():
+    assert sp.pretty(display(m * x.diff(t, 2) + k * x), use_unicode=True) == "k\u22c5x + m\u22c5x\u0308"
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("0 < ζ < 1", r"0 $<$ $\zeta$ $<$ 1"),
+    ("ωn² = k/m", r"$\omega$n$^2$ = k/m"),
+    ("50% & c_c {x} #1 $", r"50\% \& c\_c \{x\} \#1 \$"),
+    ("a\\b ~ ^", r"a\textbackslash{}b \textasciitilde{} \^{}"),
+])
+def test_text_latex_escapes_and_maps_greek(text, expected):
+    assert text_latex(text) == expected
+
+
+def _pdflatex():
+    found = shutil.which("pdflatex")
+    if found is None:
+        if os.environ.get("CI"):
+            pytest.fail("pdflatex is required in CI (.ci/run installs TeX Live)")
+        pytest.skip("pdflatex is not installed (Debian: texlive-latex-base, -recommended)")
+    return found
+
+
+@pytest.mark.parametrize("name", sorted(models.MODELS))
+def test_document_of_each_seed_model_compiles(name, tmp_path):
+    """to_document() of every shipped model compiles with pdflatex, without errors."""
+    pdflatex = _pdflatex()
+    source = derive(models.get_model(name).build()).to_document()
+    assert source.startswith(r"\documentclass") and source.rstrip().endswith(r"\end{document}")
+    (tmp_path / "doc.tex").write_text(source)
+    done = subprocess.run([pdflatex, "-interaction=nonstopmode", "-halt-on-error", "doc.tex"],
+                          cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stdout[-2000:]
+    assert (tmp_path / "doc.pdf").stat().st_size > 1000
+    assert "Missing character" not in (tmp_path / "doc.log").read_text(errors="replace")
+
+
+def test_document_lists_the_forces_and_cites_the_seed():
+    source = derive(models.damped()).to_document()
+    assert r"\item Weight: $F = g m$" in source
+    assert r"\item Spring: $F = - k \left(\Delta + x\right)$" in source
+    assert r"\item Damper: $F = - c \dot{x}$" in source
+    assert "(seed Eq. 5)" in source and r"\begin{dmath}[label={eq:step3}]" in source
+
+
+def test_document_of_an_sdof_has_no_force_list():
+    source = derive(SDOF(1, 2, 1), x0=1, v0=0).to_document(title="Critical damping")
+    assert r"\section*{Free body}" not in source and r"\title{Critical damping}" in source
