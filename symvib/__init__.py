@@ -23,6 +23,7 @@ from .forced import (
     unbalance_ratio,
 )
 from .forces import Force, damper, harmonic_force, spring, weight
+from .parsing import ParseError, parse
 from .sdof import SDOF, natural_frequency_from_deflection
 from .symbols import coordinate, omega, omega_d, omega_n, r, s, t, zeta
 from .errors import UnsupportedForcingError
@@ -67,4 +68,5 @@ __all__ = [
     "force_transmissibility", "transmissibility_phase", "relative_motion_ratio",
     "relative_motion_phase", "peak_of_transmissibility", "step_response", "impulse_response",
     "duhamel_response", "UnsupportedForcingError",
+    "parse", "ParseError",
 ]
