@@ -19,6 +19,12 @@ gets the secular solution ``-F0 t cos(ωn t + ψ) / (2 m ωn)``. Every result is
 substituted back into its equation (and initial conditions) before it is
 returned.
 
+Arranged to be evaluated (:mod:`symvib.numeric`): the curves in r write
+1 - r² as (1 - r)(1 + r), exact in floating point near resonance, and the
+all-case total response takes the transients that are finite and accurate at
+every ζ (x0 damped_cos + (v0 + σ x0) damped_sinc), so that ``lambdify`` of any
+of them is accurate and raises no warning.
+
 :func:`forced_steps` gives the rows a derivation shows for a forced model.
 """
 
@@ -40,7 +46,7 @@ from .errors import (
     ResonanceError,
     VerificationError,
 )
-from .free import case_model, free_response
+from .free import case_model, free_response, stable_free_response
 from .symbols import r as r_symbol
 from .symbols import t
 from .symbols import zeta as zeta_symbol
@@ -59,6 +65,7 @@ __all__ = [
     "magnification_peak",
     "unbalance_peak",
     "forced_steps",
+    "stable_response",
 ]
 
 
@@ -81,8 +88,13 @@ def _ratio_and_zeta(r, zeta) -> tuple[sp.Expr, sp.Expr]:
     return r, zeta
 
 
+def _detuning(r: sp.Expr) -> sp.Expr:
+    """1 - r², written (1 - r)(1 + r): exact in floating point near r = 1, where 1 - r is."""
+    return (1 - r) * (1 + r)
+
+
 def _denominator(r: sp.Expr, zeta: sp.Expr) -> sp.Expr:
-    return sp.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
+    return sp.sqrt(_detuning(r) ** 2 + (2 * zeta * r) ** 2)
 
 
 def magnification_factor(r, zeta) -> sp.Expr:
@@ -98,7 +110,8 @@ def magnification_factor(r, zeta) -> sp.Expr:
     Returns
     -------
     sympy.Expr
-        ``1 / sqrt((1 - r**2)**2 + (2*zeta*r)**2)``.
+        ``1 / sqrt((1 - r**2)**2 + (2*zeta*r)**2)``, with 1 - r² written
+        (1 - r)(1 + r).
 
     Raises
     ------
@@ -110,12 +123,16 @@ def magnification_factor(r, zeta) -> sp.Expr:
     Notes
     -----
     The steady amplitude over the static deflection F0/k, seed Eq. 35.
+    Written with (1 - r)(1 + r) for 1 - r², so that an evaluator keeps every
+    digit near resonance (1 - r is exact in floating point there, 1 - r**2
+    is not: it would lose ε/(4ζ) relatively at r ≈ 1). At r = 1, ζ = 0 an
+    evaluator gives +inf (the true value).
 
     Examples
     --------
     >>> from symvib import r, zeta
     >>> magnification_factor(r, zeta)
-    1/sqrt(4*r**2*zeta**2 + (1 - r**2)**2)
+    1/sqrt(4*r**2*zeta**2 + (1 - r)**2*(r + 1)**2)
     >>> magnification_factor(1, zeta)
     1/(2*zeta)
     >>> magnification_factor(0.5, 0)
@@ -138,8 +155,8 @@ def phase_angle(r, zeta) -> sp.Expr:
     Returns
     -------
     sympy.Expr
-        ``atan2(2*zeta*r, 1 - r**2)``, in [0, π]: 0 at r = 0, π/2 at r = 1,
-        tending to π above resonance.
+        ``atan2(2*zeta*r, 1 - r**2)``, with 1 - r² written (1 - r)(1 + r),
+        in [0, π]: 0 at r = 0, π/2 at r = 1, tending to π above resonance.
 
     Raises
     ------
@@ -151,20 +168,22 @@ def phase_angle(r, zeta) -> sp.Expr:
     Notes
     -----
     Seed Eq. 36 reads tan φ = 2ζr/(1 - r²); the two-argument arctangent keeps
-    φ in [0, π], as the seed's Fig. 9 draws it.
+    φ in [0, π], as the seed's Fig. 9 draws it. (1 - r)(1 + r) keeps an
+    evaluator exact near r = 1. At r = 1, ζ = 0, where φ is undefined, an
+    evaluator gives atan2(0, 0) = 0.
 
     Examples
     --------
     >>> from symvib import r, zeta
     >>> phase_angle(r, zeta)
-    atan2(2*r*zeta, 1 - r**2)
+    atan2(2*r*zeta, (1 - r)*(r + 1))
     >>> phase_angle(1, 0.1)
     pi/2
     >>> phase_angle(2, 0)
     pi
     """
     r, zeta = _ratio_and_zeta(r, zeta)
-    return sp.atan2(2 * zeta * r, 1 - r**2)
+    return sp.atan2(2 * zeta * r, _detuning(r))
 
 
 def unbalance_ratio(r, zeta) -> sp.Expr:
@@ -180,8 +199,8 @@ def unbalance_ratio(r, zeta) -> sp.Expr:
     Returns
     -------
     sympy.Expr
-        ``r**2 / sqrt((1 - r**2)**2 + (2*zeta*r)**2)``; 1/(2ζ) at r = 1 and
-        tending to 1 for r >> 1.
+        ``r**2 / sqrt((1 - r**2)**2 + (2*zeta*r)**2)`` (1 - r² as
+        (1 - r)(1 + r)); 1/(2ζ) at r = 1 and tending to 1 for r >> 1.
 
     Raises
     ------
@@ -198,7 +217,7 @@ def unbalance_ratio(r, zeta) -> sp.Expr:
     --------
     >>> from symvib import r, zeta
     >>> unbalance_ratio(r, zeta)
-    r**2/sqrt(4*r**2*zeta**2 + (1 - r**2)**2)
+    r**2/sqrt(4*r**2*zeta**2 + (1 - r)**2*(r + 1)**2)
     >>> unbalance_ratio(1, zeta)
     1/(2*zeta)
     """
@@ -760,7 +779,7 @@ def nondimensional_steady_state(model, index: int | None = None) -> Nondimension
     >>> form.static_deflection
     e*m*r**2/M
     >>> form.amplitude
-    e*m*r**2/(M*sqrt(4*r**2*zeta**2 + (1 - r**2)**2))
+    e*m*r**2/(M*sqrt(4*r**2*zeta**2 + (1 - r)**2*(r + 1)**2))
     """
     return steady_state(model).nondimensional(index)
 
@@ -831,12 +850,16 @@ def _initial(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
     return smooth.subs(t, 0), sp.diff(smooth, t).subs(t, 0)
 
 
-def _case_branches(model, x0, v0, case: DampingCase) -> list[tuple[sp.Expr, sp.Basic]]:
+def _case_branches(model, x0, v0, case: DampingCase,
+                   stable: bool = False) -> list[tuple[sp.Expr, sp.Basic]]:
     exact = case_model(model, case)
     static, harmonics = _split_forcing(model.forcing)
     _check_decomposition(model, static, harmonics)
     a, b = sp.Dummy("a", real=True), sp.Dummy("b", real=True)
-    homogeneous = free_response(model, a, b, case=case).rhs          # verified in free.py
+    if stable:                                  # finite and accurate at every ζ (free.py)
+        homogeneous = stable_free_response(model, a, b, case=case)
+    else:
+        homogeneous = free_response(model, a, b, case=case).rhs      # verified in free.py
     fixed = _static_particular(static, exact)
     branches = []
     for combo in itertools.product(*(_particular_options(h, exact) for h in harmonics)):
@@ -870,7 +893,9 @@ def response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
         ``x_0``, ``v_0`` if omitted.
     case : DampingCase or str, optional
         The damping case; decided from the model if omitted. When the model
-        does not decide it, the result is a ``Piecewise`` over the cases.
+        does not decide it, the result is a ``Piecewise`` over the cases,
+        whose underdamped and overdamped transients are the stable formula of
+        :func:`symvib.free.free_response` (finite and accurate at every ζ).
 
     Returns
     -------
@@ -906,18 +931,43 @@ def response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
     >>> response(SDOF(1, 0, 4, 3 * sp.sin(t)), 0, 0)
     Eq(x(t), sin(t) - sin(2*t)/2)
     """
+    return sp.Eq(model.coordinate, _total(model, x0, v0, case, stable=None))
+
+
+def stable_response(model, x0=None, v0=None) -> sp.Expr:
+    """Return the total response arranged to be evaluated at every ζ, decided or not.
+
+    As :func:`response`, but the transient of a case decided by the symbols'
+    assumptions is also the stable one of :func:`symvib.free.stable_free_response`.
+    Used by :meth:`SDOF.evaluator`.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import SDOF, t
+    >>> stable_response(SDOF(1, 0, 4, 3 * sp.sin(t)), 0, 0)
+    sin(t) - sin(2*t)/2
+    """
+    return _total(model, x0, v0, None, stable=True)
+
+
+def _total(model, x0, v0, case, *, stable) -> sp.Expr:
+    """The total response; ``stable=None``: stable transients only in an all-case Piecewise."""
     x0 = sp.Symbol("x_0", real=True) if x0 is None else sympify_strict(x0, what="x0")
     v0 = sp.Symbol("v_0", real=True) if v0 is None else sympify_strict(v0, what="v0")
     for name, value in (("x0", x0), ("v0", v0)):
         if value.has(t) or value.has(model.coordinate):
             raise ModelError(f"{name} must be a constant, got {value}")
+    cases = _cases(model, case)
+    if stable is None:
+        stable = len(cases) > 1
     branches = []
-    for c, cond in _cases(model, case):
-        branches += [(expr, sp.And(cond, sub)) for expr, sub in _case_branches(model, x0, v0, c)]
-    x = model.coordinate
+    for c, cond in cases:
+        branches += [(expr, sp.And(cond, sub))
+                     for expr, sub in _case_branches(model, x0, v0, c, stable)]
     if len(branches) == 1 and branches[0][1] is sp.true:
-        return sp.Eq(x, branches[0][0])
-    return sp.Eq(x, sp.Piecewise(*branches))
+        return branches[0][0]
+    return sp.Piecewise(*branches)
 
 
 # --- derivation steps -------------------------------------------------------

@@ -3,6 +3,14 @@
 Two independent routes: the characteristic equation (Eqs. 17-28), which is
 the default, and ``sympy.dsolve``. Each result is substituted back into its
 equation and initial conditions before it is returned.
+
+A response of one damping case is the textbook's own formula. The all-case
+``Piecewise`` (the case undecided) is arranged to be evaluated: its
+underdamped and overdamped branches are x0 damped_cos(σ, ωn, t) +
+(v0 + σ x0) damped_sinc(σ, ωn, t) (:mod:`symvib.numeric`), one formula that is
+Eq. 25 below critical damping and Eq. 27 above it, finite and accurate at
+every ζ, so that any evaluator of the ``Piecewise`` (``numpy.select``
+computes every branch everywhere) is exact to rounding and raises no warning.
 """
 
 from __future__ import annotations
@@ -13,9 +21,10 @@ from ._sympify import sympify_strict
 from ._verify import is_identically_zero, require_zero
 from .damping import DampingCase, as_case, case_conditions, damping_case
 from .errors import IndeterminateCaseError, ModelError, SymvibTypeError, VerificationError
+from .numeric import damped_cos, damped_sinc
 from .symbols import t
 
-__all__ = ["free_response", "compare_routes", "case_model"]
+__all__ = ["free_response", "compare_routes", "case_model", "stable_free_response"]
 
 _METHODS = ("characteristic", "dsolve")
 _FORMS = ("standard", "amplitude_phase")
@@ -122,13 +131,41 @@ def _verify(model, expr: sp.Expr, x0, v0, case: DampingCase, route: str) -> None
     require_zero(sp.diff(expr, t).subs(t, 0) - v0, what=f"{what} at x'(0)")
 
 
-def _one_case(model, x0, v0, case, method, form) -> sp.Expr:
-    if method == "dsolve":
+def _stable(model, x0, v0, case: DampingCase) -> sp.Expr:
+    """The case's response as an expression finite and accurate at every ζ >= 0.
+
+    Underdamped and overdamped: x0 damped_cos(σ, ωn, t) + (v0 + σ x0)
+    damped_sinc(σ, ωn, t), σ = c/(2m) (Eqs. 25, 27 in one entire formula).
+    Critically damped: Eq. 28. Undamped: Eq. 10, or with a stiffness that may
+    be zero x0 cos ωn t + v0 t sinc(ωn t) (no division by ωn).
+    """
+    wn = model.natural_frequency
+    if case is DampingCase.UNDAMPED and not (wn.is_positive or wn.is_zero):
+        return x0 * sp.cos(wn * t) + v0 * t * sp.sinc(wn * t)
+    if case in (DampingCase.UNDAMPED, DampingCase.CRITICALLY_DAMPED):
+        return _characteristic(model, x0, v0, case, "standard")
+    sigma = sp.factor_terms(model.damping / (2 * model.mass))
+    return x0 * damped_cos(sigma, wn, t) + (v0 + sigma * x0) * damped_sinc(sigma, wn, t)
+
+
+def _one_case(model, x0, v0, case, method, form, stable: bool = False) -> sp.Expr:
+    if stable:
+        expr = _stable(model, x0, v0, case)
+    elif method == "dsolve":
         expr = _dsolve(model, x0, v0, case)
     else:
         expr = _characteristic(model, x0, v0, case, form)
     _verify(model, expr, x0, v0, case, method)
     return expr
+
+
+def _all_cases(model, x0, v0, method, form, stable: bool) -> sp.Piecewise:
+    """The ``Piecewise`` over the cases the model's assumptions allow."""
+    return sp.Piecewise(*[
+        (_one_case(model, x0, v0, c, method, form, stable), cond)
+        for c, cond in case_conditions(model).items()
+        if cond is not sp.false
+    ])
 
 
 def _checked_case(model, case):
@@ -183,7 +220,8 @@ def free_response(model, x0=None, v0=None, *, case=None, method: str = "characte
     case : DampingCase or str, optional
         The damping case; decided from the model if omitted. When the model
         does not decide it, the result is a ``Piecewise`` over the cases its
-        assumptions allow.
+        assumptions allow, whose underdamped and overdamped branches are the
+        stable x0 damped_cos + (v0 + σ x0) damped_sinc (see Notes).
     method : {"characteristic", "dsolve"}
         Build the response from the characteristic roots, or by ``sympy.dsolve``.
     form : {"standard", "amplitude_phase"}
@@ -218,6 +256,15 @@ def free_response(model, x0=None, v0=None, *, case=None, method: str = "characte
     x = (x0 + (v0 + ωn x0) t) e^{-ωn t} (Eq. 28). Overdamped:
     x = A e^{s1 t} + B e^{s2 t} with s1,2 = (-ζ ± sqrt(ζ² - 1)) ωn (Eqs. 24, 27).
 
+    The all-case ``Piecewise`` (characteristic route, standard form) is
+    written to be evaluated: x0 damped_cos(σ, ωn, t) + (v0 + σ x0)
+    damped_sinc(σ, ωn, t) with σ = c/(2m) in its underdamped and overdamped
+    branches, which ``.rewrite(cos)`` and ``.rewrite(exp)`` turn into the
+    formulas above; its other branches are Eqs. 10 and 28. Every branch is
+    finite at every ζ, so ``lambdify`` of it is accurate for every ζ and
+    raises no warning. The dsolve route and the amplitude-phase form give the
+    textbook branches (the amplitude-phase form is singular at ζ = 1).
+
     Examples
     --------
     >>> import sympy as sp
@@ -245,12 +292,33 @@ def free_response(model, x0=None, v0=None, *, case=None, method: str = "characte
     x = model.coordinate
     if decided is not None:
         return sp.Eq(x, _one_case(model, x0, v0, decided, method, form))
-    branches = [
-        (_one_case(model, x0, v0, c, method, form), cond)
-        for c, cond in case_conditions(model).items()
-        if cond is not sp.false
-    ]
-    return sp.Eq(x, sp.Piecewise(*branches))
+    stable = method == "characteristic" and form == "standard"
+    return sp.Eq(x, _all_cases(model, x0, v0, method, form, stable))
+
+
+def stable_free_response(model, x0=None, v0=None, *, case=None) -> sp.Expr:
+    """Return the free response arranged to be evaluated at every ζ, decided or not.
+
+    Like :func:`free_response`, but a case given, or decided by the symbols'
+    assumptions (say ζ = 1 + p, p > 0), also gets the stable formula, not the
+    textbook one; an undecided case gives the all-case ``Piecewise``. Used by
+    :meth:`SDOF.evaluator` and the total response. Verified by substitution
+    like every response.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import SDOF
+    >>> p, w = sp.symbols("p omega_n", positive=True)
+    >>> stable_free_response(SDOF(1, 2 * (1 + p) * w, w**2), 1, 0)
+    omega_n*(p + 1)*damped_sinc(omega_n*(p + 1), omega_n, t) + damped_cos(omega_n*(p + 1), omega_n, t)
+    """
+    x0 = _initial_value(x0, "x0", model)
+    v0 = _initial_value(v0, "v0", model)
+    decided = _checked_case(model, case)
+    if decided is not None:
+        return _one_case(model, x0, v0, decided, "characteristic", "standard", stable=True)
+    return _all_cases(model, x0, v0, "characteristic", "standard", stable=True)
 
 
 def compare_routes(model, x0=None, v0=None, *, case=None) -> bool:

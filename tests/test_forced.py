@@ -237,13 +237,18 @@ def test_steady_state_latex():
 
 
 def test_eq35_magnification_factor_exact():
-    """Eq. 35: Xk/F0 = 1 / sqrt((1 − r²)² + (2ζr)²)."""
-    assert magnification_factor(r, zeta) == 1 / sp.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
+    """Eq. 35: Xk/F0 = 1 / sqrt((1 − r²)² + (2ζr)²), 1 − r² written (1 − r)(1 + r)."""
+    curve = magnification_factor(r, zeta)
+    assert curve == 1 / sp.sqrt(((1 - r) * (1 + r)) ** 2 + (2 * zeta * r) ** 2)
+    # the radicand is the seed's, exactly
+    assert sp.expand(curve**-2) == sp.expand((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
 
 
 def test_eq36_phase_angle_exact():
-    """Eq. 36: tan φ = 2ζr/(1 − r²), φ = atan2(2ζr, 1 − r²)."""
-    assert phase_angle(r, zeta) == sp.atan2(2 * zeta * r, 1 - r**2)
+    """Eq. 36: tan φ = 2ζr/(1 − r²), φ = atan2(2ζr, 1 − r²) with 1 − r² as (1 − r)(1 + r)."""
+    assert phase_angle(r, zeta) == sp.atan2(2 * zeta * r, (1 - r) * (1 + r))
+    y, x_ = phase_angle(r, zeta).args
+    assert y == 2 * zeta * r and sp.expand(x_) == 1 - r**2
     assert sp.simplify(sp.tan(phase_angle(r, zeta)) - 2 * zeta * r / (1 - r**2)) == 0
 
 
@@ -366,7 +371,9 @@ def test_eq39_unbalance_phase():
 
 def test_eq40_unbalance_ratio():
     """Eq. 40: M X/(m e) = r² / sqrt((1 − r²)² + (2ζr)²), in the model and back."""
-    assert unbalance_ratio(r, zeta) == r**2 / sp.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
+    curve = unbalance_ratio(r, zeta)
+    assert curve == r**2 / sp.sqrt(((1 - r) * (1 + r)) ** 2 + (2 * zeta * r) ** 2)
+    assert sp.expand((r**2 / curve) ** 2) == sp.expand((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
     form = UNBALANCE.nondimensional_steady_state()
     assert form.static_deflection == me * e * r**2 / M
     assert sp.simplify(form.amplitude * M / (me * e) - unbalance_ratio(r, zeta)) == 0

@@ -423,8 +423,15 @@ def test_piecewise_positive_damping_drops_undamped():
     assert isinstance(pw, sp.Piecewise)
     conditions = [cond for _, cond in pw.args]
     assert conditions == [c < cc, sp.Eq(c, cc), c > cc]
-    expected = [model.free_response(x0, v0, case=case).rhs for case in (UD, CD, OD)]
-    assert [branch for branch, _ in pw.args] == expected
+    underdamped, critical, overdamped = (model.free_response(x0, v0, case=case).rhs
+                                         for case in (UD, CD, OD))
+    (stable_below, _), (at_critical, _), (stable_above, _) = pw.args
+    # the branches are arranged to be evaluated (symvib.numeric): one formula below and
+    # above critical damping, exactly Eq. 25 and Eq. 27 once rewritten
+    assert stable_below == stable_above
+    assert sp.expand(stable_below.rewrite(sp.cos) - underdamped) == 0
+    assert sp.expand(stable_above.rewrite(sp.exp) - overdamped) == 0
+    assert at_critical == critical
 
 
 def test_piecewise_nonnegative_damping_keeps_undamped():
@@ -511,7 +518,8 @@ def test_free_mass_nonnegative_damping_piecewise():
     assert pw.args[0] == (x0 + v0 * t, sp.Eq(c_nonneg, 0))
     branch, cond = pw.args[-1]
     assert cond == (c_nonneg > 0)
-    assert same(branch, x0 + m * v0 / c_nonneg * (1 - sp.exp(-c_nonneg * t / m)))
+    # the branch is arranged to be evaluated (symvib.numeric); rewritten, it is the drift
+    assert same(branch.rewrite(sp.exp), x0 + m * v0 / c_nonneg * (1 - sp.exp(-c_nonneg * t / m)))
     assert_solves(m, c_nonneg, 0, sp.Eq(x, branch))
 
 

@@ -1,0 +1,1194 @@
+"""Fast, accurate numeric evaluators of symvib's expressions, and the stable forms they rest on.
+
+Design
+------
+The textbook formulas fail in floating point: the underdamped Eq. 25 has
+sqrt(4km - c²), NaN above critical damping; its sin(ωd t)/ωd is 0/0 at ζ = 1;
+the overdamped root s1 = (-c + sqrt(c² - 4km))/(2m) of Eq. 19 cancels
+catastrophically for ζ >> 1, and the two exponentials A e^{s1 t} + B e^{s2 t}
+of Eq. 27 cancel near ζ = 1 (A ≈ -B ≈ 1/sqrt(ζ - 1)). And ``sympy.lambdify``
+prints a ``Piecewise`` as ``numpy.select``, which evaluates *every* branch at
+every point, so one bad branch spoils the others with warnings.
+
+symvib therefore writes the free response of every ζ with two entire functions
+of σ = c/(2m) and ωn = sqrt(k/m) (SymPy ``Function`` subclasses):
+
+    damped_cos(σ, ωn, t)  = e^{-σt} cosh(t sqrt(σ² - ωn²))            (= e^{-σt} cos ωd t)
+    damped_sinc(σ, ωn, t) = e^{-σt} sinh(t sqrt(σ² - ωn²))/sqrt(σ² - ωn²)  (= e^{-σt} sin(ωd t)/ωd)
+
+    x(t) = x0 damped_cos(σ, ωn, t) + (v0 + σ x0) damped_sinc(σ, ωn, t)
+
+which is Eq. 25 for ζ < 1, Eq. 28 at ζ = 1 (where damped_sinc = t e^{-σt}) and
+Eqs. 20, 27 for ζ > 1. They are closed under d/dt (d/dt damped_cos =
+-σ damped_cos + (σ² - ωn²) damped_sinc, d/dt damped_sinc = damped_cos -
+σ damped_sinc), so a response written with them is verified by substitution
+as it stands; ``.rewrite(cos)`` / ``.rewrite(exp)`` give the textbook forms
+(the tests prove them equal to Eqs. 25-28); with numbers for σ and ωn they
+evaluate to those forms. Each carries its own printer methods
+(``_numpycode``, ``_pythoncode``, ``_mpmathcode``, ``_jaxcode``,
+``_cupycode``, ``_numexprcode``): *any* lambdify of them calls a kernel that
+takes, per point, the side of ζ = 1 it is on, with
+
+    ζ ≤ 1:  e^{-σt} cos(ωd t),  e^{-σt} sin(ωd t)/ωd  (t e^{-σt} where ωd = 0)
+    ζ > 1:  s1 = -ωn²/(σ + β) (no cancellation), β = sqrt(σ² - ωn²),
+            (e^{s1 t} + e^{-(σ+β) t})/2,  -e^{s1 t} expm1(-2βt)/(2β)
+
+so each is finite and warning-free at every ζ ≥ 0 and accurate to a few ulps.
+The all-case ``Piecewise`` of :func:`symvib.free.free_response` uses them in
+its underdamped and overdamped branches (the critically damped and undamped
+branches are the textbook ones, finite everywhere), so even ``numpy.select``
+evaluating every branch stays exact and silent. The steady state in r and ζ is
+written with (1 - r)(1 + r) for 1 - r² (exact near r = 1); see
+:mod:`symvib.forced`.
+
+:func:`evaluator` builds on ``sympy.lambdify`` (common subexpressions
+eliminated) and adds speed, not accuracy: a ``Piecewise`` is printed lazily
+(with scalar parameters only the branch that holds is computed, with arrays
+every branch that some point needs); x0 damped_cos + b damped_sinc is one
+kernel call sharing its exponential; scalar factors of a product with t are
+grouped, ``t*(c/(2*m))``, so that each costs one pass over the array; And/Or
+broadcast (SymPy's ``logical_and.reduce`` fails on conditions of different
+shapes). So the all-case response costs what the hand-written formula of one
+case does. A division by an exact zero, which in symvib's expressions happens
+only at a true pole (the undamped resonance r = 1, ζ = 0), gives ±inf without
+numpy's warning; NaN-producing operations and overflow still warn.
+:func:`model_evaluator` (``SDOF.evaluator``) binds a numeric model's m, c, k
+as parameters with defaults, so its numbers meet the stable form at call time
+instead of selecting, when substituted, the textbook formula of one case.
+
+Floating point still bounds what any evaluator can do: a phase ωd t is rounded
+to the double nearest it, so far out in time (ωn t ~ 1e6) the error grows as
+ε ωn t; and the dimensional amplitude F0/sqrt((k - mω²)² + (cω)²) inherits
+the rounding of m ω² near resonance (relative error ε k/|k - mω²|), which the
+nondimensional forms in r avoid.
+
+Examples
+--------
+>>> import sympy as sp
+>>> from symvib import t
+>>> s, w = sp.symbols("sigma omega", positive=True)
+>>> damped_cos(s, w, t).diff(t)
+-sigma*damped_cos(sigma, omega, t) + (-omega**2 + sigma**2)*damped_sinc(sigma, omega, t)
+>>> damped_sinc(1, 1, t)
+t*exp(-t)
+>>> f = evaluator(damped_sinc(s, w, t), [t, s, w])
+>>> float(f(2.0, 1.0, 1.0))                       # ζ = 1 exactly: t e^{-t}
+0.2706705664732254
+"""
+
+from __future__ import annotations
+
+import ast
+import builtins
+import inspect
+import itertools
+import keyword
+import linecache
+import math
+from dataclasses import dataclass, field
+
+import mpmath
+import numpy as np
+import sympy as sp
+from sympy.core.logic import fuzzy_and
+from sympy.printing.lambdarepr import NumExprPrinter
+from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.pycode import PythonCodePrinter
+
+from .errors import EvaluatorError, SymvibTypeError
+from .symbols import t as time
+
+__all__ = ["damped_cos", "damped_sinc", "Evaluator", "evaluator", "model_evaluator"]
+
+
+# --- the stable functions ------------------------------------------------------
+
+
+def _textbook(kind: str, sigma: sp.Expr, omega: sp.Expr, t: sp.Expr, sign: int) -> sp.Expr:
+    """The elementary form of damped_cos / damped_sinc on one side of ζ = 1.
+
+    ``sign`` is that of σ² - ω²: -1 trigonometric (Eq. 25), 0 critical (Eq. 28),
+    +1 the two exponentials of Eqs. 20, 27.
+    """
+    decay = sp.exp(-sigma * t)
+    if sign == 0:
+        return decay if kind == "cos" else t * decay
+    if sign < 0:
+        wd = sp.sqrt(sp.factor_terms(sp.together(omega**2 - sigma**2)))
+        return decay * sp.cos(wd * t) if kind == "cos" else decay * sp.sin(wd * t) / wd
+    beta = sp.sqrt(sp.factor_terms(sp.together(sigma**2 - omega**2)))
+    slow, fast = sp.exp((-sigma + beta) * t), sp.exp((-sigma - beta) * t)
+    return (slow + fast) / 2 if kind == "cos" else (slow - fast) / (2 * beta)
+
+
+def _numeric_sign(sigma: sp.Expr, omega: sp.Expr):
+    """The sign of σ² - ω² for numbers σ, ω >= 0 (None if undecided or not numbers)."""
+    if not (sigma.is_number and omega.is_number):
+        return None
+    difference = sigma**2 - omega**2
+    if difference.is_zero:
+        return 0
+    if difference.is_positive:
+        return 1
+    if difference.is_negative:
+        return -1
+    return None
+
+
+class _DampedFunction(sp.Function):
+    """Common part of :class:`damped_cos` and :class:`damped_sinc`."""
+
+    nargs = 3
+    _kind = ""
+    _at_zero = sp.S.One
+
+    @classmethod
+    def eval(cls, sigma, omega, t):
+        if t.is_zero:
+            return cls._at_zero
+        sign = _numeric_sign(sigma, omega)
+        if sign is not None:
+            return _textbook(cls._kind, sigma, omega, t, sign)
+        return None
+
+    def _eval_is_extended_real(self):
+        return fuzzy_and(a.is_extended_real for a in self.args)
+
+    def _eval_rewrite_as_cos(self, sigma, omega, t, **hints):
+        return _textbook(self._kind, sigma, omega, t, -1)
+
+    _eval_rewrite_as_sin = _eval_rewrite_as_cos
+
+    def _eval_rewrite_as_exp(self, sigma, omega, t, **hints):
+        return _textbook(self._kind, sigma, omega, t, 1)
+
+    def _eval_rewrite_as_cosh(self, sigma, omega, t, **hints):
+        beta = sp.sqrt(sp.factor_terms(sp.together(sigma**2 - omega**2)))
+        if self._kind == "cos":
+            return sp.exp(-sigma * t) * sp.cosh(beta * t)
+        return sp.exp(-sigma * t) * sp.sinh(beta * t) / beta
+
+    _eval_rewrite_as_sinh = _eval_rewrite_as_cosh
+
+    def _eval_evalf(self, prec):
+        values = [a.evalf(prec) for a in self.args]
+        if not all(v.is_Number and v.is_extended_real for v in values):
+            return self.func(*values)
+        kernel = _KERNELS[(self._kind, "mpmath")]
+        with mpmath.workprec(prec):
+            result = kernel(*(mpmath.mpf(v) for v in values))
+        return sp.Float(result, precision=prec)
+
+    # --- printing for lambdify: each backend calls its kernel --------------
+
+    def _call(self, printer, backend: str) -> str:
+        name = printer._module_format(f"symvib.numeric.{type(self).__name__}_{backend}")
+        return f"{name}({', '.join(printer._print(a) for a in self.args)})"
+
+    def _numpycode(self, printer):
+        return self._call(printer, "numpy")
+
+    def _pythoncode(self, printer):
+        return self._call(printer, "math")
+
+    def _mpmathcode(self, printer):
+        return self._call(printer, "mpmath")
+
+    def _jaxcode(self, printer):
+        return self._call(printer, "jax")
+
+    def _cupycode(self, printer):
+        return self._call(printer, "cupy")
+
+    def _sympycode(self, printer):
+        name = printer._module_format(f"symvib.numeric.{type(self).__name__}")
+        return f"{name}({', '.join(printer._print(a) for a in self.args)})"
+
+    def _numexprcode(self, printer):
+        s, w, t = (f"({printer._print(a)})" for a in self.args)
+        return _numexpr_source(self._kind, s, w, t)
+
+
+class damped_cos(_DampedFunction):
+    r"""e^{-σt} cos(ωd t), ωd = sqrt(ω² - σ²), continued to every σ >= 0 (cosh above ω).
+
+    An entire function of σ² - ω²: e^{-σt} cosh(t sqrt(σ² - ω²)). At t = 0 it
+    is 1; with numbers for σ and ω it evaluates to the elementary form of its
+    side of critical damping (σ = ω). Printed for lambdify as a call of a
+    kernel that is accurate and finite for every σ, ω >= 0.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import t
+    >>> damped_cos(0, 2, t)
+    cos(2*t)
+    >>> s, w = sp.symbols("sigma omega", positive=True)
+    >>> damped_cos(s, w, t).rewrite(sp.exp)
+    exp(t*(-sigma - sqrt(-omega**2 + sigma**2)))/2 + exp(t*(-sigma + sqrt(-omega**2 + sigma**2)))/2
+    """
+
+    _kind = "cos"
+    _at_zero = sp.S.One
+
+    def fdiff(self, argindex=3):
+        s, w, t = self.args
+        cos_, sinc_ = damped_cos(s, w, t), damped_sinc(s, w, t)
+        if argindex == 3:
+            return -s * cos_ + (s**2 - w**2) * sinc_
+        if argindex == 1:
+            return -t * cos_ + s * t * sinc_
+        if argindex == 2:
+            return -w * t * sinc_
+        raise sp.ArgumentIndexError(self, argindex)
+
+
+class damped_sinc(_DampedFunction):
+    r"""e^{-σt} sin(ωd t)/ωd, ωd = sqrt(ω² - σ²), continued to every σ >= 0.
+
+    An entire function of σ² - ω²: e^{-σt} sinh(t sqrt(σ² - ω²))/sqrt(σ² - ω²),
+    equal to t e^{-σt} at σ = ω (critical damping) — the unit impulse response
+    of x'' + 2σx' + ω²x = 0 times the mass. At t = 0 it is 0.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import t
+    >>> damped_sinc(0, 2, t)
+    sin(2*t)/2
+    >>> s, w = sp.symbols("sigma omega", positive=True)
+    >>> damped_sinc(s, w, t).rewrite(sp.cos)
+    exp(-sigma*t)*sin(t*sqrt(omega**2 - sigma**2))/sqrt(omega**2 - sigma**2)
+    """
+
+    _kind = "sinc"
+    _at_zero = sp.S.Zero
+
+    def fdiff(self, argindex=3):
+        s, w, t = self.args
+        if argindex == 3:
+            return damped_cos(s, w, t) - s * self
+        return super().fdiff(argindex)
+
+
+# --- kernels -------------------------------------------------------------------
+#
+# ζ ≤ 1 (d = σ² - ω² ≤ 0): trigonometric; ζ > 1: the slow root s1 = -ω²/(σ + β)
+# and the difference of the exponentials through expm1. Physical σ ≥ 0.
+
+
+def _np_trig(kind, s, nd, t):
+    """``kind`` for d ≤ 0 (``nd`` = -d ≥ 0), numpy."""
+    wd = np.sqrt(nd)
+    decay = np.exp(-s * t)
+    if kind == "cos":
+        return decay * np.cos(wd * t)
+    if wd.ndim == 0:
+        return decay * (np.sin(wd * t) / wd if wd > 0 else t)
+    oscillating = wd > 0
+    safe = np.where(oscillating, wd, 1.0)
+    return decay * np.where(oscillating, np.sin(wd * t) / safe, t)
+
+
+def _np_hyperbolic(kind, s, w, d, t):
+    """``kind`` for d > 0, numpy: no cancellation in s1, none in e^{s1 t} - e^{s2 t}."""
+    beta = np.sqrt(d)
+    total = s + beta                               # > 0: σ ≥ 0 and β > 0
+    slow = -(w * w) / total                        # s1 = -σ + β, without cancellation
+    if kind == "cos":
+        return 0.5 * (np.exp(slow * t) + np.exp(-total * t))
+    return -np.exp(slow * t) * np.expm1(-2.0 * beta * t) / (2.0 * beta)
+
+
+def _np_kernel(kind, sigma, omega, t):
+    s = np.asarray(sigma, dtype=float)
+    w = np.asarray(omega, dtype=float)
+    t = np.asarray(t, dtype=float)
+    d = (s - w) * (s + w)
+    under = d <= 0
+    if under.ndim == 0 or under.all():
+        if under.all():
+            return _np_trig(kind, s, -d, t)
+        return _np_hyperbolic(kind, s, w, d, t)
+    if not under.any():
+        return _np_hyperbolic(kind, s, w, d, t)
+    shape = np.broadcast_shapes(s.shape, w.shape, t.shape)
+    s_, w_, d_, t_, under_ = (np.broadcast_to(a, shape) for a in (s, w, d, t, under))
+    over_ = ~under_
+    out = np.empty(shape)
+    out[under_] = _np_trig(kind, s_[under_], -d_[under_], t_[under_])
+    out[over_] = _np_hyperbolic(kind, s_[over_], w_[over_], d_[over_], t_[over_])
+    return out
+
+
+def damped_cos_numpy(sigma, omega, t):
+    """numpy kernel of :class:`damped_cos`, broadcasting over all three arguments."""
+    return _np_kernel("cos", sigma, omega, t)
+
+
+def damped_sinc_numpy(sigma, omega, t):
+    """numpy kernel of :class:`damped_sinc`, broadcasting over all three arguments."""
+    return _np_kernel("sinc", sigma, omega, t)
+
+
+def damped_pair_numpy(sigma, omega, t, a, b):
+    """a damped_cos + b damped_sinc in one pass (one exponential): what symvib.evaluator calls.
+
+    Above critical damping as e^{s1 t} (a (2 + E)/2 - b E/(2β)), E = expm1(-2βt) in
+    [-1, 0]: both terms of one sign for a free response, so nothing cancels.
+    """
+    s = np.asarray(sigma, dtype=float)
+    w = np.asarray(omega, dtype=float)
+    d = (s - w) * (s + w)
+    if d.ndim == 0:
+        return _pair(s, w, d, np.asarray(t, dtype=float), a, b, bool(d <= 0))
+    under = d <= 0
+    if under.all() or not under.any():
+        return _pair(s, w, d, np.asarray(t, dtype=float), a, b, bool(under.all()))
+    shape = np.broadcast_shapes(s.shape, np.shape(t), np.shape(a), np.shape(b))
+    s_, w_, d_, t_, a_, b_, under_ = (np.broadcast_to(x, shape)
+                                      for x in (s, w, d, t, a, b, under))
+    out = np.empty(shape)
+    for mask, side in ((under_, True), (~under_, False)):
+        out[mask] = _pair(s_[mask], w_[mask], d_[mask], t_[mask], a_[mask], b_[mask], side)
+    return out
+
+
+def _pair(s, w, d, t, a, b, trigonometric: bool):
+    if trigonometric:
+        wd = np.sqrt(-d)
+        if wd.ndim == 0:
+            wave = np.sin(wd * t) * (b / wd) if wd > 0 else t * b
+        else:
+            oscillating = wd > 0
+            wave = np.where(oscillating, np.sin(wd * t) * (b / np.where(oscillating, wd, 1.0)),
+                            t * b)
+        return np.exp(-s * t) * (a * np.cos(wd * t) + wave)
+    beta = np.sqrt(d)
+    slow = -(w * w) / (s + beta)
+    e = np.expm1(-2.0 * beta * t)
+    return np.exp(slow * t) * (a * (1.0 + 0.5 * e) - e * (b / (2.0 * beta)))
+
+
+def damped_cos_math(sigma, omega, t):
+    """Scalar kernel of :class:`damped_cos` (``math``; numba compiles it as it is)."""
+    d = (sigma - omega) * (sigma + omega)
+    if d <= 0.0:
+        return math.exp(-sigma * t) * math.cos(math.sqrt(-d) * t)
+    beta = math.sqrt(d)
+    total = sigma + beta
+    return 0.5 * (math.exp(-(omega * omega) / total * t) + math.exp(-total * t))
+
+
+def damped_sinc_math(sigma, omega, t):
+    """Scalar kernel of :class:`damped_sinc` (``math``; numba compiles it as it is)."""
+    d = (sigma - omega) * (sigma + omega)
+    if d <= 0.0:
+        wd = math.sqrt(-d)
+        wave = math.sin(wd * t) / wd if wd > 0.0 else t
+        return math.exp(-sigma * t) * wave
+    beta = math.sqrt(d)
+    slow = -(omega * omega) / (sigma + beta)
+    return -math.exp(slow * t) * math.expm1(-2.0 * beta * t) / (2.0 * beta)
+
+
+def damped_cos_mpmath(sigma, omega, t):
+    """mpmath kernel of :class:`damped_cos`, at the working precision."""
+    sigma, omega, t = (mpmath.mpf(a) for a in (sigma, omega, t))
+    d = (sigma - omega) * (sigma + omega)
+    if d <= 0:
+        return mpmath.exp(-sigma * t) * mpmath.cos(mpmath.sqrt(-d) * t)
+    total = sigma + mpmath.sqrt(d)
+    return (mpmath.exp(-(omega**2) / total * t) + mpmath.exp(-total * t)) / 2
+
+
+def damped_sinc_mpmath(sigma, omega, t):
+    """mpmath kernel of :class:`damped_sinc`, at the working precision."""
+    sigma, omega, t = (mpmath.mpf(a) for a in (sigma, omega, t))
+    d = (sigma - omega) * (sigma + omega)
+    if d <= 0:
+        wd = mpmath.sqrt(-d)
+        wave = mpmath.sin(wd * t) / wd if wd > 0 else t
+        return mpmath.exp(-sigma * t) * wave
+    beta = mpmath.sqrt(d)
+    slow = -(omega**2) / (sigma + beta)
+    return -mpmath.exp(slow * t) * mpmath.expm1(-2 * beta * t) / (2 * beta)
+
+
+def _xp_kernel(xp, kind, s, w, t):
+    """Array-module kernel without in-place updates (JAX, CuPy): both sides, then where."""
+    d = (s - w) * (s + w)
+    under = d <= 0
+    wd = xp.sqrt(xp.where(under, -d, 0.0))
+    beta = xp.sqrt(xp.where(under, 0.0, d))
+    total = xp.where(under, 1.0, s + beta)
+    slow = xp.where(under, 0.0, -(w * w) / total)
+    decay = xp.exp(-s * t)
+    if kind == "cos":
+        return xp.where(under, decay * xp.cos(wd * t),
+                        0.5 * (xp.exp(slow * t) + xp.exp(-total * t)))
+    safe_wd = xp.where(wd > 0, wd, 1.0)
+    safe_beta = xp.where(under, 1.0, beta)
+    trig = decay * xp.where(wd > 0, xp.sin(wd * t) / safe_wd, t)
+    hyperbolic = -xp.exp(slow * t) * xp.expm1(-2.0 * safe_beta * t) / (2.0 * safe_beta)
+    return xp.where(under, trig, hyperbolic)
+
+
+def _module(name):
+    import importlib
+
+    return importlib.import_module(name)
+
+
+def damped_cos_jax(sigma, omega, t):
+    """JAX kernel of :class:`damped_cos`."""
+    return _xp_kernel(_module("jax.numpy"), "cos", sigma, omega, t)
+
+
+def damped_sinc_jax(sigma, omega, t):
+    """JAX kernel of :class:`damped_sinc`."""
+    return _xp_kernel(_module("jax.numpy"), "sinc", sigma, omega, t)
+
+
+def damped_cos_cupy(sigma, omega, t):
+    """CuPy kernel of :class:`damped_cos`."""
+    return _xp_kernel(_module("cupy"), "cos", sigma, omega, t)
+
+
+def damped_sinc_cupy(sigma, omega, t):
+    """CuPy kernel of :class:`damped_sinc`."""
+    return _xp_kernel(_module("cupy"), "sinc", sigma, omega, t)
+
+
+def _numexpr_source(kind: str, s: str, w: str, t: str) -> str:
+    """numexpr's text of the kernel: both sides with safe arguments, joined by where."""
+    d = f"(({s} - {w})*({s} + {w}))"
+    under = f"({d} <= 0)"
+    wd = f"sqrt(where({under}, -{d}, 0))"
+    beta = f"sqrt(where({under}, 0, {d}))"
+    total = f"where({under}, 1, {s} + {beta})"
+    slow = f"where({under}, 0, -({w})**2/{total})"
+    decay = f"exp(-{s}*{t})"
+    if kind == "cos":
+        return (f"where({under}, {decay}*cos({wd}*{t}), "
+                f"0.5*(exp({slow}*{t}) + exp(-{total}*{t})))")
+    safe_wd = f"where({wd} > 0, {wd}, 1)"
+    safe_beta = f"where({under}, 1, {beta})"
+    trig = f"{decay}*where({wd} > 0, sin({wd}*{t})/{safe_wd}, {t})"
+    hyperbolic = f"-exp({slow}*{t})*expm1(-2*{safe_beta}*{t})/(2*{safe_beta})"
+    return f"where({under}, {trig}, {hyperbolic})"
+
+
+def _where_form(kind: str, s: sp.Expr, w: sp.Expr, t: sp.Expr) -> sp.Expr:
+    """The kernel as a SymPy expression of ``Piecewise`` (printed ``where``) for numexpr.
+
+    Both sides computed with safe arguments, so that common subexpressions are
+    shared (lambdify's cse) instead of repeated in numexpr's text.
+    """
+    from sympy.codegen.cfunctions import expm1
+
+    d = (s - w) * (s + w)
+    under, over = d <= 0, d > 0
+    wd = sp.sqrt(sp.Piecewise((-d, under), (0, True)))
+    beta = sp.sqrt(sp.Piecewise((d, over), (0, True)))
+    total = sp.Piecewise((s + beta, over), (1, True))
+    slow = -w**2 / total
+    decay = sp.exp(-s * t)
+    if kind == "cos":
+        return sp.Piecewise((decay * sp.cos(wd * t), under),
+                            ((sp.exp(slow * t) + sp.exp(-total * t)) / 2, True))
+    oscillating = wd > 0
+    wave = sp.Piecewise((sp.sin(wd * t) / sp.Piecewise((wd, oscillating), (1, True)), oscillating),
+                        (t, True))
+    safe_beta = sp.Piecewise((beta, over), (1, True))
+    return sp.Piecewise((decay * wave, under),
+                        (-sp.exp(slow * t) * expm1(-2 * safe_beta * t) / (2 * safe_beta), True))
+
+
+_KERNELS = {
+    ("cos", "mpmath"): damped_cos_mpmath,
+    ("sinc", "mpmath"): damped_sinc_mpmath,
+    ("cos", "math"): damped_cos_math,
+    ("sinc", "math"): damped_sinc_math,
+}
+
+
+def sinc_math(x):
+    """sin(x)/x, 1 at 0 (scalar, for the ``math`` printer and numba)."""
+    return math.sin(x) / x if x != 0.0 else 1.0
+
+
+def piecewise_numpy(*pairs):
+    """``Piecewise`` with lazy branches: ``pairs`` of (condition, thunk of the branch).
+
+    With scalar conditions only the first branch that holds is computed; with
+    arrays, every branch that holds somewhere, combined as ``numpy.select``
+    does (NaN where no condition holds).
+    """
+    chosen, left = [], np.asarray(True)
+    for condition, branch in pairs:
+        condition = np.asarray(condition, dtype=bool)
+        hit = condition & left
+        if hit.any():
+            if hit.ndim == 0 and not chosen:
+                return branch()
+            chosen.append((hit, branch()))
+        left = left & ~condition
+        if not left.any():
+            break
+    if not chosen:
+        return np.nan
+    return np.select([c for c, _ in chosen], [v for _, v in chosen], default=np.nan)
+
+
+# --- printers --------------------------------------------------------------------
+
+
+class _Coefficient(sp.Function):
+    """A product of scalar factors, kept together so that it is computed before the array."""
+
+    nargs = 1
+
+
+def _group_coefficients(expr: sp.Expr, array: sp.Symbol) -> sp.Expr:
+    """Each product ``c*t/(2*m)`` as ``t*(c/(2*m))``: one array operation, not three.
+
+    numpy evaluates a product left to right; with t an array and the rest
+    scalars, every factor after t costs a pass over the array. Grouping the
+    scalar factors (and letting cse share them) makes the evaluator of a
+    formula as fast as the same formula written by hand.
+    """
+    def group(e):
+        varying = [a for a in e.args if a.has(array)]
+        fixed = [a for a in e.args if not a.has(array)]
+        if not varying or len(fixed) < 2:
+            return e
+        return sp.Mul(*varying, _Coefficient(sp.Mul(*fixed)))
+
+    return expr.replace(lambda e: e.is_Mul, group)
+
+
+class _NumPyPrinter(NumPyPrinter):
+    """lambdify's numpy printer, with a lazy ``Piecewise``, and And/Or of any shapes.
+
+    (SymPy prints ``And(a, b)`` as ``logical_and.reduce((a, b))``, which fails
+    when a and b have different shapes, as a condition on c and one on ω do.)
+    """
+
+    def _print__Coefficient(self, expr):
+        return f"({self._print(expr.args[0])})"
+
+    def _print_Add(self, expr):
+        """a damped_cos(p) + b damped_sinc(p) as one kernel call (one exponential, not two)."""
+        pairs = {}
+        for term in expr.args:
+            coefficient, functions = term.as_independent(damped_cos, damped_sinc, as_Add=False)
+            if isinstance(functions, (damped_cos, damped_sinc)):
+                pairs.setdefault(functions.args, {})[type(functions)] = (term, coefficient)
+        fused, used = [], set()
+        for args, found in pairs.items():
+            if len(found) == 2:
+                (cos_term, a), (sinc_term, b) = found[damped_cos], found[damped_sinc]
+                used |= {cos_term, sinc_term}
+                name = self._module_format("symvib.numeric.damped_pair_numpy")
+                fused.append(f"{name}({', '.join(self._print(x) for x in (*args, a, b))})")
+        if not fused:
+            return super()._print_Add(expr)
+        rest = [term for term in expr.args if term not in used]
+        return " + ".join(fused + ([f"({self._print(sp.Add(*rest))})"] if rest else []))
+
+    def _print_And(self, expr):
+        return self._nested(expr, "logical_and")
+
+    def _print_Or(self, expr):
+        return self._nested(expr, "logical_or")
+
+    def _nested(self, expr, name):
+        function = self._module_format(f"{self._module}.{name}")
+        code = self._print(expr.args[0])
+        for arg in expr.args[1:]:
+            code = f"{function}({code}, {self._print(arg)})"
+        return code
+
+    def _print_Piecewise(self, expr):
+        pairs = ", ".join(
+            f"({self._print(cond)}, lambda: ({self._print(value)}))" for value, cond in expr.args
+        )
+        return f"{self._module_format('symvib.numeric.piecewise_numpy')}({pairs})"
+
+
+class _ScalarPrinter(PythonCodePrinter):
+    """lambdify's ``math`` printer, with sinc, and NaN (not None) where no case holds."""
+
+    def _print_sinc(self, expr):
+        return f"{self._module_format('symvib.numeric.sinc_math')}({self._print(expr.args[0])})"
+
+    def _print_Piecewise(self, expr):
+        code = super()._print_Piecewise(expr)
+        if code.endswith(" else None)"):
+            code = code[: -len(" else None)")] + f" else {self._module_format('math.nan')})"
+        return code
+
+
+class _NumExprPrinter(NumExprPrinter):
+    """lambdify's numexpr printer: sinc, expm1, &/|/~, names of common subexpressions."""
+
+    def doprint(self, expr, *args, **kwargs):
+        if isinstance(expr, sp.Symbol):            # the left side of ``u0 = evaluate(...)``
+            return expr.name
+        return super().doprint(expr, *args, **kwargs)
+
+    def _print_And(self, expr):
+        return "(" + " & ".join(f"({self._print(a)})" for a in expr.args) + ")"
+
+    def _print_Or(self, expr):
+        return "(" + " | ".join(f"({self._print(a)})" for a in expr.args) + ")"
+
+    def _print_Not(self, expr):
+        return f"(~({self._print(expr.args[0])}))"
+
+    def _print_Piecewise(self, expr):
+        if expr.args[-1].cond is not sp.true:      # NaN where no case holds, made in the VM
+            some = sorted(expr.free_symbols, key=str)
+            nan = f"sqrt(-1 + 0*{self._print(some[0])})" if some else "sqrt(-1.0)"
+            expr = sp.Piecewise(*expr.args, (sp.Symbol(nan), True))
+        return super()._print_Piecewise(expr)
+
+    def _print_sinc(self, expr):
+        x = f"({self._print(expr.args[0])})"
+        return f"where({x} == 0, 1, sin({x})/where({x} == 0, 1, {x}))"
+
+    def _print_expm1(self, expr):
+        return f"expm1({self._print(expr.args[0])})"
+
+
+_SETTINGS = {"fully_qualified_modules": False, "inline": True, "allow_unknown_functions": True,
+             "user_functions": {}}
+
+
+# --- evaluators -------------------------------------------------------------------
+
+
+_BACKENDS = ("numpy", "math", "mpmath", "numexpr", "numba", "jax", "cupy")
+
+
+def _temporaries(taken: set[str]):
+    """Names u0, u1, ... for common subexpressions (another letter if those are taken)."""
+    for letter in ("u", "w", "q", "h"):
+        if not any(name.startswith(letter) and name[1:].isdigit() for name in taken):
+            return sp.numbered_symbols(letter)
+    return sp.numbered_symbols("_cse")
+
+
+def _as_expression(expr) -> tuple[sp.Expr, str | None]:
+    """``expr`` as an expression, and the function name it suggests (``x`` for Eq(x(t), ...))."""
+    if isinstance(expr, sp.Equality):
+        lhs = expr.lhs
+        name = lhs.func.__name__ if isinstance(lhs, sp.core.function.AppliedUndef) else (
+            lhs.name if isinstance(lhs, sp.Symbol) else None)
+        return expr.rhs, name
+    if isinstance(expr, sp.Basic) and isinstance(expr, sp.Expr):
+        return expr, None
+    if isinstance(expr, (int, float, complex)) and not isinstance(expr, bool):
+        return sp.sympify(expr), None
+    raise SymvibTypeError(
+        f"expr must be a SymPy expression or an Eq(lhs, rhs), got {type(expr).__name__} {expr!r}"
+    )
+
+
+def _resolve(args, expr: sp.Expr) -> list:
+    """The argument symbols, in the order given; names resolve to the expression's symbols."""
+    if isinstance(args, (sp.Symbol, str)):
+        args = (args,)
+    try:
+        items = tuple(args)
+    except TypeError:
+        raise SymvibTypeError(
+            f"args must be a sequence of symbols (or their names), got {args!r}"
+        ) from None
+    by_name = {s_.name: s_ for s_ in expr.free_symbols}
+    found = []
+    for item in items:
+        if isinstance(item, str):
+            item = by_name.get(item, time if item == time.name else sp.Symbol(item))
+        if not isinstance(item, sp.Symbol):
+            raise SymvibTypeError(
+                f"args must be symbols (or their names), got {item!r} of type {type(item).__name__}"
+            )
+        if item in found:
+            raise EvaluatorError(f"args names {item} twice; each argument must appear once")
+        found.append(item)
+    return found
+
+
+def _as_arguments(args, expr: sp.Expr) -> tuple:
+    """:func:`_resolve`, checking that every free symbol of ``expr`` is an argument."""
+    found = _resolve(args, expr)
+    missing = sorted(expr.free_symbols - set(found), key=str)
+    if missing:
+        raise EvaluatorError(
+            f"the expression has free symbols {', '.join(map(str, missing))} that are not among "
+            f"the arguments ({', '.join(map(str, found)) or 'none'}); add them to args or "
+            "substitute values for them"
+        )
+    undefined = sorted(expr.atoms(sp.core.function.AppliedUndef, sp.Derivative), key=str)
+    if undefined:
+        raise EvaluatorError(
+            f"the expression holds {undefined[0]}, which has no numeric value; evaluate the "
+            "right-hand side of a response, or substitute for it"
+        )
+    return tuple(found)
+
+
+def _parameter_names(symbols) -> list[str]:
+    """Python names for the arguments: the symbol's own name where it is a valid one."""
+    names, used = [], set()
+    for i, s in enumerate(symbols):
+        name = s.name if s.name.isidentifier() and not keyword.iskeyword(s.name) else ""
+        if not name or name in used or name.startswith("_"):
+            base = "".join(ch if ch.isalnum() or ch == "_" else "_" for ch in s.name).strip("_")
+            name = base if base.isidentifier() and not keyword.iskeyword(base) else f"arg{i}"
+            while name in used:
+                name += "_"
+        names.append(name)
+        used.add(name)
+    return names
+
+
+def _global_names(source: str) -> set[str]:
+    """The names a generated function reads that are not its own (module functions)."""
+    tree = ast.parse(source)
+    function = tree.body[0]
+    local = {a.arg for a in function.args.args}
+    local |= {n.id for n in ast.walk(function) if isinstance(n, ast.Name)
+              and isinstance(n.ctx, ast.Store)}
+    return {n.id for n in ast.walk(function) if isinstance(n, ast.Name)
+            and isinstance(n.ctx, ast.Load)} - local
+
+
+def _lambdify(symbols, names, expr, backend: str, cse, namespace=None):
+    """``sympy.lambdify`` with safe parameter names; returns (function, source)."""
+    renamed = [sp.Symbol(n) for n in names]
+    body = expr.xreplace(dict(zip(symbols, renamed)))
+    if cse is True:
+        taken = set(names)
+        cse = lambda e: sp.cse(e, symbols=_temporaries(taken), list=False)  # noqa: E731
+    printer = None
+    modules = backend
+    if backend == "numpy":
+        printer = _NumPyPrinter(dict(_SETTINGS))
+        array = renamed[symbols.index(time)] if time in symbols else (renamed[:1] or [None])[0]
+        if array is not None:
+            body = _group_coefficients(body, array)
+    elif backend in ("math", "numba"):
+        printer = _ScalarPrinter(dict(_SETTINGS))
+        modules = [namespace or {}, "math"]
+    elif backend == "numexpr":
+        printer = _NumExprPrinter(dict(_SETTINGS))
+        for function in (damped_cos, damped_sinc):
+            body = body.replace(function, lambda *a, f=function: _where_form(f._kind, *a))
+    function = sp.lambdify(renamed, body, modules=modules, printer=printer, cse=cse)
+    source = inspect.getsource(function)
+    clash = set(names) & _global_names(source)
+    if clash:                       # a parameter would shadow a function the code calls
+        safe = [n + "_" if n in clash else n for n in names]
+        return _lambdify(renamed, safe, body, backend, cse, namespace)
+    return function, source
+
+
+def _numba_ufunc(function, count: int):
+    """``function`` (scalar, math) compiled by numba as a parallel ufunc of ``count`` floats."""
+    import numba
+
+    signature = numba.float64(*([numba.float64] * count))
+    return numba.vectorize([signature], target="parallel")(function)
+
+
+def _numba_namespace() -> dict:
+    import numba
+
+    return {name: numba.njit(cache=False)(globals()[name])
+            for name in ("damped_cos_math", "damped_sinc_math", "sinc_math")}
+
+
+@dataclass(frozen=True)
+class Evaluator:
+    """A fast numeric function of an expression, built by ``sympy.lambdify``.
+
+    Call it with the arguments in the order given to :func:`evaluator`
+    (positionally or by name); values broadcast as numpy arrays do, and the
+    result has the broadcast shape of all of them.
+
+    Attributes
+    ----------
+    expr : sympy.Expr
+        The expression evaluated.
+    args : tuple of Symbol
+        The arguments, in order.
+    parameters : tuple of str
+        Their Python names (the symbols' names where those are valid).
+    defaults : dict
+        Values of the trailing parameters that have one (``SDOF.evaluator``
+        binds a model's numbers this way; pass them to override).
+    name : str
+        The function's name (``x`` for a response ``Eq(x(t), ...)``).
+    backend : str
+        ``"numpy"`` (default), ``"math"``, ``"mpmath"``, ``"numexpr"``,
+        ``"numba"``, ``"jax"`` or ``"cupy"``.
+    source : str
+        The code lambdify generated.
+    """
+
+    expr: sp.Expr
+    args: tuple
+    parameters: tuple
+    name: str
+    backend: str
+    source: str = field(repr=False)
+    defaults: dict = field(default_factory=dict, repr=False, compare=False)
+    _function: object = field(default=None, repr=False, compare=False)
+    _cse: object = field(default=True, repr=False, compare=False)
+    _shapes: dict = field(default_factory=dict, repr=False, compare=False)
+
+    @property
+    def __signature__(self) -> inspect.Signature:
+        kind = inspect.Parameter.POSITIONAL_OR_KEYWORD
+        return inspect.Signature([
+            inspect.Parameter(n, kind, default=self.defaults.get(n, inspect.Parameter.empty))
+            for n in self.parameters
+        ])
+
+    def _values(self, positional, named) -> list:
+        if len(positional) > len(self.parameters):
+            raise SymvibTypeError(
+                f"{self.name}() takes {len(self.parameters)} arguments "
+                f"({', '.join(self.parameters)}), got {len(positional)}"
+            )
+        values = dict(zip(self.parameters, positional))
+        for key, value in named.items():
+            if key not in self.parameters:
+                raise SymvibTypeError(
+                    f"{self.name}() has no parameter {key!r}; its parameters are "
+                    f"{', '.join(self.parameters)}"
+                )
+            if key in values:
+                raise SymvibTypeError(f"{self.name}() got two values for {key!r}")
+            values[key] = value
+        missing = [n for n in self.parameters if n not in values and n not in self.defaults]
+        if missing:
+            raise SymvibTypeError(
+                f"{self.name}() is missing a value for {', '.join(missing)}; its parameters are "
+                f"({', '.join(self.parameters)})"
+            )
+        return [values[n] if n in values else self.defaults[n] for n in self.parameters]
+
+    def __call__(self, *positional, **named):
+        if named or len(positional) != len(self.parameters):
+            values = self._values(positional, named)
+        else:
+            values = positional
+        if self.backend in ("mpmath", "jax", "cupy"):       # their own number types
+            return self._function(*values)
+        values = [v if type(v) is float or (type(v) is np.ndarray and v.dtype.kind == "f")
+                  else _as_array(v, n) for v, n in zip(values, self.parameters)]
+        shape = self._shape(tuple([getattr(v, "shape", ()) for v in values]))
+        if self.backend == "math":
+            if shape:
+                raise EvaluatorError(
+                    f"the 'math' backend of {self.name}() takes scalars, got shape {shape}; "
+                    "use modules='numpy' for arrays"
+                )
+            values = [float(v) if np.isrealobj(v) else complex(v) for v in values]
+        with np.errstate(divide="ignore"):        # x/0 only at true poles: ±inf, silently
+            result = np.asarray(self._function(*values))
+        if result.shape != shape:
+            result = np.broadcast_to(result, shape).copy()
+        return result[()] if result.ndim == 0 else result
+
+    def _shape(self, shapes: tuple) -> tuple:
+        """The broadcast shape of the arguments (remembered per combination of shapes)."""
+        known = self._shapes.get(shapes)
+        if known is not None:
+            return known
+        try:
+            shape = np.broadcast_shapes(*shapes)
+        except ValueError:
+            listed = ", ".join(f"{n} {s_}" for n, s_ in zip(self.parameters, shapes))
+            raise EvaluatorError(
+                f"the arguments of {self.name}() do not broadcast together (shapes: {listed}); "
+                "give each the same shape, or shapes that broadcast, e.g. t[:, None] as a "
+                "column against a row of parameter values"
+            ) from None
+        if len(self._shapes) < 64:
+            self._shapes[shapes] = shape
+        return shape
+
+    @property
+    def latex(self) -> str:
+        """The evaluator's code as LaTeX, rendered by latexify-py (Greek names, real name)."""
+        return _latexify(self)
+
+    def _repr_latex_(self) -> str:
+        return f"$\\displaystyle {self.latex}$"
+
+
+def _as_array(value, name: str):
+    if isinstance(value, (str, bytes)) or isinstance(value, sp.Basic) and not value.is_number:
+        raise SymvibTypeError(f"{name} must be a number or an array of numbers, got {value!r}")
+    if isinstance(value, sp.Basic):
+        value = complex(value) if value.is_extended_real is False else float(value)
+    try:
+        array = np.asarray(value)
+    except (TypeError, ValueError):
+        raise EvaluatorError(
+            f"{name} must be a number or a rectangular array of numbers, got {value!r}"
+        ) from None
+    if array.dtype.kind in "biu":
+        return array.astype(float)
+    if array.dtype.kind not in "fc":
+        raise SymvibTypeError(
+            f"{name} must be a number or an array of numbers, got an array of {array.dtype}"
+        )
+    return array
+
+
+def evaluator(expr, args, *, name: str | None = None, modules: str = "numpy",
+              cse=True) -> Evaluator:
+    """Return a fast numeric function of ``expr`` in the arguments ``args``.
+
+    Parameters
+    ----------
+    expr : sympy.Expr or Eq
+        The expression (for ``Eq(x(t), rhs)``, the right side; the function is
+        then named ``x``).
+    args : sequence of Symbol or str
+        The arguments, in order; every free symbol of ``expr`` must be one.
+        A name resolves to the expression's symbol of that name.
+    name : str, optional
+        The function's name (for ``.latex``); ``x`` for a response, else ``f``.
+    modules : str
+        ``"numpy"`` (default: vectorized, lazy ``Piecewise``), ``"math"``
+        (scalars), ``"mpmath"``, ``"numexpr"`` or ``"numba"`` (compiled,
+        multi-threaded, for large arrays; each if installed), ``"jax"`` or
+        ``"cupy"`` (passed through to lambdify).
+    cse : bool or callable
+        Common-subexpression elimination, as for ``sympy.lambdify``.
+
+    Returns
+    -------
+    Evaluator
+        Broadcasts over every argument: scalars, 1-D time arrays, grids (t as
+        a column, ζ as a row, ...).
+
+    Raises
+    ------
+    EvaluatorError
+        For free symbols of ``expr`` missing from ``args``, an argument named
+        twice, or (when called) arguments that do not broadcast together.
+    SymvibTypeError
+        For an ``expr`` or ``args`` of the wrong type, an unknown backend, or
+        (when called) a wrong number of arguments or non-numeric values.
+
+    Notes
+    -----
+    The expressions symvib returns are arranged to be evaluated as they are
+    (see the module docstring); this function adds nothing to their
+    accuracy, only speed: the lazy ``Piecewise`` and, by choice, a compiled
+    backend.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import sympy as sp
+    >>> from symvib import SDOF, t
+    >>> m, c, k = sp.symbols("m c k", positive=True)
+    >>> x = SDOF(m, c, k).free_response(1, 0)        # the Piecewise over the cases
+    >>> f = evaluator(x, [t, m, c, k])
+    >>> f.parameters
+    ('t', 'm', 'c', 'k')
+    >>> f(np.linspace(0, 1, 3)[:, None], 1.0, np.array([0.5, 2.0, 5.0]), 1.0).shape
+    (3, 3)
+    """
+    body, suggested = _as_expression(expr)
+    if modules not in _BACKENDS:
+        raise SymvibTypeError(f"modules must be one of {_BACKENDS}, got {modules!r}")
+    symbols = _as_arguments(args, body)
+    names = _parameter_names(symbols)
+    function_name = name or suggested or "f"
+    if not function_name.isidentifier() or keyword.iskeyword(function_name):
+        raise SymvibTypeError(f"name must be a Python identifier, got {function_name!r}")
+    return _build(body, symbols, names, function_name, modules, cse, {})
+
+
+def _build(body, symbols, names, function_name, backend, cse, defaults) -> Evaluator:
+    if backend == "numba":
+        try:
+            namespace = _numba_namespace()
+        except ImportError:
+            raise SymvibTypeError(
+                "modules='numba' needs numba, which is not installed (pip install numba)"
+            ) from None
+        scalar, source = _lambdify(symbols, names, body, "math", cse, namespace)
+        function = _numba_ufunc(scalar, len(symbols)) if symbols else scalar
+    else:
+        if backend == "numexpr":
+            try:
+                import numexpr  # noqa: F401
+            except ImportError:
+                raise SymvibTypeError(
+                    "modules='numexpr' needs numexpr, which is not installed (pip install numexpr)"
+                ) from None
+        function, source = _lambdify(symbols, names, body, backend, cse)
+    return Evaluator(body, tuple(symbols), tuple(names), function_name, backend, source,
+                     dict(defaults), function, cse)
+
+
+# --- LaTeX through latexify-py -----------------------------------------------------
+
+
+def _latexify(ev: Evaluator) -> str:
+    """Render the evaluator's scalar code (the same formula, ``math`` module) by latexify."""
+    import latexify
+
+    names = list(ev.parameters)
+    symbols = [sp.Symbol(n) for n in names]
+    body = ev.expr.xreplace(dict(zip(ev.args, symbols)))
+    _, source = _lambdify(symbols, names, body, "math", ev._cse)
+    source = source.replace("def _lambdifygenerated(", f"def {ev.name}(", 1)
+    filename = f"<symvib-evaluator-{ev.name}-{next(_COUNTER)}>"
+    linecache.cache[filename] = (len(source), None, source.splitlines(True), filename)
+    namespace: dict = {}
+    exec(compile(source, filename, "exec"), namespace)        # noqa: S102 - our own code
+    function = namespace[ev.name]
+    kernels = {f"{cls}_math": cls for cls in ("damped_cos", "damped_sinc")}
+    kernels["sinc_math"] = "sinc"
+    rendered = latexify.get_latex(function, use_math_symbols=True, identifiers=kernels)
+    return _tidy_identifiers(rendered, source)
+
+
+_COUNTER = itertools.count(1)
+
+
+def _tidy_identifiers(rendered: str, source: str) -> str:
+    r"""Subscripts and Greek letters for names latexify writes as ``\mathrm{omega\_n}``."""
+    tree = ast.parse(source)
+    called = {n.func.id for n in ast.walk(tree) if isinstance(n, ast.Call)
+              and isinstance(n.func, ast.Name)}
+    names = {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)}
+    names |= {a.arg for a in ast.walk(tree) if isinstance(a, ast.arg)}
+    for name in sorted(names - called, key=len, reverse=True):
+        if len(name) == 1 or name in dir(builtins):
+            continue
+        plain = "\\mathrm{" + name.replace("_", r"\_") + "}"
+        rendered = rendered.replace(plain, _symbol_latex(name))
+    return rendered
+
+
+def _symbol_latex(name: str) -> str:
+    r"""SymPy's LaTeX of a name: omega_n -> \omega_{n}, x_0 -> x_{0}, u3 -> u_{3}."""
+    head = name.rstrip("0123456789")
+    if head != name and head and "_" not in name:
+        name = f"{head}_{name[len(head):]}"
+    return sp.latex(sp.Symbol(name))
+
+
+# --- evaluators of a model's responses (SDOF.evaluator) ---------------------------
+
+
+_RESPONSES = ("free", "steady_state", "total")
+
+
+def model_evaluator(model, response: str = "free", args=None, *, x0=None, v0=None,
+                    modules: str = "numpy", cse=True) -> Evaluator:
+    """Return an evaluator of a model's free, steady-state or total response.
+
+    Parameters
+    ----------
+    model : SDOF
+    response : {"free", "steady_state", "total"}
+        The free response (Eqs. 10, 25-28), the steady state x_p(t)
+        (Eq. 30), or the total response (transient plus steady state).
+    args : sequence of Symbol or str, optional
+        The arguments, in order; by default t and then the response's other
+        symbols by name. The model's numeric mass, damping and stiffness are
+        bound as trailing parameters ``m``, ``c``, ``k`` with those values as
+        defaults (pass them to override, e.g. to sweep c).
+    x0, v0 : expression, optional
+        Initial conditions (symbols x_0, v_0, hence arguments, if omitted).
+    modules, cse
+        As for :func:`evaluator`.
+
+    Returns
+    -------
+    Evaluator
+        Built from the stable arrangement for every ζ, whether or not the
+        model's case is decided: the parameters are evaluated as numbers at
+        call time, never substituted into the textbook formula of one case.
+
+    Raises
+    ------
+    SymvibTypeError
+        For an unknown ``response``.
+
+    Examples
+    --------
+    >>> from symvib import SDOF
+    >>> f = SDOF(1, 2000, 1).evaluator(x0=1, v0=0)     # ζ = 1000
+    >>> f.parameters
+    ('t', 'm', 'c', 'k')
+    >>> round(float(f(1000.0)), 12)     # exact: 0.60653073552902...
+    0.606530735529
+    >>> import sympy as sp
+    >>> from symvib import t
+    >>> textbook = sp.lambdify(t, SDOF(1, 2000, 1).free_response(1, 0).rhs)
+    >>> round(float(textbook(1000.0)), 12)    # Eq. 27 as printed: s1 cancels
+    0.606530735572
+    """
+    if response not in _RESPONSES:
+        raise SymvibTypeError(f"response must be one of {_RESPONSES}, got {response!r}")
+    generic, defaults = _generic(model)
+    if response == "free":
+        from .free import stable_free_response
+
+        expr = stable_free_response(generic, x0, v0)
+    elif response == "steady_state":
+        from .forced import steady_state
+
+        expr = steady_state(generic).expression
+    else:
+        from .forced import stable_response
+
+        expr = stable_response(generic, x0, v0)
+    if args is None:
+        others = expr.free_symbols - {time} - set(defaults)
+        args = (time, *sorted(others, key=lambda s_: s_.name))
+    given = _resolve(args, expr)
+    symbols = _as_arguments(given + [s_ for s_ in defaults if s_ not in given], expr)
+    names = _parameter_names(symbols)
+    values = {names[symbols.index(s_)]: value for s_, value in defaults.items()
+              if s_ not in given}
+    return _build(expr, symbols, names, model.coordinate.func.__name__, modules, cse, values)
+
+
+def _generic(model):
+    """A numeric model with its nonzero m, c, k as positive symbols, and their values.
+
+    Substituted into a formula, numbers would decide its case and give the
+    textbook form of that case (Eq. 27 cancels for ζ >> 1); as arguments they
+    meet the stable all-case form. A model with symbols keeps its numbers.
+    """
+    if any(getattr(model, f).free_symbols for f in ("mass", "damping", "stiffness")):
+        return model, {}
+    taken = {s_.name for s_ in model.free_symbols}
+    changes, defaults = {}, {}
+    for field_name, short in (("mass", "m"), ("damping", "c"), ("stiffness", "k")):
+        value = getattr(model, field_name)
+        if value.is_number and not value.is_zero:
+            label = short
+            while label in taken:
+                label += "_"
+            taken.add(label)
+            symbol = sp.Dummy(label, positive=True)
+            changes[field_name] = symbol
+            defaults[symbol] = float(value)
+    return model.replace(**changes), defaults
