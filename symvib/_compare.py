@@ -1,0 +1,489 @@
+"""Decide whether a candidate equals a reference, and say how it differs.
+
+This is the part of :func:`symvib.check` that runs in the worker process of
+:mod:`symvib._sandbox`. It receives a :class:`Job` -- candidate and reference
+already parsed, their names matched -- and returns an :class:`Outcome`:
+
+1. *shapes*: a value against a value; ``x(t) = ...`` or ``X k/F0 = ...`` against
+   a value compares the right side; relations against relations; tuples
+   element by element, in any order;
+2. *domain*: a symbol without assumptions is a positive physical parameter
+   (``x_0``, ``v_0``, phases and constants ``A``, ``B`` are real); textbook
+   symbols (ζ, ωn, ωd, r, c_c) are written in m, c, k when the other side uses
+   those;
+3. *exact*: simplification of the difference under those assumptions, within a
+   share of the time limit (:func:`symvib._sandbox.budget`);
+4. *numeric*: otherwise, values at random points of the physical domain,
+   evaluated to 40 digits (:mod:`symvib._domain`);
+5. *diagnosis*: when they differ, the mistake a student most likely made
+   (:mod:`symvib._diagnose`).
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import replace
+
+import mpmath
+import sympy as sp
+
+from ._diagnose import diagnose, explain
+from ._domain import (
+    DIGITS, DISPLAY, EXACT, UNDEFINED, Context, Job, Outcome, Sides, Tolerance,
+    align_definitions, as_sympy, definitions_text, differs, domain_text, draw_sample, evaluate,
+    is_monomial, join, nested_context, number_text, physical, point_pairs, point_text, show,
+)
+from ._sandbox import OutOfTime, budget
+from ._verify import is_identically_zero
+from .symbols import t as time_symbol
+
+__all__ = ["compare"]
+
+
+# --------------------------------------------------------------------------- exact stage
+
+def _rewrites(d: sp.Expr):
+    yield sp.expand(d)
+    if d.has(sp.sinh, sp.cosh, sp.tanh, sp.exp):
+        yield sp.expand(d.rewrite(sp.exp))
+    if d.has(sp.sin, sp.cos, sp.tan):
+        yield sp.expand_trig(d)
+    if d.has(sp.atan, sp.atan2):
+        yield d.rewrite(sp.atan)
+
+
+def _exact(a: sp.Expr, b: sp.Expr, seconds: float):
+    """True if the difference simplifies to 0, False if to a nonzero number, else None."""
+    d = a - b
+    if d == 0:
+        return True
+    try:
+        with budget(seconds):
+            if is_identically_zero(d, numeric=False):
+                return True
+            for form in _rewrites(d):
+                if form == 0 or sp.simplify(form) == 0:
+                    return True
+            simplified = sp.simplify(d)
+            if simplified.is_number and simplified.is_zero is False and \
+                    simplified.is_finite and not simplified.has(*UNDEFINED):
+                return False
+    except OutOfTime:
+        return None
+    except Exception:           # SymPy failing on an odd input: not a decision
+        return None
+    return None
+
+
+# --------------------------------------------------------------------------- expressions
+
+def _compare_values(a: sp.Expr, b: sp.Expr, ctx: Context, *, label=None,
+                    context: str = "", time_response: bool = True) -> Outcome:
+    """Compare two expressions: exact, then numeric, then diagnose."""
+    a, b, used = align_definitions(a, b, ctx.job)
+    with_defs = definitions_text(used)
+    token = DISPLAY.set(tuple((sym, value) for sym, value, side in used if side == "a"))
+    try:
+        return _decide_values(a, b, ctx, used, with_defs, label, context, time_response)
+    finally:
+        DISPLAY.reset(token)
+
+
+def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) -> Outcome:
+    exact_a = a.xreplace(ctx.decimal_values)
+    sides = Sides(exact_a, b, ctx.freeze(a), ctx.freeze(b), used, label)
+    decided = _exact(exact_a, b, ctx.share(0.2))
+    if decided is False and _has_decimals(a, ctx):
+        decided = None                  # a nonzero difference may be the typed rounding
+    if decided is True:
+        return Outcome(True, "exact", join(context, "Your answer simplifies to the "
+                                            f"reference{with_defs}."))
+    sample = draw_sample(sides.b_frozen, ctx, sides.a_frozen.free_symbols)
+    if not sample.points:
+        return Outcome(False, "exact" if decided is False else "undecided",
+                       "The reference is undefined at every point tried, so the answer could "
+                       "not be compared numerically." if decided is None else
+                       join(context, "Your answer and the reference differ by a constant."),
+                       "undefined" if decided is None else "offset")
+    tolerance = Tolerance(sides.a_frozen, ctx)
+    values, differing = [], []
+    for index, (point, vb) in enumerate(zip(sample.points, sample.reference)):
+        if differing and ctx.remaining() < 0.3 * ctx.job.timeout:
+            del sample.points[index:], sample.reference[index:]     # enough to answer
+            break
+        full = {**point, **ctx.decimal_values}
+        va = evaluate(sides.a_frozen, full)
+        allowed = tolerance.allowed(point, va if va is not None else vb, vb, sample.scale)
+        if differs(va, vb, allowed) and not _confirmed_equal(sides, full, tolerance, va, vb,
+                                                              sample.scale):
+            differing.append(index)
+        values.append((va, allowed))
+    if not differing:
+        how = "numeric sampling"
+        if tolerance.approximate:
+            how += " (within rounding)" if not tolerance.user else \
+                f" (within a relative tolerance of {tolerance.user:g})"
+        where = domain_text(sample, ctx)
+        at = f" at {len(sample.points)} random points{where}" if sample.points[0] else ""
+        return Outcome(True, how, join(context, "Your answer agrees with the reference"
+                       f"{at}"
+                       + (", within the rounding of the decimals you typed"
+                          if tolerance.approximate and not tolerance.user else "")
+                       + f"{with_defs}."))
+    first = differing[0]
+    point = sample.points[first]
+    va = values[first][0]
+    findings = diagnose(sides, sample, values, differing, ctx, time_response) \
+        if ctx.remaining() > 0.1 else []
+    explanation = explain(findings, point, va, sample.reference[first], context, label)
+    if tolerance.approximate and not tolerance.user and not findings:
+        explanation = explanation[:-1] + ": more than the rounding of the decimals you typed " \
+            "allows."
+    return Outcome(False, "exact" if decided is False else "numeric sampling", explanation,
+                   findings[0].tag if findings else None, point_pairs(point),
+                   as_sympy(va), as_sympy(sample.reference[first]))
+
+
+def _has_decimals(a, ctx) -> bool:
+    return any(a.has(p) for p in ctx.decimal_values) or bool(ctx.job.unplaced)
+
+
+def _confirmed_equal(sides, full, tolerance, va, vb, scale) -> bool:
+    """Whether a small difference vanishes at twice the precision (round-off, not a mistake)."""
+    if va is None or vb is None or tolerance.approximate:
+        return False
+    with mpmath.workdps(DIGITS + 10):
+        if abs(va - vb) > mpmath.mpf(10) ** -8 * max(abs(va), abs(vb), scale):
+            return False
+    high_a = evaluate(sides.a_frozen, full, 2 * DIGITS)
+    high_b = evaluate(sides.b_frozen, full, 2 * DIGITS)
+    if high_a is None or high_b is None:
+        return False
+    with mpmath.workdps(2 * DIGITS + 10):
+        return abs(high_a - high_b) <= mpmath.mpf(10) ** -(2 * DIGITS - 12) * max(
+            abs(high_a), abs(high_b), scale)
+
+
+# --------------------------------------------------------------------------- relations
+
+def _side(relation) -> tuple[sp.Expr, str]:
+    """``lhs - rhs`` and the relation's kind: '=', '<' or '<=' (``>`` read as ``<``)."""
+    if isinstance(relation, sp.Equality):
+        return relation.lhs - relation.rhs, "="
+    if isinstance(relation, (sp.StrictLessThan, sp.LessThan)):
+        return relation.lhs - relation.rhs, "<" if relation.rel_op == "<" else "<="
+    return relation.rhs - relation.lhs, "<" if relation.rel_op == ">" else "<="
+
+
+def _unknown(f, g, reference):
+    """The variable to solve both relations for."""
+    coordinates = [d for d in g.atoms(sp.Derivative) if isinstance(d.expr,
+                                                                    sp.core.function.AppliedUndef)]
+    if coordinates:
+        return max(coordinates, key=lambda d: d.derivative_count)
+    applied = [x for x in g.atoms(sp.core.function.AppliedUndef)]
+    if applied:
+        return applied[0]
+    common = f.free_symbols & g.free_symbols
+    for side in (reference.lhs, reference.rhs):
+        inner = side.base if side.is_Pow else side
+        if isinstance(inner, sp.Symbol) and inner in common:
+            return inner
+        if isinstance(side, sp.Function) and len(side.free_symbols) == 1 and \
+                side.free_symbols <= common:
+            return next(iter(side.free_symbols))
+    for name in ("s", "X", "phi"):
+        for sym in common:
+            if sym.name == name:
+                return sym
+    return None
+
+
+def _compare_relations(c, r, ctx) -> Outcome:
+    f, kind_f = _side(c)
+    g, kind_g = _side(r)
+    if kind_f != kind_g:
+        return Outcome(False, "relation", f"Your answer is a relation with "
+                       f"'{kind_f}', the reference one with '{kind_g}'.", "relation")
+    f, g, used = align_definitions(f, g, ctx.job)
+    f_exact = f.xreplace(ctx.decimal_values)
+    factor = _exact_factor(f_exact, g, kind_f, ctx)
+    if factor is not None:
+        how = "with the terms moved across" if factor in (1, -1) else \
+            f"multiplied by {show(factor)}"
+        return Outcome(True, "relation", f"Your equation is the reference's, "
+                       f"{how}{definitions_text(used)}.")
+    if kind_f == "=":
+        u = _unknown(f, g, r)
+        if u is not None:
+            solved = _solved(f, g, u, ctx)
+            if solved is not None and solved.equivalent:
+                return solved
+            normalized = _normalized(f_exact, g, u)
+            if normalized is not None:
+                (nf, ng), leading = normalized
+                outcome = _compare_values(nf, ng, ctx, time_response=False,
+                                          context="with both sides divided by the "
+                                          f"coefficient of {show(leading)}")
+                if outcome.equivalent:
+                    return Outcome(True, "relation", "Your equation is the reference's, "
+                                   "multiplied by a factor (the coefficients of "
+                                   f"{show(leading)} differ){definitions_text(used)}.")
+                if outcome.diagnosis is not None or solved is None:
+                    return _with_method(outcome, "relation")
+            if solved is not None:
+                return solved
+    return _proportional(f, g, kind_f, ctx)
+
+
+def _normalized(f, g, u):
+    """``(f/a, g/b)`` with a, b the coefficients of the highest power of ``u``, and that power."""
+    try:
+        if isinstance(u, sp.Symbol):
+            pf, pg = sp.Poly(sp.expand(f), u), sp.Poly(sp.expand(g), u)
+            if pf.degree() != pg.degree() or pf.degree() < 1:
+                return None
+            leading = u ** pg.degree()
+            lf, lg = pf.LC(), pg.LC()
+        else:
+            lf, lg = sp.expand(f).coeff(u), sp.expand(g).coeff(u)
+            leading = u
+        if lf == 0 or lg == 0 or lf.has(u) or lg.has(u):
+            return None
+        return (sp.expand(f / lf), sp.expand(g / lg)), leading
+    except Exception:
+        return None
+
+
+def _exact_factor(f, g, kind, ctx):
+    if g == 0:
+        return None
+    try:
+        with budget(ctx.share(0.2)):
+            ratio = sp.cancel(sp.together(f / g))
+            if ratio.has(sp.Derivative, sp.core.function.AppliedUndef):
+                ratio = sp.simplify(ratio)
+            ok = ratio.is_positive if kind != "=" else (ratio.is_zero is False and
+                                                        ratio.is_finite)
+            if ok and not ratio.has(sp.Derivative, sp.core.function.AppliedUndef):
+                return ratio
+    except (OutOfTime, Exception):
+        return None
+    return None
+
+
+def _solved(f, g, u, ctx) -> Outcome | None:
+    """Solve both relations for ``u`` and compare the solutions."""
+    try:
+        with budget(ctx.share(0.25)):
+            target = sp.Dummy("u", **({"positive": True} if getattr(u, "is_positive", False)
+                                      else {}))
+            sf = sp.solve(f.xreplace(ctx.decimal_values).xreplace({u: target}), target)
+            sg = sp.solve(g.xreplace({u: target}), target)
+    except (OutOfTime, Exception):
+        return None
+    if not sg or not sf or len(sf) > 4 or len(sg) > 4:
+        return None
+    shown = show(u)
+    if len(sf) != len(sg):
+        return Outcome(False, f"relation (solved for {shown})", f"Solved for {shown}, your "
+                       f"equation has {len(sf)} solution(s), the reference {len(sg)}.",
+                       "relation")
+    return _compare_tuples(tuple(sf), tuple(sg), ctx, context=f"solved for {shown}",
+                           method=f"relation (solved for {shown})")
+
+
+def _proportional(f, g, kind, ctx) -> Outcome:
+    sample = draw_sample(ctx.freeze(g), ctx, ctx.freeze(f).free_symbols)
+    ff = ctx.freeze(f)
+    ratios, first_bad = [], None
+    for point, vg in zip(sample.points, sample.reference):
+        vf = evaluate(ff, {**point, **ctx.decimal_values})
+        if vf is None:
+            first_bad = first_bad or (point, vf, vg)
+            continue
+        with mpmath.workdps(DIGITS + 10):
+            if abs(vg) <= EXACT * sample.scale:
+                if abs(vf) > EXACT * max(abs(vf), sample.scale):
+                    first_bad = first_bad or (point, vf, vg)
+                continue
+            ratios.append((point, vf, vg, vf / vg))
+    if ratios and first_bad is None:
+        with mpmath.workdps(DIGITS + 10):
+            base = ratios[0][3]
+            same = all(abs(q - base) <= mpmath.mpf(10) ** -20 * max(1, abs(base))
+                       for *_, q in ratios)
+            if kind != "=":
+                same = all(q.real > 0 for *_, q in ratios)
+            if same and base != 0:
+                return Outcome(True, "relation (numeric sampling)", "At "
+                               f"{len(ratios)} random points your relation's two sides differ "
+                               "by the reference's times the same nonzero factor.")
+        first_bad = next(((p, vf, vg) for p, vf, vg, q in ratios
+                          if (q.real <= 0 if kind != "=" else abs(q - base) > 1e-20)), None)
+    point, vf, vg = first_bad or (ratios[0][:3] if ratios else ({}, None, None))
+    return Outcome(False, "relation (numeric sampling)", "Your relation is not "
+                   "the reference's rearranged or multiplied by a nonzero factor: "
+                   + (f"at {point_text(point)} " if point else "")
+                   + f"its left minus right side is {number_text(vf)}, the reference's "
+                   f"{number_text(vg)}.", "relation", point_pairs(point) if point else None,
+                   as_sympy(vf), as_sympy(vg))
+
+
+# --------------------------------------------------------------------------- shapes
+
+def _is_label(side: sp.Basic) -> bool:
+    return isinstance(side, (sp.Symbol, sp.Subs, sp.Derivative)) or (
+        isinstance(side, sp.core.function.AppliedUndef))
+
+
+def _is_monomial_label(side: sp.Basic, others: set) -> bool:
+    return (isinstance(side, (sp.Mul, sp.Pow)) and is_monomial(side)
+            and bool(side.free_symbols) and not (side.free_symbols & others))
+
+
+def _compare_any(c: sp.Basic, r: sp.Basic, ctx: Context, context: str = "") -> Outcome:
+    if isinstance(c, sp.Tuple) or isinstance(r, sp.Tuple):
+        cs = tuple(c) if isinstance(c, sp.Tuple) else (c,)
+        rs = tuple(r) if isinstance(r, sp.Tuple) else (r,)
+        return _compare_tuples(cs, rs, ctx)
+    c_rel, r_rel = isinstance(c, sp.core.relational.Relational), \
+        isinstance(r, sp.core.relational.Relational)
+    if c_rel and r_rel:
+        if isinstance(c, sp.Equality) and isinstance(r, sp.Equality):
+            for cl, cr in ((c.lhs, c.rhs), (c.rhs, c.lhs)):
+                if cl == r.lhs and cl.free_symbols and (_is_label(cl) or is_monomial(cl)):
+                    return _compare_values(cr, r.rhs, ctx, label=cl, context=context)
+        return _compare_relations(c, r, ctx)
+    if r_rel and isinstance(r, sp.Equality):
+        for label, value in ((r.lhs, r.rhs), (r.rhs, r.lhs)):
+            if _is_label(label) or _is_monomial_label(label, value.free_symbols):
+                return _compare_values(c, value, ctx, label=label, context=context)
+        return _compare_relations(sp.Eq(c, 0), r, ctx)
+    if c_rel and isinstance(c, sp.Equality):
+        others = r.free_symbols
+        for label, value in ((c.lhs, c.rhs), (c.rhs, c.lhs)):
+            if _is_label(label) and not label.free_symbols <= others - {time_symbol}:
+                return _compare_values(value, r, ctx, label=label, context=context)
+        if len(_extra(c, r, ctx)) == 1:
+            return _satisfied(c, r, ctx, context)
+        for label, value in ((c.lhs, c.rhs), (c.rhs, c.lhs)):
+            if _is_monomial_label(label, others):
+                return _compare_values(value, r, ctx, label=label, context=context)
+        return _satisfied(c, r, ctx, context)
+    if c_rel or r_rel:
+        return Outcome(False, "relation", "One is an inequality, the other a value.",
+                       "relation")
+    return _compare_values(c, r, ctx, context=context)
+
+
+def _extra(c, value, ctx) -> list:
+    return [s for s in c.free_symbols - value.free_symbols if isinstance(s, sp.Symbol)
+            and s not in ctx.decimal_values]
+
+
+def _satisfied(c, value, ctx, context) -> Outcome:
+    """A relation in one symbol the reference lacks (``tan φ = ...``) against a value of it."""
+    extra = _extra(c, value, ctx)
+    if len(extra) != 1:
+        return _compare_relations(c, sp.Eq(value, 0), ctx)
+    q = extra[0]
+    f = (c.lhs - c.rhs).xreplace({q: value})
+    outcome = _compare_values(f, sp.Integer(0), ctx, context=context, time_response=False)
+    name = show(q)
+    if outcome.equivalent:
+        note = ""
+        if c.has(sp.tan, sp.cot):
+            note = (f" Note that it holds for {name} ± π too: as a formula for {name}, take "
+                    f"{name} = {show(value)}.")
+        return Outcome(True, f"relation (satisfied by the reference {name})",
+                       f"Your relation holds for the reference {name} = "
+                       f"{show(value)}.{note}")
+    try:
+        with budget(ctx.share(0.2)):
+            solutions = sp.solve(c.lhs - c.rhs, q)
+    except (OutOfTime, Exception):
+        solutions = []
+    if len(solutions) == 1:
+        return _compare_values(solutions[0], value, ctx,
+                               context=nested_context(context, f"solved for {name}"),
+                               time_response=False)
+    return Outcome(False, outcome.method, f"Your relation does not hold for "
+                   f"the reference {name} = {show(value)}.", "relation", outcome.point,
+                   outcome.candidate_value, outcome.reference_value)
+
+
+def _compare_tuples(cs, rs, ctx, *, context: str = "", method: str | None = None) -> Outcome:
+    if len(cs) != len(rs):
+        return Outcome(False, "structure", join(context, f"Your answer has {len(cs)} "
+                       f"part(s), the reference {len(rs)}."), "structure")
+    if len(cs) == 1:
+        outcome = _compare_any(cs[0], rs[0], ctx, context)
+        return outcome if method is None else _with_method(outcome, method)
+    orders = list(itertools.permutations(range(len(cs)))) if len(cs) <= 4 else \
+        [tuple(range(len(cs)))]
+    best = None
+    for order in orders:
+        outcomes = []
+        for i, j in enumerate(order):
+            outcomes.append(_compare_any(cs[j], rs[i], ctx, context))
+            if not outcomes[-1].equivalent:
+                break
+        good = sum(o.equivalent for o in outcomes)
+        if good == len(cs):
+            methods = sorted({o.method for o in outcomes})
+            shuffled = "" if order == tuple(range(len(cs))) else " (in another order)"
+            return Outcome(True, method or ", ".join(methods),
+                           join(context, f"Each of the {len(cs)} parts agrees with the "
+                                 f"reference's{shuffled}."))
+        if best is None or good > best[0]:
+            best = (good, outcomes[-1], len(outcomes))
+        if ctx.remaining() <= 0:
+            break
+    _, failed, position = best
+    return Outcome(False, method or failed.method,
+                   join(f"part {position} of {len(cs)}", failed.explanation), failed.diagnosis,
+                   failed.point, failed.candidate_value, failed.reference_value)
+
+
+def _with_method(outcome: Outcome, method: str) -> Outcome:
+    return replace(outcome, method=method)
+
+
+# --------------------------------------------------------------------------- entry point
+
+def compare(job: Job) -> Outcome:
+    """Compare ``job.candidate`` with ``job.reference`` (runs in the worker).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> m = sp.Symbol("m", positive=True)
+    >>> compare(Job(sp.sqrt(m**2), m, timeout=5)).method
+    'exact'
+    """
+    ctx = Context(job)
+    (candidate, reference), _ = physical(job.candidate, job.reference)
+    ode = job.ode
+    if ode is not None:
+        (ode,), _ = physical(ode)
+    job = _replace_job(job, candidate, reference, ode)
+    ctx.job = job
+    with mpmath.workdps(DIGITS + 10):
+        return _compare_any(candidate, reference, ctx)
+
+
+def _replace_job(job, candidate, reference, ode) -> Job:
+    """The job with its definitions and initial conditions in the compared symbols."""
+    symbols = {s.name: s for s in (candidate.free_symbols | reference.free_symbols)
+               if isinstance(s, sp.Symbol)}
+
+    def same_names(expr):
+        expr = sp.sympify(expr)
+        return expr.xreplace({s: symbols.get(s.name, s) for s in expr.free_symbols
+                              if isinstance(s, sp.Symbol)})
+
+    definitions = tuple((symbols.get(s.name, s), same_names(v)) for s, v in job.definitions)
+    initial = None if job.initial is None else tuple(same_names(v) for v in job.initial)
+    return replace(job, candidate=candidate, reference=reference, ode=ode,
+                   definitions=definitions, initial=initial)

@@ -1,0 +1,887 @@
+r"""Checking hand derivations: is a student's result right, and if not, how is it wrong?
+
+:func:`check` compares a candidate -- a SymPy object, plain-text math, LaTeX,
+or a Python function -- with a reference result and returns a :class:`Verdict`:
+``.equivalent``, ``.method`` (how it was decided), ``.counterexample`` (a point
+where the two differ, with both values) and ``.explanation`` (what to fix).
+:func:`check_steps` finds the first step of a derivation that does not follow
+from the one before.
+
+The pipeline (the comparison itself is :mod:`symvib._compare`):
+
+1. *read*: text through :func:`symvib.parse` (never ``eval``; bounded), with the
+   reference's symbols, so every name takes the reference's assumptions; a
+   function is called with those symbols, its ``math``/``numpy`` calls mapped
+   to SymPy's;
+2. *decide*, in a worker process under a time, CPU and memory limit
+   (:mod:`symvib._sandbox`): exact simplification under the assumptions; then
+   random points of the physical domain at 40 digits; relations as relations;
+3. *diagnose*: sign, constant factor, missing or extra term, sin/cos swapped,
+   ωn for ωd, the phase's quadrant, the equation of motion and the initial
+   conditions.
+
+Notes
+-----
+*Domain.* A symbol declared without assumptions is a positive physical
+parameter (a mass, a stiffness, an amplitude); ``x_0``, ``v_0``, phases
+(``phi``, ``psi``, ``theta``) and constants ``A``, ``B``, ``C_1``, ``C_2`` are
+real of either sign; ``s`` stays complex. Declared assumptions are kept:
+``real=True`` means both signs are sampled. Numeric points put positive
+parameters in [0.25, 5], t in (0, 6], real symbols on both sides of 0, ζ and
+r alternately below and above 1 (ζ within the damping case's range when there
+is one; with m, c, k and no ζ, c is drawn as 2 ζ sqrt(k m) the same way), and
+skip points where the reference is undefined or not real.
+``domain={"r": (0, 1)}`` narrows a symbol to an interval. Textbook symbols are
+written in the other side's parameters when only one side uses them:
+ωn = sqrt(k/m), ζ = c/(2 sqrt(k m)), ωd = ωn sqrt(1 - ζ²), r = ω/ωn,
+c_c = 2 sqrt(k m) (a model's own values when the reference is a model's).
+
+*Tolerance.* Exact answers must agree to 28 of 40 digits (so round-off never
+decides). A decimal the student typed, with its last digit in the place
+10^e, stands for any number within h = 10^e/2 of it (``0.0667`` for 1/15, but not
+``0.0668``); the answer is accepted where it is within the first-order effect
+of those roundings, Σ |∂answer/∂vᵢ| hᵢ (so ``0.5 sin(2t)`` is not
+``0.6 sin(2t)``). Python floats count the same way, by their shortest repr,
+with at least 10^-12 relative for their arithmetic; exponents such as ``0.5``
+are exact. An exact match is tried first: ``2.0 x`` is ``2 x``.
+``tolerance=0.01`` replaces the rule by a relative tolerance of 1 %.
+
+*Limits.* Each check runs under ``timeout`` seconds (default
+:data:`DEFAULT_TIMEOUT`) in a worker process, started on first use (about
+0.4 s) and reused (a trivial check then costs about a millisecond), with 1 GiB
+of memory beyond its start-up size, a CPU limit and no file writes; when the
+time is up it is killed, even inside SymPy's C code, and
+:class:`~symvib.errors.CheckTimeout` is raised. Within the worker, exact
+simplification gets a fifth of the time and each numeric value half a second,
+so a slow simplification gives way to sampling. Text is refused with
+:class:`~symvib.errors.ParseError` before any work when it is unsafe or
+oversized. A Python function candidate is called in the calling process (it
+is the caller's own code) to build its expression; only what it returns is
+compared in the worker.
+
+Examples
+--------
+>>> import sympy as sp
+>>> from symvib import SDOF
+>>> m, k = sp.symbols("m k", positive=True)
+>>> check("sqrt(k/m)", SDOF(m, 0, k).natural_frequency).method
+'exact'
+>>> verdict = check("x_0*sin(omega_n*t) + v_0/omega_n*cos(omega_n*t)",
+...                 "x_0*cos(omega_n*t) + v_0/omega_n*sin(omega_n*t)")
+>>> verdict.equivalent, verdict.diagnosis
+(False, 'sin/cos swapped')
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from fractions import Fraction
+from numbers import Real
+
+import sympy as sp
+
+from . import _sandbox
+from ._candidate import (
+    as_basic, match_names, names_of, place_decimals, read_candidate, read_text,
+    with_assumptions,
+)
+from ._compare import compare
+from ._domain import Job, Outcome, show
+from ._sympify import sympify_strict
+from .damping import DampingCase, as_case, damping_case
+from .errors import CheckTimeout, IndeterminateCaseError, SymvibError, SymvibTypeError
+from .latex import display
+from .parsing import NAME, parse
+from .symbols import t
+
+__all__ = [
+    "check", "check_steps", "Verdict", "Counterexample", "StepsVerdict",
+    "reference_quantity", "run_check_command", "QUANTITIES", "DEFAULT_TIMEOUT",
+]
+
+#: Seconds a check may take by default.
+DEFAULT_TIMEOUT = 5.0
+
+
+# --------------------------------------------------------------------------- results
+
+@dataclass(frozen=True)
+class Counterexample:
+    """A point where the candidate and the reference differ, with both values.
+
+    Attributes
+    ----------
+    point : tuple of (name, value)
+        The values of the symbols, exact (``("m", 41/20)``).
+    candidate, reference : sympy.Float or None
+        The two values there (40 digits); None where one is undefined.
+    """
+
+    point: tuple
+    candidate: sp.Expr | None
+    reference: sp.Expr | None
+
+    @property
+    def values(self) -> dict:
+        """The point as ``{name: value}``."""
+        return dict(self.point)
+
+    def __str__(self) -> str:
+        where = ", ".join(f"{show(sp.Symbol(name))} = {_decimal(value)}"
+                          for name, value in self.point)
+        return (f"at {where}: " if where else "") + \
+            f"yours {_decimal(self.candidate)}, reference {_decimal(self.reference)}"
+
+    def to_dict(self) -> dict:
+        """JSON-ready: names to decimal strings, the two values as decimal strings."""
+        return {"point": {name: _decimal(value, 15) for name, value in self.point},
+                "candidate": _decimal(self.candidate, 15),
+                "reference": _decimal(self.reference, 15)}
+
+
+def _decimal(value, digits: int = 6) -> str:
+    if value is None:
+        return "undefined"
+    value = sp.sympify(value)
+    if value.is_Integer:
+        return str(value)
+    text = sp.sstr(sp.N(value, digits))
+    return text.rstrip("0").rstrip(".") if "." in text and "e" not in text else text
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """Whether a candidate equals its reference, how that was decided, and why not.
+
+    Attributes
+    ----------
+    equivalent : bool
+        The answer; ``bool(verdict)`` is the same.
+    method : str
+        How it was decided: ``"exact"`` (simplification), ``"numeric sampling"``
+        (random points at 40 digits; ``"... (within rounding)"`` for typed
+        decimals), ``"relation"`` (an equation rearranged or scaled),
+        ``"relation (solved for s)"``, ...
+    explanation : str
+        One or two sentences to act on.
+    counterexample : Counterexample or None
+        A point where they differ (None when equivalent, or decided exactly
+        without one).
+    diagnosis : str or None
+        The kind of mistake found: ``"sign"``, ``"term sign"``,
+        ``"constant factor"``, ``"factor"``, ``"missing term"``, ``"extra term"``,
+        ``"term factor"``, ``"sin/cos swapped"``, ``"omega_n for omega_d"``,
+        ``"frequency"``, ``"decay rate"``, ``"quadrant"``, ``"case"``,
+        ``"region"``, ``"offset"``, ``"initial conditions"``,
+        ``"equation of motion"``, ``"extra symbols"``, ``"undefined"``,
+        ``"not real"``, ``"relation"``, ``"structure"``; None if none was found.
+    candidate, reference : sympy object
+        Both as compared (the candidate parsed, its names matched).
+    candidate_latex : str or None
+        The candidate as LaTeX; for a Python function, as latexify-py shows it.
+    """
+
+    equivalent: bool
+    method: str
+    explanation: str
+    counterexample: Counterexample | None = None
+    diagnosis: str | None = None
+    candidate: sp.Basic | None = field(default=None, compare=False)
+    reference: sp.Basic | None = field(default=None, compare=False)
+    candidate_latex: str | None = field(default=None, compare=False)
+
+    def __bool__(self) -> bool:
+        return self.equivalent
+
+    def headline(self) -> str:
+        """``"equivalent (exact)"`` or ``"not equivalent (numeric sampling)"``."""
+        return f"{'equivalent' if self.equivalent else 'not equivalent'} ({self.method})"
+
+    def to_text(self) -> str:
+        """The headline, the explanation and the counterexample, one per line."""
+        lines = [self.headline(), self.explanation]
+        if self.counterexample is not None:
+            lines.append(f"counterexample: {self.counterexample}")
+        return "\n".join(lines)
+
+    def to_dict(self) -> dict:
+        """JSON-ready fields (expressions as SymPy strings)."""
+        return {
+            "equivalent": self.equivalent, "method": self.method,
+            "diagnosis": self.diagnosis, "explanation": self.explanation,
+            "counterexample": None if self.counterexample is None
+            else self.counterexample.to_dict(),
+            "candidate": None if self.candidate is None else sp.sstr(self.candidate),
+            "reference": None if self.reference is None else sp.sstr(self.reference),
+        }
+
+    def __str__(self) -> str:
+        return self.to_text()
+
+    def _math(self) -> str:
+        relation = r"\equiv" if self.equivalent else r"\not\equiv"
+        candidate = self.candidate_latex or _latex(self.candidate)
+        return f"{candidate} \\quad {relation} \\quad {_latex(self.reference)}"
+
+    def _repr_latex_(self) -> str:
+        return f"$\\displaystyle {self._math()} \\qquad \\text{{({self.method})}}$"
+
+    def _repr_markdown_(self) -> str:
+        verdict = "Equivalent" if self.equivalent else "Not equivalent"
+        text = f"**{verdict}** ({self.method}). {self.explanation}\n\n$$ {self._math()} $$"
+        if self.counterexample is not None:
+            text += f"\n\nCounterexample: {self.counterexample}"
+        return text
+
+
+def _latex(expr) -> str:
+    if expr is None:
+        return ""
+    text = sp.latex(display(expr))
+    if isinstance(expr, sp.core.relational.Relational):
+        return f"\\left[\\, {text} \\,\\right]"
+    return text
+
+
+@dataclass(frozen=True)
+class StepsVerdict:
+    """The first step of a derivation that does not follow from the one before.
+
+    Attributes
+    ----------
+    follows : bool
+        True when every step follows from its predecessor; ``bool()`` is the same.
+    steps : tuple
+        The steps as read (SymPy objects).
+    verdicts : tuple of Verdict
+        One per pair checked: step 1 against step 0, ..., up to the first failure.
+    index : int or None
+        The position (from 0) of the first step that does not follow; None if all do.
+    previous, step : sympy object or None
+        That step and the one before it.
+    verdict : Verdict or None
+        Its verdict against the step before.
+    """
+
+    follows: bool
+    steps: tuple
+    verdicts: tuple
+    index: int | None = None
+    previous: sp.Basic | None = None
+    step: sp.Basic | None = None
+    verdict: Verdict | None = None
+
+    def __bool__(self) -> bool:
+        return self.follows
+
+    @property
+    def explanation(self) -> str:
+        """One sentence, then the failing step's explanation."""
+        if self.follows:
+            return f"Each of the {len(self.steps)} steps follows from the one before."
+        return (f"Step {self.index + 1} does not follow from step {self.index} (taken as "
+                f"the reference): {self.verdict.explanation}")
+
+    def to_text(self) -> str:
+        """A line per checked step, then the failing step's explanation."""
+        lines = []
+        for number, verdict in enumerate(self.verdicts, start=2):
+            mark = "follows" if verdict.equivalent else "does NOT follow"
+            lines.append(f"step {number}: {mark} ({verdict.method})")
+        lines.append(self.explanation)
+        if self.verdict is not None and self.verdict.counterexample is not None:
+            lines.append(f"counterexample: {self.verdict.counterexample}")
+        return "\n".join(lines)
+
+    def to_dict(self) -> dict:
+        """JSON-ready fields; ``index`` counts from 0."""
+        return {"follows": self.follows, "index": self.index,
+                "explanation": self.explanation,
+                "steps": [sp.sstr(s) for s in self.steps],
+                "verdicts": [v.to_dict() for v in self.verdicts]}
+
+    def _repr_markdown_(self) -> str:
+        lines = []
+        for number, step in enumerate(self.steps, start=1):
+            mark = ""
+            if self.index is not None and number - 1 == self.index:
+                mark = " ← does not follow"
+            lines.append(f"{number}. $ {_latex(step)} ${mark}")
+        return "\n".join(lines) + f"\n\n{self.explanation}"
+
+
+# --------------------------------------------------------------------------- options
+
+def _timeout(value) -> float:
+    if isinstance(value, bool) or not isinstance(value, Real) or not math.isfinite(value) \
+            or value <= 0:
+        raise SymvibTypeError(f"timeout must be a positive number of seconds, got {value!r}")
+    return float(value)
+
+
+def _tolerance(value) -> float | None:
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, Real) or not 0 < value < 1:
+        raise SymvibTypeError("tolerance must be a relative tolerance between 0 and 1 "
+                              f"(0.01 for 1 %), got {value!r}")
+    return float(value)
+
+
+_ASSUMPTION_WORDS = {"positive", "nonnegative", "negative", "nonpositive", "real", "integer",
+                     "nonzero", "complex"}
+
+
+def _assumptions(value) -> dict:
+    """``{name: {assumption: True}}`` from ``{"x": "real"}`` or ``{x: {"real": True}}``."""
+    if value is None:
+        return {}
+    if not isinstance(value, Mapping):
+        raise SymvibTypeError("assumptions must map names to an assumption like 'real' or a "
+                              f"dict like {{'positive': True}}, got {value!r}")
+    out = {}
+    for key, spec in value.items():
+        name = key.name if isinstance(key, sp.Symbol) else key
+        if not isinstance(name, str) or not NAME.match(name):
+            raise SymvibTypeError(f"assumptions: {key!r} is not a symbol or a name like omega_n")
+        if isinstance(spec, str):
+            if spec not in _ASSUMPTION_WORDS:
+                raise SymvibTypeError(f"assumptions[{name!r}]: unknown assumption {spec!r}; "
+                                      f"use one of {sorted(_ASSUMPTION_WORDS)}")
+            spec = {} if spec == "complex" else {spec: True}
+        if not isinstance(spec, Mapping) or not all(isinstance(k, str) for k in spec):
+            raise SymvibTypeError(f"assumptions[{name!r}] must be a word like 'real' or a dict "
+                                  f"like {{'positive': True}}, got {spec!r}")
+        try:
+            sp.Symbol(name, **spec)
+        except (ValueError, TypeError, AttributeError) as error:
+            raise SymvibTypeError(f"assumptions[{name!r}]: {error}") from None
+        out[name] = dict(spec)
+    return out
+
+
+def _domain(value) -> tuple:
+    if value is None:
+        return ()
+    if not isinstance(value, Mapping):
+        raise SymvibTypeError("domain must map names to intervals (low, high), like "
+                              f"{{'r': (0, 1)}}, got {value!r}")
+    out = []
+    for key, interval in value.items():
+        name = key.name if isinstance(key, sp.Symbol) else key
+        if not isinstance(name, str) or not NAME.match(name):
+            raise SymvibTypeError(f"domain: {key!r} is not a symbol or a name like omega_n")
+        try:
+            low, high = (sp.Rational(str(Fraction(str(v)))) if isinstance(v, (Real, str))
+                         else sympify_strict(v, what=f"domain[{name!r}]") for v in interval)
+        except (TypeError, ValueError, SymvibError):
+            raise SymvibTypeError(f"domain[{name!r}] must be an interval (low, high) of "
+                                  f"numbers, got {interval!r}") from None
+        if not (low.is_Rational and high.is_Rational) or not low < high:
+            raise SymvibTypeError(f"domain[{name!r}] must be an interval (low, high) with "
+                                  f"low < high, got {interval!r}")
+        out.append((name, low, high))
+    return tuple(out)
+
+
+def _case(value) -> str | None:
+    return None if value is None else as_case(value).value
+
+
+def _definitions(value) -> tuple:
+    if value is None:
+        return ()
+    if not isinstance(value, Mapping):
+        raise SymvibTypeError("definitions must map symbols (or names) to expressions, like "
+                              f"{{'omega_d': omega_n*sqrt(1 - zeta**2)}}, got {value!r}")
+    out = []
+    for key, expr in value.items():
+        symbol = key if isinstance(key, sp.Symbol) else sp.Symbol(key, positive=True) \
+            if isinstance(key, str) and NAME.match(key) else None
+        if symbol is None:
+            raise SymvibTypeError(f"definitions: {key!r} is not a symbol or a name")
+        if isinstance(expr, str):
+            expr = parse(expr)
+        out.append((symbol, sympify_strict(expr, what=f"definitions[{symbol.name!r}]")))
+    return tuple(out)
+
+
+# --------------------------------------------------------------------------- references
+
+#: The quantities :func:`reference_quantity` knows, with what each is.
+QUANTITIES: dict[str, str] = {
+    "equation_of_motion": "m x'' + c x' + k x = F(t) (Eq. 15)",
+    "standard_form": "x'' + 2 ζ ωn x' + ωn² x = F(t)/m (Eq. 8)",
+    "characteristic_equation": "m s² + c s + k = 0 (Eq. 18)",
+    "characteristic_roots": "the two roots s1, s2 (Eqs. 19, 24)",
+    "natural_frequency": "ωn = sqrt(k/m) (Eq. 7)",
+    "natural_frequency_hz": "fn = ωn/(2π) (Eq. 12)",
+    "period": "τn = 2π sqrt(m/k) (Eq. 11)",
+    "critical_damping": "c_c = 2 sqrt(k m) (Eq. 22)",
+    "damping_ratio": "ζ = c/c_c (Eq. 23)",
+    "damped_frequency": "ωd = ωn sqrt(1 - ζ²) (Eq. 25)",
+    "free_response": "x(t) with x(0) = x0, x'(0) = v0 (Eqs. 10, 26-28)",
+    "steady_state": "x_p(t) = X sin(ωt - φ) (Eq. 30)",
+    "steady_state_amplitude": "X (Eqs. 31, 38)",
+    "steady_state_phase": "φ, in [0, π] (Eqs. 32, 39)",
+    "magnification_factor": "X k/F0 in r and ζ (Eq. 35)",
+    "phase_angle": "φ in r and ζ (Eqs. 36, 41)",
+    "response": "the total response, transient plus steady state",
+}
+
+
+@dataclass(frozen=True)
+class _Reference:
+    value: sp.Basic
+    ode: sp.Basic | None = None
+    initial: tuple | None = None
+    definitions: tuple = ()
+    case: str | None = None
+
+
+def _sdof(model):
+    from .body import FreeBody
+    from .models import StandardModel
+    from .sdof import SDOF
+
+    if isinstance(model, SDOF):
+        return model
+    if isinstance(model, StandardModel):
+        return model.build().sdof()
+    if isinstance(model, FreeBody):
+        return model.sdof()
+    free_body = getattr(model, "free_body", None)        # a symvib.modelfile.ModelFile
+    if callable(free_body):
+        return free_body().sdof()
+    raise SymvibTypeError("the model must be an SDOF, a FreeBody, a standard model or a "
+                          f"model file, got {type(model).__name__}")
+
+
+def _is_model(value) -> bool:
+    from .body import FreeBody
+    from .models import StandardModel
+    from .sdof import SDOF
+
+    return isinstance(value, (SDOF, FreeBody, StandardModel)) or callable(
+        getattr(value, "free_body", None))
+
+
+def _model_reference(model, name: str, x0=None, v0=None, case=None) -> _Reference:
+    if not isinstance(name, str) or name not in QUANTITIES:
+        raise SymvibTypeError(f"quantity must be one of {', '.join(QUANTITIES)}; got {name!r}")
+    from .free import case_model
+
+    sdof = _sdof(model)
+    case = None if case is None else as_case(case)
+    decided = case
+    if decided is None:
+        try:
+            decided = damping_case(sdof)
+        except IndeterminateCaseError:
+            decided = None
+    x0 = sp.Symbol("x_0", real=True) if x0 is None else _expression(x0, "x0")
+    v0 = sp.Symbol("v_0", real=True) if v0 is None else _expression(v0, "v0")
+    x = sdof.coordinate
+    definitions = _model_definitions(sdof, decided)
+    ode = initial = None
+    if name == "free_response":
+        value = sdof.free_response(x0, v0, case=case)
+        exact = case_model(sdof, decided) if decided is not None else sdof
+        ode, initial = sp.Eq(exact.homogeneous_lhs(), 0, evaluate=False), (x0, v0)
+    elif name == "response":
+        value = sdof.response(x0, v0, case=case)
+        ode, initial = sdof.equation_of_motion(), (x0, v0)
+    elif name == "steady_state":
+        value = sp.Eq(sp.Symbol(f"{x.func.__name__}_p"), sdof.steady_state().expression,
+                      evaluate=False)
+        ode = sdof.equation_of_motion()
+    elif name == "steady_state_amplitude":
+        value = sdof.steady_state().amplitude
+    elif name == "steady_state_phase":
+        value = sdof.steady_state().phase
+    elif name in ("magnification_factor", "phase_angle"):
+        form = sdof.steady_state().nondimensional()
+        value = form.magnification if name == "magnification_factor" else form.phase
+    elif name == "characteristic_roots":
+        value = sp.Tuple(*sdof.characteristic_roots())
+    else:
+        value = getattr(sdof, name)
+        value = value() if callable(value) else value
+    return _Reference(value, ode, initial, definitions,
+                      None if decided is None else decided.value)
+
+
+def _model_definitions(sdof, case) -> tuple:
+    from .symbols import omega_d, omega_n, r, zeta
+    out = [(zeta, sdof.damping_ratio), (omega_n, sdof.natural_frequency)] \
+        if not sdof.stiffness.is_zero else []
+    if out:
+        out.append((omega_d, sdof.damped_frequency))
+        out.append((sp.Symbol("c_c", positive=True), sdof.critical_damping))
+    frequencies = [f for f in sdof.forcing.atoms(sp.sin, sp.cos)]
+    if out and len(frequencies) == 1:
+        w = sp.diff(frequencies[0].args[0], t)
+        if w.is_Symbol:
+            out.append((r, w / sdof.natural_frequency))
+    if case is DampingCase.CRITICALLY_DAMPED and sdof.damping.is_Symbol:
+        out.append((sdof.damping, sdof.critical_damping))
+    return tuple(out)
+
+
+def reference_quantity(model, name: str, *, x0=None, v0=None, case=None) -> sp.Basic:
+    """Return the model's quantity ``name`` as a reference for :func:`check`.
+
+    Parameters
+    ----------
+    model : SDOF, FreeBody, standard model or model file
+    name : str
+        One of :data:`QUANTITIES`: ``"natural_frequency"``, ``"free_response"``,
+        ``"steady_state_amplitude"``, ``"steady_state_phase"``, ...
+    x0, v0 : expression, optional
+        Initial conditions for ``free_response`` and ``response`` (symbols
+        ``x_0``, ``v_0`` if omitted).
+    case : DampingCase or str, optional
+        The damping case, for a model that does not decide it.
+
+    Returns
+    -------
+    sympy object
+        An expression, an equation (``Eq(x(t), ...)`` for a response) or a
+        tuple (the characteristic roots).
+
+    Raises
+    ------
+    SymvibTypeError
+        For an unknown quantity or model type.
+    ModelError
+        As the model raises it (a quantity it does not have, a case it contradicts).
+
+    Examples
+    --------
+    >>> from symvib import models
+    >>> reference_quantity(models.forced(), "steady_state_amplitude")
+    F_0/sqrt(c**2*omega**2 + (k - m*omega**2)**2)
+    >>> reference_quantity(models.damped(), "critical_damping")
+    2*sqrt(k)*sqrt(m)
+    """
+    return _model_reference(model, name, x0, v0, case).value
+
+
+def _expression(value, what: str) -> sp.Expr:
+    if isinstance(value, str):
+        return parse(value)
+    return sympify_strict(value, what=what)
+
+
+def _reference(reference, quantity, x0, v0, case) -> _Reference:
+    if _is_model(reference):
+        if quantity is None:
+            raise SymvibTypeError("a model as the reference needs quantity=..., one of "
+                                  f"{', '.join(QUANTITIES)}")
+        return _model_reference(reference, quantity, x0, v0, case)
+    if quantity is not None or x0 is not None or v0 is not None:
+        raise SymvibTypeError("quantity=, x0= and v0= go with a model as the reference "
+                              f"(an SDOF or FreeBody), got {type(reference).__name__}")
+    if isinstance(reference, str):
+        return _Reference(read_text(reference)[0], case=_case(case))
+    return _Reference(as_basic(reference, "reference"), case=_case(case))
+
+
+# --------------------------------------------------------------------------- check
+
+def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None, case=None,
+          assumptions: Mapping | None = None, domain: Mapping | None = None,
+          definitions: Mapping | None = None, ode=None, tolerance: float | None = None,
+          timeout: float = DEFAULT_TIMEOUT) -> Verdict:
+    r"""Check a candidate result against a reference and say how it differs.
+
+    Parameters
+    ----------
+    candidate : str, sympy object, Python function, or a tuple of them
+        Plain-text math or LaTeX (read by :func:`symvib.parse`; ``±`` gives the
+        two cases), a SymPy expression or equation, or a function whose
+        arguments are named after the reference's symbols.
+    reference : sympy object, str, or a model
+        The right result. A model (``SDOF``, ``FreeBody``, a standard model or
+        a model file) with ``quantity=`` stands for that quantity of it.
+    quantity : str, optional
+        With a model: one of :data:`QUANTITIES` (``"free_response"``,
+        ``"steady_state_amplitude"``, ...); see :func:`reference_quantity`.
+    x0, v0 : expression, optional
+        Initial conditions of a model's response.
+    case : DampingCase or str, optional
+        The damping case: the model's response for that case, and ζ sampled
+        within its range.
+    assumptions : dict, optional
+        ``{name: "real" | "positive" | ... | {"real": True}}``, applied to both
+        sides.
+    domain : dict, optional
+        ``{name: (low, high)}`` intervals for the numeric points.
+    definitions : dict, optional
+        Extra ``{symbol: value}`` to write a symbol in others (ζ, ωn, ωd, r and
+        c_c are known).
+    ode : Eq, optional
+        The equation of motion a response candidate must satisfy (known for a
+        model's responses).
+    tolerance : float, optional
+        A relative tolerance for numeric answers, replacing the rounding rule.
+    timeout : float
+        Seconds the check may take (default :data:`DEFAULT_TIMEOUT`).
+
+    Returns
+    -------
+    Verdict
+
+    Raises
+    ------
+    ParseError
+        For text that is not a formula, is unsafe, or is too large.
+    SymvibTypeError
+        For options or candidates of the wrong kind.
+    CheckTimeout
+        When the comparison takes longer than ``timeout`` (the worker is stopped).
+
+    Notes
+    -----
+    See the module notes for the sampling domain and the tolerance policy.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import SDOF
+    >>> m, c, k = sp.symbols("m c k", positive=True)
+    >>> bool(check(r"2\sqrt{k m}", SDOF(m, c, k).critical_damping))
+    True
+    >>> check("x", "sqrt(x^2)").equivalent
+    True
+    >>> check("x", sp.sqrt(sp.Symbol("x", real=True)**2)).equivalent
+    False
+    >>> check("atan(2*zeta*r/(1 - r^2))", "atan2(2*zeta*r, 1 - r^2)").diagnosis
+    'quadrant'
+    """
+    timeout = _timeout(timeout)
+    tolerance = _tolerance(tolerance)
+    assumed = _assumptions(assumptions)
+    ref = _reference(reference, quantity, x0, v0, case)
+    reference_value = with_assumptions(ref.value, assumed)
+    symbols, coordinates = names_of(reference_value)
+    expr, decimals, latex = read_candidate(candidate, symbols, coordinates, assumed)
+    expr = with_assumptions(expr, assumed)
+    return _decide(expr, reference_value, decimals, latex, ref, timeout=timeout,
+                   tolerance=tolerance, domain=_domain(domain),
+                   case=ref.case or _case(case), definitions=ref.definitions +
+                   _definitions(definitions), ode=_ode(ode, ref))
+
+
+def _ode(value, ref: _Reference):
+    if value is None:
+        return ref.ode
+    if not isinstance(value, sp.Equality):
+        if isinstance(value, str):
+            value = parse(value, coordinate="x")
+        if not isinstance(value, sp.Equality):
+            raise SymvibTypeError(f"ode must be an equation Eq(lhs, rhs) in x(t), got {value!r}")
+    return value
+
+
+def _decide(expr, reference, decimals, latex, ref, *, timeout, tolerance, domain, case,
+            definitions, ode) -> Verdict:
+    placed, holders, unplaced = place_decimals(expr, decimals)
+    job = Job(placed, reference, timeout, decimals=holders, unplaced=unplaced,
+              tolerance=tolerance, domain=domain, case=case, definitions=definitions,
+              ode=ode, initial=ref.initial)
+    outcome: Outcome = _sandbox.run(compare, job, timeout=timeout)
+    counterexample = None if outcome.point is None else Counterexample(
+        outcome.point, outcome.candidate_value, outcome.reference_value)
+    return Verdict(outcome.equivalent, outcome.method, outcome.explanation, counterexample,
+                   outcome.diagnosis, expr, reference, latex)
+
+
+# --------------------------------------------------------------------------- steps
+
+def check_steps(steps: Iterable, **options) -> StepsVerdict:
+    r"""Find the first step of a derivation that does not follow from the one before.
+
+    Parameters
+    ----------
+    steps : iterable of str or sympy objects
+        The derivation, in order: expressions or equations, as text, LaTeX or
+        SymPy. Each is read with the symbols of the steps before it.
+    **options
+        As for :func:`check` (``assumptions``, ``domain``, ``definitions``,
+        ``case``, ``tolerance``, ``timeout`` -- the limit for each step).
+
+    Returns
+    -------
+    StepsVerdict
+        ``follows``; for the first step that does not follow its ``index``
+        (from 0), the two steps and the :class:`Verdict`.
+
+    Raises
+    ------
+    SymvibTypeError
+        For fewer than two steps, or an option :func:`check` does not take.
+    ParseError
+        For a step that is not a formula.
+    CheckTimeout
+        When a step's comparison takes longer than the time limit.
+
+    Examples
+    --------
+    >>> result = check_steps(["X = F_0/sqrt((k - m*omega^2)^2 + (c*omega)^2)",
+    ...                       "X = (F_0/k)/sqrt((1 - m*omega^2/k)^2 + (c*omega/k)^2)",
+    ...                       "X = (F_0/k)/sqrt((1 - m*omega^2/k)^2 + (c*omega)^2)"])
+    >>> result.follows, result.index
+    (False, 2)
+    """
+    allowed = {"assumptions", "domain", "definitions", "case", "tolerance", "timeout", "ode"}
+    unknown = set(options) - allowed
+    if unknown:
+        raise SymvibTypeError(f"check_steps takes the options {sorted(allowed)}; got "
+                              f"{sorted(unknown)}")
+    if isinstance(steps, (str, bytes)) or not isinstance(steps, Iterable):
+        raise SymvibTypeError("steps must be a list of steps (text or SymPy objects), got "
+                              f"{type(steps).__name__}")
+    steps = list(steps)
+    if len(steps) < 2:
+        raise SymvibTypeError(f"a derivation needs at least two steps, got {len(steps)}")
+    read: list = []
+    verdicts: list = []
+    for index, step in enumerate(steps):
+        current = _read_step(step, read, options)
+        read.append(current)
+        if index == 0:
+            continue
+        try:
+            verdict = check(current, read[index - 1], **options)
+        except CheckTimeout as error:
+            raise CheckTimeout(f"step {index + 1}: {error}") from None
+        verdicts.append(verdict)
+        if not verdict.equivalent:
+            return StepsVerdict(False, tuple(read), tuple(verdicts), index, read[index - 1],
+                                current, verdict)
+    return StepsVerdict(True, tuple(read), tuple(verdicts))
+
+
+def _read_step(step, previous: list, options: dict) -> sp.Basic:
+    symbols: dict = {}
+    coordinates: set = set()
+    for earlier in previous:
+        more, coords = names_of(earlier)
+        symbols.update(more)
+        coordinates |= set(coords)
+    if isinstance(step, str):
+        expr, _ = read_text(step, symbols=symbols.values(),
+                             coordinate=sorted(coordinates) or None)
+        return match_names(expr, symbols, _assumptions(options.get("assumptions")))
+    return match_names(as_basic(step, "step"), symbols, {})
+
+
+# --------------------------------------------------------------------------- command
+
+def run_check_command(candidate: str | None, reference: str | None, *, model_path=None,
+                      quantity: str | None = None, steps_path=None, fmt: str = "text",
+                      x0: str | None = None, v0: str | None = None, case: str | None = None,
+                      timeout: float = DEFAULT_TIMEOUT) -> tuple[str, int]:
+    """Run ``symvib check`` and return ``(output, exit status)``.
+
+    Parameters
+    ----------
+    candidate : str or None
+        The answer as text or LaTeX (None with ``steps_path``).
+    reference : str or None
+        The right result as text or LaTeX; or None with ``model_path`` and
+        ``quantity``.
+    model_path : str, optional
+        A model file (``.toml``, read by :func:`symvib.modelfile.load_model`) or
+        the name of a standard model (``damped``, ``forced``, ...).
+    quantity : str, optional
+        With a model: one of :data:`QUANTITIES`.
+    steps_path : str, optional
+        A file with one step of a derivation per line (blank lines and lines
+        starting with ``#`` or ``%`` are skipped); checked with :func:`check_steps`.
+    fmt : {"text", "json"}
+    x0, v0, case : str, optional
+        Initial conditions and damping case of a model's response.
+    timeout : float
+        Seconds per check.
+
+    Returns
+    -------
+    (str, int)
+        The report, and 0 if equivalent (every step follows), 1 if not.
+
+    Raises
+    ------
+    SymvibError
+        For bad input (the command prints it and exits with status 2).
+
+    Examples
+    --------
+    >>> text, status = run_check_command("sqrt(k/m)", None, model_path="damped",
+    ...                                  quantity="natural_frequency")
+    >>> status, text.splitlines()[0]
+    (0, 'equivalent (exact)')
+    """
+    if fmt not in ("text", "json"):
+        raise SymvibTypeError(f"format must be 'text' or 'json', got {fmt!r}")
+    if steps_path is not None:
+        if candidate is not None:
+            raise SymvibTypeError("give either a candidate or a steps file, not both")
+        if reference is not None or model_path is not None:
+            raise SymvibTypeError("a steps file is checked on its own: drop the reference "
+                                  "and --model")
+        result = check_steps(_read_steps(steps_path), timeout=timeout)
+        output = result.to_text() if fmt == "text" else json.dumps(result.to_dict(), indent=2)
+        return output, 0 if result.follows else 1
+    if candidate is None:
+        raise SymvibTypeError("give the candidate answer to check")
+    if model_path is not None:
+        if reference is not None:
+            raise SymvibTypeError("give either a reference or --model with --quantity, not both")
+        if quantity is None:
+            raise SymvibTypeError(f"--model needs --quantity, one of {', '.join(QUANTITIES)}")
+        model, initial = _load_model(model_path)
+        x0 = x0 if x0 is not None else initial[0]
+        v0 = v0 if v0 is not None else initial[1]
+        verdict = check(candidate, model, quantity=quantity, x0=x0, v0=v0, case=case,
+                        timeout=timeout)
+    else:
+        if reference is None:
+            raise SymvibTypeError("give a reference, or --model with --quantity")
+        if quantity is not None or x0 is not None or v0 is not None:
+            raise SymvibTypeError("--quantity, --x0 and --v0 go with --model")
+        verdict = check(candidate, reference, case=case, timeout=timeout)
+    output = verdict.to_text() if fmt == "text" else json.dumps(verdict.to_dict(), indent=2)
+    return output, 0 if verdict.equivalent else 1
+
+
+def _read_steps(path) -> list[str]:
+    try:
+        with open(path, encoding="utf-8") as handle:
+            text = handle.read(256 * 1024 + 1)
+    except OSError as error:
+        raise SymvibTypeError(f"cannot read the steps file {str(path)!r}: "
+                              f"{error.strerror or error}") from None
+    if len(text) > 256 * 1024:
+        raise SymvibTypeError(f"the steps file {str(path)!r} is larger than 256 KiB")
+    return [line.strip() for line in text.splitlines()
+            if line.strip() and not line.lstrip().startswith(("#", "%"))]
+
+
+def _load_model(path):
+    """The model and its file's initial conditions: a ``.toml`` file or a standard name."""
+    text = str(path)
+    if text.endswith(".toml"):
+        from .modelfile import load_model
+
+        model = load_model(path)
+        values = model.values if model.substitute else {}
+        initial = tuple(None if v is None else v.subs(values) for v in (model.x0, model.v0))
+        return model, initial
+    from .models import get_model
+
+    return get_model(text), (None, None)
