@@ -566,3 +566,78 @@ def test_a_parser_crash_becomes_a_parse_error(monkeypatch):
 def test_a_node_outside_the_whitelist_is_named():
     with pytest.raises(ParseError, match="Pass is not allowed in a formula"):
         _check_tree(ast.Expression(body=ast.Pass()), Limits())
+
+
+# --------------------------------------------------------------------------- from_srepr
+
+from symvib.parsing import from_srepr  # noqa: E402
+
+pos_k, pos_m = sp.symbols("k m", positive=True)
+SREPR_OBJECTS = [
+    sp.Eq(pos_m * xdd + pos_k * x, 0),
+    sp.Eq(x, sp.exp(-zeta * omega_n * t) * (sp.Symbol("A") * sp.cos(omega_d * t)
+                                            + sp.Symbol("B") * sp.sin(omega_d * t))),
+    sp.Eq(sp.Symbol("phi"), sp.atan2(pos_k * omega, pos_m - omega**2)),
+    sp.Piecewise((sp.sqrt(pos_k), zeta < 1), (sp.Rational(-3, 7), True)),
+    sp.Tuple(sp.Eq(sp.Symbol("s_1"), -zeta + sp.I * sp.sqrt(1 - zeta**2)), -sp.oo),
+    sp.Float("1.25", 30) * pos_k + sp.pi + sp.E,
+    sp.Eq(pos_k, pos_k),                       # stays an equation, as printed
+    sp.Function("f")(t).diff(t, 3),
+    sp.And(zeta > 0, zeta <= 1),
+]
+
+
+@pytest.mark.parametrize("obj", SREPR_OBJECTS)
+def test_from_srepr_reads_back_what_srepr_prints(obj):
+    assert from_srepr(sp.srepr(obj)) == obj
+
+
+def test_from_srepr_keeps_the_assumptions():
+    symbol = from_srepr(sp.srepr(sp.Symbol("c", nonnegative=True)))
+    assert symbol.is_nonnegative and symbol == sp.Symbol("c", nonnegative=True)
+
+
+@pytest.mark.parametrize("payload, match", [
+    ("__import__('os').system('touch pwned')", r"an attribute access \(\.system\)"),
+    ("Symbol('k').__class__", r"an attribute access \(\.__class__\)"),
+    ("eval('1')", r"a call of 'eval'"),
+    ("open('pwned', 'w')", r"a call of 'open'"),
+    ("(lambda: Symbol('x'))()", r"may not hold Lambda"),
+    ("[Integer(1)]", r"List"),
+    ("Symbol('a b')", r"the name 'a b' is not allowed"),
+    ("Symbol('x', evil=True)", r"the keyword evil=\.\.\."),
+    ("Symbol('x', positive='yes')", r"the keyword positive=\.\.\."),
+    ("Symbol(Symbol('x'))", r"a Symbol without a single name in quotes"),
+    ("Integer('1')", r"\"'1'\" where an integer belongs"),
+    ("Rational(1, 0)", r"Rational\(p, 0\) is not a number"),
+    ("Float('nan')", r"a Float without its decimal digits"),
+    ("Float('1e999999')", r"beyond 1e300"),
+    ("x", r"the name 'x'"),
+    ("Integer(" + "9" * 400 + ")", r"an integer of more than 1000 bits"),
+    ("Pow(Integer(9), Pow(Integer(9), Integer(9)))", r"the exponent 387420489 is too large"),
+    ("Pow(Integer(3), Integer(999))", r"a number of more than 1000 bits"),
+    ("Derivative(Function('x')(Symbol('t')), Tuple(Symbol('t'), Integer(99)))",
+     r"a derivative of order 99"),
+    ("Add(" * 300 + "Integer(1)" + ")" * 300, r"too many nested parentheses"),
+    ("Add(" * 180 + "Integer(1)" + ")" * 180, r"too large or nested too deep"),
+    ("Integer(1) +", r"cannot read the srepr text"),
+    ("Equality(Integer(1))", r"Equality with 1 sides"),
+])
+def test_from_srepr_refuses_anything_outside_the_whitelist(payload, match, tmp_path,
+                                                          monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    started = time.perf_counter()
+    with pytest.raises(ParseError, match=match):
+        from_srepr(payload)
+    assert time.perf_counter() - started < 1
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_from_srepr_needs_a_string():
+    with pytest.raises(SymvibTypeError, match="text must be a string, got int 1"):
+        from_srepr(1)
+
+
+def test_from_srepr_bounds_the_text():
+    with pytest.raises(ParseError, match="the srepr text is 600000 characters long"):
+        from_srepr(" " * 600_000)

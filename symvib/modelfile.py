@@ -1,0 +1,704 @@
+r"""Model files: a free body, its parameters and what to derive, written in TOML.
+
+A model file names the coordinate and the masses, declares every parameter
+symbol (with its assumption, and optionally a numeric value and a unit), lists
+the forces by element kind -- or as expressions -- and may give the initial
+conditions and options for the derivation. :func:`load_model` reads one into a
+:class:`ModelFile`, whose ``body`` is the :class:`~symvib.FreeBody`.
+
+Nothing in a file is executed: TOML is read by the standard library's
+``tomllib``, and every expression goes through :func:`symvib.parse` (never
+``eval``) with the declared symbols. Symbol names must be plain identifiers
+(letters and digits with ``_subscripts``, like ``omega_n`` or ``F_0``), because
+they reach ``lambdify`` and LaTeX. A name that is not declared under
+``[symbols]`` is refused rather than made up, so that a typo (``kk`` for ``k``)
+is an error and not a silently different model.
+
+Examples
+--------
+>>> model = read_model('''
+... [model]
+... mass = "m"
+...
+... [symbols]
+... m = "positive"
+... k = { assume = "positive", value = 100, unit = "N/m" }
+...
+... [[forces]]
+... kind = "spring"
+... stiffness = "k"
+... ''')
+>>> model.body.equation_of_motion()
+Eq(m*Derivative(x(t), (t, 2)), -k*x(t))
+>>> model.numeric_body.equation_of_motion()
+Eq(m*Derivative(x(t), (t, 2)), -100*x(t))
+>>> read_model('[model]\nmass = "m"\n[symbols]\nm = "positive"\n'
+...            '[[forces]]\nkind = "sprung"', source="bad.toml")
+Traceback (most recent call last):
+...
+symvib.errors.ModelFileError: bad.toml: [[forces]] #1: unknown kind 'sprung' (did you mean 'spring'?); the kinds are spring, damper, weight, harmonic_force, unbalance, base_motion, force
+"""
+
+from __future__ import annotations
+
+import difflib
+import keyword
+import re
+import sys
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - Python 3.10 reads TOML with the tomli backport
+    import tomli as tomllib
+
+import sympy as sp
+
+from ._sympify import sympify_strict
+from .body import FreeBody
+from .derivation import Derivation, derive
+from .errors import ModelFileError, ParseError, SymvibError
+from .excitation import BaseExcitation
+from .forces import Force, damper, harmonic_force, spring, weight
+from .latex import text_latex
+from .parsing import _FUNCTIONS, _SPECIAL, NAME, parse
+from .symbols import coordinate as make_coordinate
+from .symbols import t
+
+__all__ = ["ModelFile", "Parameter", "load_model", "read_model", "examples", "example_path",
+           "ASSUMPTIONS", "KINDS"]
+
+#: The assumptions a parameter symbol may take, and what each means to SymPy.
+ASSUMPTIONS: dict[str, dict[str, bool]] = {
+    "positive": {"positive": True},
+    "nonnegative": {"nonnegative": True},
+    "real": {"real": True},
+}
+
+_EXAMPLES = Path(__file__).with_name("examples")
+_MAX_BYTES = 256 * 1024        # a model file is a page of text, not a data set
+_MAX_ITEMS = 100               # symbols, forces, attached masses, masses
+_MAX_TEXT = 200                # characters of a title, label, unit or description
+_RESERVED = {"t": "t is time", "s": "s is the variable of the characteristic equation",
+             "pi": "pi is the number π"}
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """A declared parameter symbol of a model file.
+
+    Attributes
+    ----------
+    symbol : Symbol
+        The symbol, with its assumption.
+    assumption : str
+        ``"positive"``, ``"nonnegative"`` or ``"real"`` (see :data:`ASSUMPTIONS`).
+    value : Expr or None
+        Its exact numeric value, if the file gives one.
+    unit : str or None
+        Its unit, as written (``"N/m"``); for display only.
+    description : str or None
+        What it is (``"spring stiffness"``); for display only.
+    """
+
+    symbol: sp.Symbol
+    assumption: str
+    value: sp.Expr | None = None
+    unit: str | None = None
+    description: str | None = None
+
+    def describe(self) -> str:
+        """Return ``name = value unit`` (or ``name``) as one line of text.
+
+        Examples
+        --------
+        >>> Parameter(sp.Symbol("k", positive=True), "positive", sp.Integer(400), "N/m").describe()
+        'k = 400 N/m'
+        """
+        text = self.symbol.name
+        if self.value is not None:
+            text += f" = {self.value}" + (f" {self.unit}" if self.unit else "")
+        return text
+
+
+@dataclass(frozen=True)
+class ModelFile:
+    """A model read from a file: the free body, its parameters, what to derive.
+
+    Attributes
+    ----------
+    title, figure : str, str or None
+        What the model is ([model] title, by default "Model <file name>", and figure).
+    source : str
+        Where it was read from (a path, or the ``source`` given to :func:`read_model`).
+    body : FreeBody
+        The free body as written, in its symbols.
+    numeric_body : FreeBody
+        The free body with the parameters' numeric values substituted (the same
+        as ``body`` when no value is given).
+    parameters : tuple of Parameter
+        The declared symbols, in the file's order.
+    x0, v0 : Expr or None
+        The initial conditions ([initial]), if given.
+    substitute : bool
+        Whether :meth:`derive` substitutes the numeric values by default
+        ([derive] substitute, true unless the file says otherwise).
+    """
+
+    title: str
+    figure: str | None
+    source: str
+    body: FreeBody
+    numeric_body: FreeBody
+    parameters: tuple[Parameter, ...]
+    x0: sp.Expr | None = None
+    v0: sp.Expr | None = None
+    substitute: bool = True
+    _initial: tuple = field(default=(None, None), repr=False, compare=False)
+
+    @property
+    def values(self) -> dict[sp.Symbol, sp.Expr]:
+        """The numeric values the file gives, ``{symbol: value}``."""
+        return {p.symbol: p.value for p in self.parameters if p.value is not None}
+
+    def free_body(self, *, substitute: bool | None = None) -> FreeBody:
+        """Return the free body, with the numeric values substituted or not.
+
+        ``substitute`` defaults to the file's [derive] option.
+        """
+        substitute = self.substitute if substitute is None else substitute
+        return self.numeric_body if substitute else self.body
+
+    def derive(self, *, substitute: bool | None = None, x0=None, v0=None) -> Derivation:
+        """Return :func:`symvib.derive` of the model, step by step.
+
+        Parameters
+        ----------
+        substitute : bool, optional
+            Substitute the numeric values (default: the file's [derive] option).
+        x0, v0 : expression, optional
+            Initial conditions, overriding the file's [initial] ones.
+
+        Raises
+        ------
+        NonlinearModelError
+            If a force is not linear in the coordinate and its velocity (the term
+            is named); and the other errors of :func:`symvib.derive`.
+
+        Examples
+        --------
+        >>> model = load_model(example_path("harmonic"))
+        >>> [step.relation.rhs for step in model.derive() if step.title == "Steady-state amplitude"]
+        [1/10]
+        """
+        substitute = self.substitute if substitute is None else substitute
+        initial = self._initial if substitute else (self.x0, self.v0)
+        conditions = {name: value for name, value in
+                      (("x0", initial[0] if x0 is None else x0),
+                       ("v0", initial[1] if v0 is None else v0)) if value is not None}
+        return derive(self.free_body(substitute=substitute), **conditions)
+
+    def heading(self) -> str:
+        """Return the title, with the figure if there is one: ``"Rotating unbalance (Fig. 10)"``."""
+        return f"{self.title} ({self.figure})" if self.figure else self.title
+
+    def to_document(self, derivation: Derivation | None = None) -> str:
+        """Return the LaTeX article of the derivation, with the model's title and parameters.
+
+        The document is :meth:`Derivation.to_document` under the model's title,
+        with a list of the declared parameters (value, unit, description) after
+        the title. It compiles with pdflatex.
+        """
+        derivation = self.derive() if derivation is None else derivation
+        source = derivation.to_document(title=self.heading())
+        items = []
+        for p in self.parameters:
+            value = f" $= {sp.latex(p.value)}$" if p.value is not None else ""
+            unit = f" {text_latex(p.unit)}" if p.unit and p.value is not None else ""
+            unit = unit or (f" (in {text_latex(p.unit)})" if p.unit else "")
+            note = f", {text_latex(p.description)}" if p.description else ""
+            items.append(f"\\item ${sp.latex(p.symbol)}${value}{unit}{note}")
+        if not items:
+            return source
+        kept = "" if self.substitute or not self.values else " (kept as symbols)"
+        block = "\n".join([r"\section*{Parameters}" + kept, r"\begin{itemize}", *items,
+                           r"\end{itemize}"])
+        return source.replace("\\maketitle\n", "\\maketitle\n" + block + "\n", 1)
+
+
+# --------------------------------------------------------------------------- element kinds
+
+@dataclass(frozen=True)
+class _Kind:
+    """An element kind: its keys and how it builds forces and attached masses."""
+
+    required: tuple[str, ...]
+    optional: tuple[str, ...]
+    build: Callable[..., tuple[list, list]]
+    defaults: Mapping[str, str] = field(default_factory=dict)
+    moving: tuple[str, ...] = ()     # keys whose expressions may hold x, x' and t
+    labelled: bool = True
+
+
+def _spring(x, v):
+    return [spring(v["stiffness"], x, offset=v.get("offset", 0))], []
+
+
+def _damper(x, v):
+    return [damper(v["coefficient"], x)], []
+
+
+def _weight(x, v):
+    return [weight(v["mass"], v["g"])], []
+
+
+def _harmonic_force(x, v):
+    return [harmonic_force(v["amplitude"], v["frequency"], v.get("phase", 0))], []
+
+
+def _unbalance(x, v):
+    """The eccentric mass m at x + e sin(ω t), as in :func:`symvib.models.unbalance`."""
+    for key, what in (("eccentricity", "eccentricity e"), ("speed", "speed omega")):
+        value = v[key]
+        if value.has(t) or value.has(x):
+            raise ModelFileError(f"the {what} must be constant, got {value}")
+    if v["speed"].is_positive is False:
+        raise ModelFileError(f"the speed omega must be positive, got {v['speed']}")
+    return [], [(v["mass"], x + v["eccentricity"] * sp.sin(v["speed"] * t))]
+
+
+def _base_motion(x, v):
+    """Spring and damper on x - y, y = Y sin(ω t), as :meth:`BaseExcitation.free_body`."""
+    system = BaseExcitation(1, v.get("damping", 0), v["stiffness"], v["amplitude"],
+                            v["frequency"], coordinate=x)
+    forces = system.free_body().forces
+    return list(forces if "damping" in v else forces[:1]), []
+
+
+def _force(x, v):
+    return [Force("force", v["expr"])], []
+
+
+#: The element kinds of ``[[forces]]``: kind -> (required keys, optional keys).
+KINDS: dict[str, _Kind] = {
+    "spring": _Kind(("stiffness",), ("offset",), _spring, moving=("offset",)),
+    "damper": _Kind(("coefficient",), (), _damper),
+    "weight": _Kind(("mass",), ("g",), _weight, defaults={"g": "g"}),
+    "harmonic_force": _Kind(("amplitude", "frequency"), ("phase",), _harmonic_force),
+    "unbalance": _Kind(("mass", "eccentricity", "speed"), (), _unbalance, labelled=False),
+    "base_motion": _Kind(("amplitude", "frequency", "stiffness"), ("damping",), _base_motion,
+                         labelled=False),
+    "force": _Kind(("expr",), (), _force, moving=("expr",)),
+}
+
+
+# --------------------------------------------------------------------------- reading
+
+def load_model(path) -> ModelFile:
+    """Read the model file at ``path``.
+
+    Parameters
+    ----------
+    path : str or path-like
+        A TOML file (at most 256 KiB, UTF-8).
+
+    Returns
+    -------
+    ModelFile
+
+    Raises
+    ------
+    ModelFileError
+        If the file cannot be read, is not TOML (the line and column are named),
+        or holds an unknown key or kind, a missing key, an undeclared symbol, or
+        an unsafe or unparsable expression.
+
+    Examples
+    --------
+    >>> load_model(example_path("damped")).heading()
+    'Viscously damped spring-mass system (Fig. 3)'
+    >>> load_model("no/such/model.toml")
+    Traceback (most recent call last):
+    ...
+    symvib.errors.ModelFileError: cannot read the model file 'no/such/model.toml': No such file or directory
+    """
+    name = str(path)
+    try:
+        with open(path, "rb") as handle:
+            data = handle.read(_MAX_BYTES + 1)
+    except OSError as exc:
+        raise ModelFileError(f"cannot read the model file {name!r}: "
+                             f"{exc.strerror or exc}") from None
+    if len(data) > _MAX_BYTES:
+        raise ModelFileError(f"{name}: the file is larger than {_MAX_BYTES // 1024} KiB; "
+                             "a model file is a page of TOML")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ModelFileError(f"{name}: the file is not UTF-8 text (byte {exc.start})") from None
+    return read_model(text, source=name)
+
+
+def read_model(text: str, *, source: str = "<model>") -> ModelFile:
+    """Read a model from the TOML ``text``; ``source`` names it in error messages.
+
+    See :func:`load_model` and the README's "Model files" for the format.
+
+    Raises
+    ------
+    ModelFileError
+        As :func:`load_model`.
+
+    Examples
+    --------
+    >>> read_model('[model]\\nmass = "m"\\nk = 1', source="m.toml")
+    Traceback (most recent call last):
+    ...
+    symvib.errors.ModelFileError: m.toml: [model]: unknown key 'k'; the keys of [model] are mass, coordinate, title, figure
+    >>> read_model('[model]\\nmass = m\\n', source="m.toml")
+    Traceback (most recent call last):
+    ...
+    symvib.errors.ModelFileError: m.toml, line 2, column 8: invalid TOML: Invalid value
+    """
+    if not isinstance(text, str):
+        raise ModelFileError(f"{source}: a model file's text must be a string, "
+                             f"got {type(text).__name__}")
+    return _Reader(source).read(_toml(text, source))
+
+
+_TOML_PLACE = re.compile(r"(?s)(?P<message>.*) \(at (?:line (?P<line>\d+), column "
+                         r"(?P<column>\d+)|(?P<end>end of document))\)")
+
+
+def _toml(text: str, source: str) -> dict:
+    """``tomllib.loads(text)``, with a syntax error as a ModelFileError naming line and column."""
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        found = _TOML_PLACE.fullmatch(str(exc))
+        if found is None:
+            raise ModelFileError(f"{source}: invalid TOML: {exc}") from None
+        if found["end"]:
+            place = f"line {text.count(chr(10)) + 1} (the end of the file)"
+        else:
+            place = f"line {found['line']}, column {found['column']}"
+        raise ModelFileError(f"{source}, {place}: invalid TOML: {found['message']}") from None
+    except (ValueError, RecursionError, MemoryError) as exc:     # huge integers, deep nesting
+        raise ModelFileError(f"{source}: invalid TOML: {exc}") from None
+
+
+_TOP = ("model", "symbols", "forces", "attached", "initial", "derive")
+_MODEL_KEYS = (("mass",), ("coordinate", "title", "figure"))
+_SYMBOL_KEYS = ("assume", "value", "unit", "description")
+_ATTACHED_KEYS = (("mass", "position"), ())
+_INITIAL_KEYS = ((), ("x0", "v0"))
+_DERIVE_KEYS = ((), ("substitute",))
+_TOML_TYPES = {bool: "a boolean", int: "an integer", float: "a number", str: "a string",
+               list: "an array", dict: "a table"}
+
+
+def _kind_of(value) -> str:
+    """How TOML spells ``value``'s type, with the value: "a boolean true", "an array"."""
+    if isinstance(value, bool):
+        return f"a boolean {str(value).lower()}"
+    for kind, name in _TOML_TYPES.items():
+        if isinstance(value, kind):
+            return f"{name} {value!r}" if kind in (int, float, str) else name
+    return f"a date or time {value!s}"
+
+
+class _Reader:
+    """Turn the TOML data of one file into a ModelFile, naming the place of each error."""
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+        self.table: dict[str, sp.Symbol] = {}
+        self.x: sp.Expr = make_coordinate("x")
+
+    def fail(self, where: str, problem: str):
+        raise ModelFileError(f"{self.source}: {where}: {problem}")
+
+    # structure
+    def keys(self, data, where: str, required, optional, what: str | None = None) -> None:
+        if not isinstance(data, dict):
+            self.fail(where, f"expected a table, got {_kind_of(data)}")
+        allowed = (*required, *optional)
+        for key in data:
+            if key not in allowed:
+                close = difflib.get_close_matches(key, allowed, n=1)
+                hint = f" (did you mean {close[0]!r}?)" if close else ""
+                self.fail(where, f"unknown key {key!r}{hint}; the keys of {what or where} are "
+                                 f"{', '.join(allowed) or 'none'}")
+        for key in required:
+            if key not in data:
+                self.fail(where, f"missing the required key {key!r}")
+
+    def text(self, value, where: str, *, limit: int = _MAX_TEXT) -> str:
+        if not isinstance(value, str):
+            self.fail(where, f"expected a string, got {_kind_of(value)}")
+        if not value.isprintable() or len(value) > limit:
+            self.fail(where, f"expected one line of at most {limit} printable characters, "
+                             f"got {value[:40]!r}")
+        return value
+
+    def items(self, data, key: str, limit: int = _MAX_ITEMS) -> list:
+        value = data.get(key, [])
+        if isinstance(value, dict):
+            self.fail(f"[{key}]", f"write each entry as [[{key}]] (an array of tables), "
+                                  f"not as one table [{key}]")
+        if not isinstance(value, list) or not all(isinstance(v, dict) for v in value):
+            self.fail(key, f"expected an array of tables [[{key}]], got {_kind_of(value)}")
+        if len(value) > limit:
+            self.fail(f"[[{key}]]", f"{len(value)} entries; at most {limit} are accepted")
+        return value
+
+    # expressions
+    def expression(self, raw, where: str, *, moving: bool = False) -> sp.Expr:
+        """Parse ``raw`` (a string or a number) with the declared symbols and check its names."""
+        if isinstance(raw, bool) or not isinstance(raw, (str, int, float)):
+            self.fail(where, f"expected an expression (a string such as \"k\" or a number), "
+                             f"got {_kind_of(raw)}")
+        value = self.parsed(raw, where, self.table)
+        if not isinstance(value, sp.Expr):
+            self.fail(where, f"expected an expression, got the relation {value}")
+        undeclared = sorted(s.name for s in value.free_symbols
+                            if s != t and s not in self.table.values())
+        if undeclared:
+            declared = ", ".join(self.table) or "none"
+            names = ", ".join(repr(n) for n in undeclared)
+            self.fail(where, f"{'the symbol' if len(undeclared) == 1 else 'the symbols'} "
+                             f"{names} {'is' if len(undeclared) == 1 else 'are'} not declared; "
+                             f"declare {'it' if len(undeclared) == 1 else 'them'} under "
+                             f"[symbols], e.g. {undeclared[0]} = \"positive\" "
+                             f"(declared: {declared})")
+        applied = value.atoms(sp.core.function.AppliedUndef)
+        others = sorted({str(f) for f in applied} - {str(self.x)})
+        if others:
+            self.fail(where, f"{others[0]} is not the model's coordinate {self.x}; a model file "
+                             "has one coordinate ([model] coordinate)")
+        if not moving and (value.has(self.x) or value.has(t)):
+            self.fail(where, f"expected a constant, got {value}, which depends on "
+                             f"{self.x if value.has(self.x) else 't'}")
+        return value
+
+    def parsed(self, raw, where: str, table: Mapping) -> sp.Basic:
+        """``raw`` read by :func:`symvib.parse` with ``table``, or a TOML number made exact."""
+        if isinstance(raw, int) and len(str(abs(raw))) > 50:
+            self.fail(where, "an integer of more than 50 digits is not accepted")
+        try:
+            if isinstance(raw, str):
+                return parse(raw, symbols=table, coordinate=self.x, imaginary_unit=None)
+            return sympify_strict(raw, what="the value")
+        except ParseError as exc:
+            self.fail(where, f"cannot use {raw!r}: {exc}")
+        except SymvibError as exc:
+            self.fail(where, str(exc))
+
+    def number(self, raw, where: str) -> sp.Expr:
+        """A numeric value: a TOML number, or a string such as "1/2" or "2*pi"."""
+        if isinstance(raw, bool) or not isinstance(raw, (str, int, float)):
+            self.fail(where, f"expected a number (such as 2.5 or \"1/2\"), got {_kind_of(raw)}")
+        value = self.parsed(raw, where, {})
+        if not isinstance(value, sp.Expr) or not value.is_number:
+            self.fail(where, f"expected a number such as 2.5, \"1/2\" or \"2*pi\", got {raw!r}")
+        if not (value.is_extended_real and value.is_finite):
+            self.fail(where, f"expected a finite real number, got {value}")
+        return value
+
+    # tables
+    def read(self, data: dict) -> ModelFile:
+        for key in data:
+            if key not in _TOP:
+                close = difflib.get_close_matches(key, _TOP, n=1)
+                hint = f" (did you mean {close[0]!r}?)" if close else ""
+                self.fail(f"[{key}]" if isinstance(data[key], dict) else key,
+                          f"unknown table or key {key!r}{hint}; a model file holds "
+                          f"{', '.join(f'[{k}]' for k in _TOP)}")
+        if "model" not in data:
+            self.fail("[model]", "missing the table [model] (with at least mass = \"m\")")
+        model = data["model"]
+        self.keys(model, "[model]", *_MODEL_KEYS)
+        if "coordinate" in model:
+            name = self.text(model["coordinate"], "[model] coordinate", limit=40)
+            if not NAME.match(name) or name in _RESERVED or keyword.iskeyword(name):
+                self.fail("[model] coordinate", f"expected a name like x or theta, got {name!r}")
+            self.x = make_coordinate(name)
+        title = self.text(model.get("title", f"Model {Path(self.source).name}"), "[model] title")
+        figure = self.text(model["figure"], "[model] figure", limit=40) \
+            if "figure" in model else None
+        parameters = self.symbols(data.get("symbols", {}))
+        values = {p.symbol: p.value for p in parameters if p.value is not None}
+
+        raw_mass = model["mass"]
+        masses = raw_mass if isinstance(raw_mass, list) else [raw_mass]
+        if not masses or len(masses) > _MAX_ITEMS:
+            self.fail("[model] mass", "expected one mass or a list of 1 to 100 masses")
+        mass = [self.expression(m, "[model] mass") for m in masses]
+        elements = [self.element(i, raw) for i, raw in enumerate(self.items(data, "forces"), 1)]
+        attached = [self.attached(i, raw) for i, raw in enumerate(self.items(data, "attached"), 1)]
+        x0, v0 = self.initial(data.get("initial", {}))
+        substitute = self.derive_options(data.get("derive", {}))
+
+        body = self.assemble(mass, elements, attached, {})
+        numeric = self.assemble(mass, elements, attached, values) if values else body
+        initial = tuple(None if v is None else v.xreplace(values) for v in (x0, v0))
+        return ModelFile(title, figure, self.source, body, numeric, parameters, x0, v0,
+                         substitute, initial)
+
+    def symbols(self, data) -> tuple[Parameter, ...]:
+        if not isinstance(data, dict):
+            self.fail("[symbols]", f"expected a table of name = assumption, got {_kind_of(data)}")
+        if len(data) > _MAX_ITEMS:
+            self.fail("[symbols]", f"{len(data)} symbols; at most {_MAX_ITEMS} are accepted")
+        declared = []
+        for name, spec in data.items():
+            where = f"[symbols] {name}"
+            self.check_name(name, where)
+            if isinstance(spec, str):
+                spec = {"assume": spec}
+            self.keys(spec, where, (), _SYMBOL_KEYS, what="a symbol")
+            assumption = spec.get("assume", "positive")
+            if assumption not in ASSUMPTIONS:
+                self.fail(where, f"unknown assumption {assumption!r}; choose one of "
+                                 f"{', '.join(ASSUMPTIONS)}")
+            symbol = sp.Symbol(name, **ASSUMPTIONS[assumption])
+            value = self.number(spec["value"], f"{where} value") if "value" in spec else None
+            if value is not None:
+                holds = {"positive": value.is_positive, "nonnegative": value.is_nonnegative,
+                         "real": value.is_real}[assumption]
+                if not holds:
+                    self.fail(where, f"the value {value} contradicts the assumption {assumption}")
+            unit = self.text(spec["unit"], f"{where} unit", limit=40) if "unit" in spec else None
+            note = self.text(spec["description"], f"{where} description") \
+                if "description" in spec else None
+            declared.append(Parameter(symbol, assumption, value, unit, note))
+            self.table[name] = symbol
+        return tuple(declared)
+
+    def check_name(self, name: str, where: str) -> None:
+        coordinate = self.x.func.__name__
+        if not NAME.match(name) or len(name) > 40:
+            self.fail(where, f"{name!r} is not a symbol name: use letters and digits with "
+                             "optional _subscripts, like omega_n or F_0 (at most 40 characters)")
+        reason = _RESERVED.get(name)
+        if reason is None and (name in _FUNCTIONS or name in _SPECIAL):
+            reason = f"{name} is a function"
+        if reason is None and keyword.iskeyword(name) and name != "lambda":
+            reason = f"{name} is a Python keyword"
+        if reason is None and name in (coordinate, coordinate + "dot", coordinate + "ddot"):
+            reason = f"{name} is the coordinate{' or its derivative' * (name != coordinate)}"
+        if reason:
+            self.fail(where, f"the name {name!r} is reserved ({reason}); choose another")
+
+    def element(self, index: int, raw: dict):
+        where = f"[[forces]] #{index}"
+        if "kind" not in raw:
+            self.fail(where, f"missing the required key 'kind' (one of {', '.join(KINDS)})")
+        kind = raw["kind"]
+        if not isinstance(kind, str) or kind not in KINDS:
+            close = difflib.get_close_matches(kind, KINDS, n=1) if isinstance(kind, str) else []
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            shown = repr(kind) if isinstance(kind, str) else _kind_of(kind)
+            self.fail(where, f"unknown kind {shown}{hint}; the kinds are {', '.join(KINDS)}")
+        spec = KINDS[kind]
+        where = f"{where} ({kind})"
+        optional = (*spec.optional, "label") if spec.labelled else spec.optional
+        self.keys(raw, where, ("kind", *spec.required), optional, what=f"a {kind}")
+        label = self.text(raw["label"], f"{where} label") if "label" in raw else None
+        values = {}
+        for key in (*spec.required, *spec.optional):
+            if key in raw:
+                values[key] = self.expression(raw[key], f"{where} {key}",
+                                              moving=key in spec.moving)
+            elif key in spec.defaults:
+                values[key] = self.expression(spec.defaults[key],
+                                              f"{where} {key} (by default {spec.defaults[key]})")
+        return where, spec, label, values
+
+    def attached(self, index: int, raw: dict):
+        where = f"[[attached]] #{index}"
+        self.keys(raw, where, *_ATTACHED_KEYS, what="an attached mass")
+        return where, (self.expression(raw["mass"], f"{where} mass"),
+                       self.expression(raw["position"], f"{where} position", moving=True))
+
+    def initial(self, data):
+        self.keys(data, "[initial]", *_INITIAL_KEYS)
+        return tuple(self.expression(data[key], f"[initial] {key}") if key in data else None
+                     for key in ("x0", "v0"))
+
+    def derive_options(self, data) -> bool:
+        self.keys(data, "[derive]", *_DERIVE_KEYS)
+        substitute = data.get("substitute", True)
+        if not isinstance(substitute, bool):
+            self.fail("[derive] substitute", f"expected true or false, got {_kind_of(substitute)}")
+        return substitute
+
+    # building
+    def assemble(self, mass, elements, attached, values) -> FreeBody:
+        """The FreeBody of the parsed parts, with ``values`` substituted."""
+        x = self.x
+        forces, pairs = [], []
+        for where, spec, label, parts in elements:
+            parts = {key: value.xreplace(values) for key, value in parts.items()}
+            try:
+                built, more = spec.build(x, parts)
+                if label is not None:
+                    built = [replace(force, label=label) for force in built]
+            except SymvibError as exc:
+                self.fail(where, _with_values(exc, values))
+            forces += built
+            pairs += more
+        for where, (m, position) in attached:
+            pairs.append((m.xreplace(values), position.xreplace(values)))
+        try:
+            return FreeBody([m.xreplace(values) for m in mass] if len(mass) > 1
+                            else mass[0].xreplace(values), x, forces, pairs)
+        except SymvibError as exc:
+            self.fail("[model]", _with_values(exc, values))
+
+
+def _with_values(exc: Exception, values: Mapping) -> str:
+    return f"{exc}" + (" (with the numeric values substituted)" if values else "")
+
+
+# --------------------------------------------------------------------------- shipped examples
+
+def examples() -> dict[str, Path]:
+    """Return the shipped example files, ``{name: path}``, in the seed's figure order.
+
+    Examples
+    --------
+    >>> list(examples())
+    ['undamped', 'damped', 'forced', 'harmonic', 'unbalance']
+    """
+    def order(path: Path):
+        figure = re.search(r'^figure\s*=\s*"Fig\. (\d+)"', path.read_text("utf-8"), re.M)
+        return (int(figure[1]) if figure else 10**6, path.stem)
+
+    return {path.stem: path for path in sorted(_EXAMPLES.glob("*.toml"), key=order)}
+
+
+def example_path(name: str) -> Path:
+    """Return the path of the shipped example ``name`` (see :func:`examples`).
+
+    Raises
+    ------
+    ModelFileError
+        If there is no shipped example of that name.
+
+    Examples
+    --------
+    >>> example_path("unbalance").name
+    'unbalance.toml'
+    >>> example_path("nope")
+    Traceback (most recent call last):
+    ...
+    symvib.errors.ModelFileError: no model file or shipped example named 'nope'; the examples are undamped, damped, forced, harmonic, unbalance (see symvib models)
+    """
+    found = examples()
+    if not isinstance(name, str) or name not in found:
+        raise ModelFileError(f"no model file or shipped example named {name!r}; the examples "
+                             f"are {', '.join(found)} (see symvib models)")
+    return found[name]
