@@ -1,0 +1,949 @@
+"""Figures of the seed note: Figs. 1, 4-6, 9 and the rotating-unbalance curve.
+
+Every function draws one textbook figure and returns the matplotlib
+``Figure``; nothing is shown, so the figures work headless (Agg) and in
+notebooks alike. The numbers are symvib's own: each curve is a symvib
+expression (a verified free response, Eqs. 35, 36, 40, Eq. 1) turned into a
+numpy function by :func:`_numeric`, never a formula typed again here.
+
+Time is nondimensional, ωn t with ωn = 1, and the free responses start from
+x(0) = 1 at rest unless told otherwise. Options are keyword-only; ``ax=`` (or
+``axes=`` for the two-panel figures) draws into existing axes.
+
+matplotlib is optional (``pip install symvib[plot]``): it is imported when a
+figure is drawn, so ``import symvib`` and ``import symvib.plots`` never load it.
+
+:data:`FIGURES` names the figures for the ``symvib plot`` command, and
+:func:`save_figure` writes one to a .png, .svg or .pdf file.
+"""
+
+from __future__ import annotations
+
+import inspect
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from os import PathLike
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+import sympy as sp
+
+from ._sympify import sympify_strict
+from .damping import DampingCase
+from .errors import SymvibError, SymvibTypeError
+from .forced import magnification_factor, magnification_peak, phase_angle, unbalance_peak
+from .forced import unbalance_ratio
+from .harmonic import HarmonicMotion
+from .sdof import SDOF
+from .symbols import r, t, zeta
+
+if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+__all__ = [
+    "PlotError",
+    "MatplotlibMissingError",
+    "FigureSpec",
+    "FIGURES",
+    "damping_cases",
+    "underdamped",
+    "overdamped",
+    "critically_damped",
+    "envelope",
+    "magnification",
+    "unbalance",
+    "harmonic_motion",
+    "save_figure",
+]
+
+#: Damping ratios of Fig. 9 and of the unbalance curve.
+FORCED_ZETAS = (0.05, 0.1, 0.2, 0.3, 0.5, 1.0)
+#: One damping ratio per case for Fig. 6: underdamped, critically damped, overdamped.
+FREE_ZETAS = (0.2, 1, 2)
+#: Damping ratios of the envelope figure.
+ENVELOPE_ZETAS = (0.05, 0.1, 0.2, 0.5)
+#: File types :func:`save_figure` writes.
+SUFFIXES = (".png", ".svg", ".pdf")
+
+_REFERENCE = {"color": "0.45", "linewidth": 0.8, "linestyle": ":"}
+
+
+class PlotError(SymvibError, ValueError):
+    """A figure name, file type or plot option that symvib cannot draw."""
+
+
+class MatplotlibMissingError(SymvibError, ImportError):
+    """matplotlib, which the figures need, is not installed."""
+
+
+# --- numbers ------------------------------------------------------------------
+
+
+def _numeric(expr: sp.Expr, args: Sequence[sp.Symbol]) -> Callable:
+    """A numpy function of ``args`` for ``expr``.
+
+    symvib's evaluator (:mod:`symvib.numeric`, accurate and warning-free for
+    every ζ) when it is available, else ``sympy.lambdify``.
+    """
+    try:
+        from .numeric import evaluator
+    except ImportError:
+        return sp.lambdify(tuple(args), expr, modules="numpy")
+    return evaluator(expr, tuple(args))
+
+
+def _evaluate(expr: sp.Expr, args: Sequence[sp.Symbol], *values) -> np.ndarray:
+    """``expr`` at ``values`` (broadcast together) as a float array."""
+    arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in values))
+    out = np.asarray(_numeric(expr, args)(*arrays), dtype=float)
+    return np.broadcast_to(out, arrays[0].shape).copy()
+
+
+# --- options ------------------------------------------------------------------
+
+
+def _number(value, what: str, *, low=None, high=None, strict_low=False) -> sp.Expr:
+    """``value`` as an exact real number within the stated bounds."""
+    try:
+        number = sympify_strict(value, what=what)
+    except SymvibError as exc:
+        raise PlotError(str(exc)) from None
+    if not number.is_number or number.is_extended_real is not True:
+        raise PlotError(f"{what} must be a real number, got {number}")
+    if low is not None and (number < low or (strict_low and number == low)):
+        bound = ">" if strict_low else ">="
+        raise PlotError(f"{what} must be {bound} {low}, got {number}")
+    if high is not None and number > high:
+        raise PlotError(f"{what} must be <= {high}, got {number}")
+    return number
+
+
+def _damping_ratios(zetas, default: Sequence) -> tuple[sp.Expr, ...]:
+    """The damping ratios to draw, exact, non-negative, at most 12."""
+    values = default if zetas is None else zetas
+    if isinstance(values, (str, bytes)) or not isinstance(values, (Sequence, np.ndarray)):
+        raise PlotError(
+            f"zetas must be a sequence of damping ratios such as [0.1, 0.2], got {values!r}"
+        )
+    if not 1 <= len(values) <= 12:
+        raise PlotError(f"zetas must hold 1 to 12 damping ratios, got {len(values)}")
+    return tuple(_number(z, "damping ratio zeta", low=0) for z in values)
+
+
+def _count(num, what: str = "num") -> int:
+    if isinstance(num, bool) or not isinstance(num, (int, np.integer)) or not 2 <= num <= 10**6:
+        raise PlotError(
+            f"{what} must be an integer number of points from 2 to 1000000, got {num!r}")
+    return int(num)
+
+
+def _ratio_grid(ratio, num: int, xscale: str, special: Sequence[float]) -> np.ndarray:
+    """Frequency ratios from ``ratio = (low, high)``, with the ``special`` points inside it."""
+    if xscale not in ("linear", "log"):
+        raise PlotError(f"xscale must be 'linear' or 'log', got {xscale!r}")
+    if ratio is None:
+        ratio = (0.1, 10) if xscale == "log" else (0, 3)
+    if isinstance(ratio, (str, bytes)) or not isinstance(ratio, Sequence) or len(ratio) != 2:
+        raise PlotError(f"ratio must be a pair (low, high) of frequency ratios, got {ratio!r}")
+    low, high = (float(_number(v, "frequency ratio r", low=0)) for v in ratio)
+    if not low < high:
+        raise PlotError(f"ratio must be (low, high) with low < high, got {ratio!r}")
+    if xscale == "log" and low == 0:
+        raise PlotError(f"a log frequency axis needs ratio with low > 0, got {ratio!r}")
+    grid = np.geomspace(low, high, num) if xscale == "log" else np.linspace(low, high, num)
+    inside = [p for p in special if low < p < high]
+    return np.unique(np.concatenate([grid, inside]))
+
+
+def _free_model(z: sp.Expr) -> SDOF:
+    """The nondimensional model x'' + 2ζ x' + x = 0 (ωn = 1)."""
+    return SDOF(1, 2 * z, 1)
+
+
+def _decay_rate(model: SDOF) -> float:
+    """The slowest decay rate, -max Re(s), of the model's characteristic roots."""
+    return float(-max(sp.re(root) for root in model.characteristic_roots()))
+
+
+def _duration(models: Sequence[SDOF], t_max) -> float:
+    """``t_max``, or long enough for the slowest response to die to a few per cent."""
+    if t_max is not None:
+        return float(_number(t_max, "t_max", low=0, strict_low=True))
+    rates = [_decay_rate(m) for m in models]
+    if min(rates) <= 0:
+        return 4 * math.pi                             # undamped: two periods
+    return min(5 * math.ceil(4 / min(rates) / 5), 400.0)
+
+
+def _time_grid(duration: float, num) -> np.ndarray:
+    if num is None:
+        num = max(1001, int(60 * duration / (2 * math.pi)) + 1)    # 60 points a period
+    return np.linspace(0.0, duration, _count(num))
+
+
+def _initial(x0, v0) -> tuple[sp.Expr, sp.Expr]:
+    return _number(x0, "x0"), _number(v0, "v0")
+
+
+def _zeta_text(z: sp.Expr) -> str:
+    return f"{float(z):g}"
+
+
+# --- matplotlib -----------------------------------------------------------------
+
+
+def _matplotlib():
+    """The matplotlib modules the figures use, or a clear error if it is missing."""
+    try:
+        import matplotlib
+        import matplotlib.axes
+        import matplotlib.figure
+        import matplotlib.patches
+        import matplotlib.ticker
+    except ImportError:
+        raise MatplotlibMissingError(
+            "symvib.plots needs matplotlib, which is not installed; "
+            "install it with: pip install symvib[plot]"
+        ) from None
+    return matplotlib
+
+
+def _single_axes(ax, figsize: tuple[float, float]):
+    """``(figure, axes)``: a new figure with one axes, or ``ax`` and its figure."""
+    mpl = _matplotlib()
+    if ax is None:
+        fig = mpl.figure.Figure(figsize=figsize, layout="constrained")
+        return fig, fig.add_subplot()
+    if not isinstance(ax, mpl.axes.Axes):
+        raise SymvibTypeError(f"ax must be a matplotlib Axes, got {type(ax).__name__} {ax!r}")
+    return ax.get_figure(), ax
+
+
+def _axes_pair(axes, figsize, **gridspec):
+    """``(figure, (ax1, ax2), created)`` for a two-panel figure."""
+    mpl = _matplotlib()
+    if axes is None:
+        fig = mpl.figure.Figure(figsize=figsize, layout="constrained")
+        return fig, tuple(fig.subplots(**gridspec)), True
+    if (not isinstance(axes, Sequence) or len(axes) != 2
+            or not all(isinstance(a, mpl.axes.Axes) for a in axes)):
+        raise SymvibTypeError(f"axes must be a pair of matplotlib Axes, got {axes!r}")
+    return axes[0].get_figure(), tuple(axes), False
+
+
+def _colors(count: int):
+    """``count`` colours from dark to light along viridis (light yellow left out)."""
+    cmap = _matplotlib().colormaps["viridis"]
+    return [cmap(v) for v in np.linspace(0.0, 0.82, count)] if count > 1 else [cmap(0.3)]
+
+
+def _finish(ax, *, xlabel: str, ylabel: str, title: str | None = None) -> None:
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title)
+    ax.grid(True, linewidth=0.4, alpha=0.6)
+    ax.spines[["top", "right"]].set_visible(False)
+
+
+def _time_axes(ax, tau: np.ndarray, title: str) -> None:
+    ax.axhline(0.0, color="0.2", linewidth=0.6)
+    ax.set_xlim(tau[0], tau[-1])
+    _finish(ax, xlabel=r"$\omega_n t$", ylabel=r"$x(t)$", title=title)
+
+
+# --- free vibration: Figs. 4, 5, 6 ----------------------------------------------
+
+
+_RANGES = {DampingCase.UNDERDAMPED: "0 < zeta < 1", DampingCase.OVERDAMPED: "zeta > 1"}
+
+
+def _free_case(z: sp.Expr, case: DampingCase, function: str) -> SDOF:
+    model = _free_model(z)
+    actual = model.damping_case()
+    if actual is not case:
+        raise PlotError(
+            f"{function}() draws the {case.value} case ({_RANGES[case]}), got "
+            f"zeta = {z}, which is {actual.value}"
+        )
+    return model
+
+
+def _amplitude_and_oscillation(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """Split X e^{-ζωn t} sin(ωd t + φ) (Eq. 26) into its envelope and its sinusoid."""
+    factors = sp.Mul.make_args(expr)
+    waves = [f for f in factors if isinstance(f, (sp.sin, sp.cos))]
+    if len(waves) != 1:                                  # at rest: x = 0
+        return expr, sp.Integer(1)
+    return sp.Mul(*(f for f in factors if f is not waves[0])), waves[0]
+
+
+def underdamped(*, zeta=0.1, x0=1, v0=0, t_max=None, num=None, show_envelope: bool = True,
+                ax: Axes | None = None) -> Figure:
+    """Draw the underdamped free response with its envelope (Fig. 4, Eq. 26).
+
+    Parameters
+    ----------
+    zeta : number
+        The damping ratio, 0 < ζ < 1.
+    x0, v0 : number
+        x(0) and ẋ(0) (ωn = 1).
+    t_max : number, optional
+        The end of the time axis ωn t; by default long enough for the
+        envelope to fall to a few per cent.
+    num : int, optional
+        Number of points; by default 60 per period, at least 1001.
+    show_envelope : bool
+        Draw the envelope ±X e^{-ζωn t}.
+    ax : matplotlib Axes, optional
+        Draw into this axes instead of a new figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes with the response ``x(t)`` and, if asked, the two branches of
+        the envelope (the lower one unlabelled).
+
+    Raises
+    ------
+    PlotError
+        If ζ is not in (0, 1), or an option is out of range.
+    MatplotlibMissingError
+        If matplotlib is not installed.
+
+    Notes
+    -----
+    x = X e^{-ζωn t} sin(ωd t + φ) with ωd = ωn sqrt(1 - ζ²) (Eqs. 25-26),
+    from :meth:`SDOF.free_response` in its amplitude-phase form; the envelope
+    is the same expression without its sine.
+
+    Examples
+    --------
+    >>> fig = underdamped(zeta=0.1)
+    >>> [line.get_label() for line in fig.axes[0].get_lines()][1:]
+    ['$x(t)$', '$\\\\pm X e^{-\\\\zeta\\\\omega_n t}$', '_nolegend_']
+    """
+    z = _number(zeta, "damping ratio zeta")
+    model = _free_case(z, DampingCase.UNDERDAMPED, "underdamped")
+    x0, v0 = _initial(x0, v0)
+    tau = _time_grid(_duration([model], t_max), num)
+    expr = model.free_response(x0, v0, form="amplitude_phase").rhs
+    bound, _ = _amplitude_and_oscillation(expr)
+    fig, ax = _single_axes(ax, (6.4, 3.8))
+    _time_axes(ax, tau, rf"Fig. 4: damped oscillation, $\zeta = {_zeta_text(z)} < 1$ (Eq. 26)")
+    ax.plot(tau, _evaluate(expr, (t,), tau), color="C0", linewidth=1.6, label=r"$x(t)$")
+    if show_envelope:
+        upper = _evaluate(bound, (t,), tau)
+        style = {"color": "0.35", "linewidth": 1.0, "linestyle": "--"}
+        ax.plot(tau, upper, label=r"$\pm X e^{-\zeta\omega_n t}$", **style)
+        ax.plot(tau, -upper, label="_nolegend_", **style)
+    ax.legend(loc="upper right", frameon=False)
+    return fig
+
+
+def overdamped(*, zeta=2, x0=1, v0=0, t_max=None, num=None, ax: Axes | None = None) -> Figure:
+    """Draw the overdamped (aperiodic) free response (Fig. 5, Eq. 27).
+
+    Parameters
+    ----------
+    zeta : number
+        The damping ratio, ζ > 1.
+    x0, v0, t_max, num, ax
+        As for :func:`underdamped`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes with one line, the response.
+
+    Raises
+    ------
+    PlotError
+        If ζ <= 1, or an option is out of range.
+    MatplotlibMissingError
+        If matplotlib is not installed.
+
+    Notes
+    -----
+    x = A e^{(-ζ + sqrt(ζ²-1))ωn t} + B e^{(-ζ - sqrt(ζ²-1))ωn t} (Eq. 27).
+
+    Examples
+    --------
+    >>> fig = overdamped(zeta=2)
+    >>> fig.axes[0].get_title()
+    'Fig. 5: aperiodic motion, $\\\\zeta = 2 > 1$ (Eq. 27)'
+    """
+    z = _number(zeta, "damping ratio zeta")
+    model = _free_case(z, DampingCase.OVERDAMPED, "overdamped")
+    return _free_figure([model], x0, v0, t_max, num, ax,
+                        rf"Fig. 5: aperiodic motion, $\zeta = {_zeta_text(z)} > 1$ (Eq. 27)")
+
+
+def critically_damped(*, x0=1, v0=0, t_max=None, num=None, ax: Axes | None = None) -> Figure:
+    """Draw the critically damped free response (Fig. 6, Eq. 28).
+
+    Parameters
+    ----------
+    x0, v0, t_max, num, ax
+        As for :func:`underdamped`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes with one line, the response.
+
+    Raises
+    ------
+    PlotError
+        If an option is out of range.
+    MatplotlibMissingError
+        If matplotlib is not installed.
+
+    Notes
+    -----
+    x = (A + B t) e^{-ωn t} (Eq. 28), ζ = 1.
+
+    Examples
+    --------
+    >>> fig = critically_damped()
+    >>> fig.axes[0].get_xlabel()
+    '$\\\\omega_n t$'
+    """
+    return _free_figure([_free_model(sp.Integer(1))], x0, v0, t_max, num, ax,
+                        r"Fig. 6: critically damped motion, $\zeta = 1$ (Eq. 28)")
+
+
+def damping_cases(*, zetas=None, x0=1, v0=0, t_max=None, num=None,
+                  ax: Axes | None = None) -> Figure:
+    """Draw the free responses of several damping ratios from the same x(0) (Fig. 6).
+
+    Parameters
+    ----------
+    zetas : sequence of numbers, optional
+        Damping ratios ζ >= 0; by default 0.2, 1 and 2, one for each case
+        (underdamped, critically damped, overdamped).
+    x0, v0, t_max, num, ax
+        As for :func:`underdamped`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes with one line per ζ, labelled with ζ and its damping case.
+
+    Raises
+    ------
+    PlotError
+        If a ζ is negative, or an option is out of range.
+    MatplotlibMissingError
+        If matplotlib is not installed.
+
+    Notes
+    -----
+    Each curve is :meth:`SDOF.free_response` of x'' + 2ζ x' + x = 0 (ωn = 1)
+    in its own case (Eqs. 10, 26-28).
+
+    Examples
+    --------
+    >>> fig = damping_cases()
+    >>> fig.axes[0].get_legend_handles_labels()[1]  # doctest: +NORMALIZE_WHITESPACE
+    ['$\\\\zeta = 0.2$ (underdamped)', '$\\\\zeta = 1$ (critically damped)',
+     '$\\\\zeta = 2$ (overdamped)']
+    """
+    models = [_free_model(z) for z in _damping_ratios(zetas, FREE_ZETAS)]
+    return _free_figure(models, x0, v0, t_max, num, ax,
+                        "Fig. 6: the three damping cases from the same $x(0)$ (Eqs. 26-28)",
+                        labelled=True)
+
+
+def _free_figure(models, x0, v0, t_max, num, ax, title: str, labelled: bool = False) -> Figure:
+    x0, v0 = _initial(x0, v0)
+    tau = _time_grid(_duration(models, t_max), num)
+    fig, ax = _single_axes(ax, (6.4, 3.8))
+    _time_axes(ax, tau, title)
+    styles = ["-", "--", "-.", ":"]
+    palette = [f"C{i}" for i in (0, 3, 2, 1, 4, 5, 6, 8, 9, 7)]
+    for i, (model, color) in enumerate(zip(models, palette * 2)):
+        z = model.damping_ratio
+        label = rf"$\zeta = {_zeta_text(z)}$"
+        if labelled:
+            label += f" ({model.damping_case().value})"
+        values = _evaluate(model.free_response(x0, v0).rhs, (t,), tau)
+        ax.plot(tau, values, color=color if labelled else "C0", linewidth=1.6,
+                linestyle=styles[i % len(styles)] if labelled else "-", label=label)
+    ax.legend(loc="upper right", frameon=False)
+    return fig
+
+
+def envelope(*, zetas=None, t_max=None, num=None, ax: Axes | None = None) -> Figure:
+    """Draw the decay envelope e^{-ζωn t} of the underdamped response for several ζ.
+
+    Parameters
+    ----------
+    zetas : sequence of numbers, optional
+        Damping ratios 0 <= ζ < 1; by default 0.05, 0.1, 0.2, 0.5.
+    t_max, num, ax
+        As for :func:`underdamped`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes with one line per ζ, each starting at 1.
+
+    Raises
+    ------
+    PlotError
+        If a ζ is not in [0, 1), or an option is out of range.
+    MatplotlibMissingError
+        If matplotlib is not installed.
+
+    Notes
+    -----
+    The amplitude of x = X e^{-ζωn t} sin(ωd t + φ) (Eq. 26) over its
+    initial value X: it falls to 1/e at ωn t = 1/ζ.
+
+    Examples
+    --------
+    >>> fig = envelope(zetas=[0.1, 0.2])
+    >>> len(fig.axes[0].get_legend_handles_labels()[1])
+    2
+    """
+    values = _damping_ratios(zetas, ENVELOPE_ZETAS)
+    for z in values:
+        if z >= 1:
+            raise PlotError(f"envelope() draws oscillating responses, 0 <= zeta < 1; got {z}")
+    models = [_free_model(z) for z in values]
+    tau = _time_grid(_duration(models, t_max), num)
+    fig, ax = _single_axes(ax, (6.4, 3.8))
+    for model, color in zip(models, _colors(len(models))):
+        bound, _ = _amplitude_and_oscillation(
+            model.free_response(1, 0, form="amplitude_phase").rhs)
+        decay = bound / bound.subs(t, 0)
+        ax.plot(tau, _evaluate(decay, (t,), tau), color=color, linewidth=1.6,
+                label=rf"$\zeta = {_zeta_text(model.damping_ratio)}$")
+    ax.axhline(math.exp(-1), label="_nolegend_", **_REFERENCE)
+    ax.annotate("$1/e$", (tau[-1], math.exp(-1)), xytext=(-2, 3), textcoords="offset points",
+                ha="right", va="bottom", color="0.35")
+    ax.set_xlim(tau[0], tau[-1])
+    ax.set_ylim(0, 1.05)
+    _finish(ax, xlabel=r"$\omega_n t$", ylabel=r"$e^{-\zeta\omega_n t}$",
+            title=r"Envelope of the damped oscillation, $e^{-\zeta\omega_n t}$ (Eq. 26)")
+    ax.legend(loc="upper right", frameon=False)
+    return fig
+
+
+# --- forced vibration: Fig. 9 and the unbalance curve -------------------------------
+
+
+def _peak_ratios(values, peak) -> list[float]:
+    """The exact peak ratios of the curves that have a peak (0 < ζ < 1/√2), and r = 1."""
+    points = [1.0]
+    for z in values:
+        if 0 < z < 1 / sp.sqrt(2):
+            points.append(float(peak(z).ratio))
+    return points
+
+
+def _curve(expr: sp.Expr, grid: np.ndarray, z: sp.Expr) -> np.ndarray:
+    """``expr(r, ζ)`` on the grid; for ζ = 0 the resonance r = 1 is left out (a gap)."""
+    keep = grid != 1.0 if z == 0 else np.ones(grid.shape, dtype=bool)
+    out = np.full(grid.shape, np.nan)
+    out[keep] = _evaluate(expr, (r, zeta), grid[keep], float(z))
+    return out
+
+
+def _response_limits(curves, ylim) -> tuple[float, float]:
+    if ylim is not None:
+        if not isinstance(ylim, Sequence) or len(ylim) != 2:
+            raise PlotError(f"ylim must be a pair (low, high), got {ylim!r}")
+        return float(_number(ylim[0], "ylim low")), float(_number(ylim[1], "ylim high"))
+    finite = [np.nanmax(c[np.isfinite(c)]) for c, z in curves if z > 0]
+    top = max(finite) if finite else 10.0
+    return 0.0, 1.08 * top
+
+
+def _ratio_axis(ax, grid: np.ndarray, xscale: str) -> None:
+    ax.set_xscale(xscale)
+    ax.set_xlim(grid[0], grid[-1])
+    ax.axvline(1.0, label="_nolegend_", **_REFERENCE)
+
+
+def magnification(*, zetas=None, ratio=None, num: int = 1201, xscale: str = "linear",
+                  ylim=None, axes=None) -> Figure:
+    """Draw the magnification factor and the phase against ω/ωn (Fig. 9, Eqs. 35-36).
+
+    Parameters
+    ----------
+    zetas : sequence of numbers, optional
+        Damping ratios ζ >= 0; by default 0.05, 0.1, 0.2, 0.3, 0.5, 1.0.
+    ratio : (low, high), optional
+        The range of r = ω/ωn; (0, 3) on a linear axis, (0.1, 10) on a log one.
+    num : int
+        Number of grid points; the exact peak ratio of each curve and r = 1
+        are added to the grid.
+    xscale : {"linear", "log"}
+        The frequency axis.
+    ylim : (low, high), optional
+        The range of X k/F0; by default up to just above the highest peak.
+    axes : pair of matplotlib Axes, optional
+        Draw the amplitude and the phase into these instead of a new figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two axes, amplitude X k/F0 above and phase φ in degrees (0 to 180)
+        below, one line per ζ in each (the reference lines at r = 1 and 90°
+        are unlabelled).
+
+    Raises
+    ------
+    PlotError
+        For a negative ζ, a bad range or scale.
+    MatplotlibMissingError
+        If matplotlib is not installed.
+
+    Notes
+    -----
+    X k/F0 = 1/sqrt((1 - r²)² + (2ζr)²) (Eq. 35) and φ = atan2(2ζr, 1 - r²)
+    (Eq. 36), from :func:`symvib.magnification_factor` and
+    :func:`symvib.phase_angle`; for ζ < 1/√2 the peak 1/(2ζ sqrt(1 - ζ²)) at
+    r = sqrt(1 - 2ζ²) (:func:`symvib.magnification_peak`) is a grid point.
+    For ζ = 0 the curve has a gap at r = 1.
+
+    Examples
+    --------
+    >>> fig = magnification(zetas=[0.1])
+    >>> len(fig.axes)
+    2
+    >>> [ax.get_ylabel() for ax in fig.axes]
+    ['$X k/F_0$', '$\\\\phi$ (deg)']
+    """
+    values = _damping_ratios(zetas, FORCED_ZETAS)
+    grid = _ratio_grid(ratio, _count(num), xscale, _peak_ratios(values, magnification_peak))
+    amplitude = magnification_factor(r, zeta)
+    phase = phase_angle(r, zeta)
+    fig, (top, bottom), created = _axes_pair(axes, (6.4, 6.8), nrows=2, sharex=True)
+    curves = []
+    for z, color in zip(values, _colors(len(values))):
+        label = rf"$\zeta = {_zeta_text(z)}$"
+        curve = _curve(amplitude, grid, z)
+        curves.append((curve, z))
+        top.plot(grid, curve, color=color, linewidth=1.5, label=label)
+        bottom.plot(grid, np.degrees(_curve(phase, grid, z)), color=color, linewidth=1.5,
+                    label=label)
+    for ax in (top, bottom):
+        _ratio_axis(ax, grid, xscale)
+    bottom.axhline(90.0, label="_nolegend_", **_REFERENCE)
+    top.set_ylim(*_response_limits(curves, ylim))
+    bottom.set_ylim(0, 180)
+    bottom.set_yticks([0, 45, 90, 135, 180])
+    _finish(top, xlabel="" if created else r"$\omega/\omega_n$", ylabel=r"$X k/F_0$")
+    _finish(bottom, xlabel=r"$\omega/\omega_n$", ylabel=r"$\phi$ (deg)")
+    top.legend(loc="upper right", frameon=False, ncols=2 if len(values) > 3 else 1)
+    title = "Fig. 9: magnification factor and phase, plot of Eqs. (35) and (36)"
+    if created:
+        fig.suptitle(title)
+    else:
+        top.set_title(title)
+    return fig
+
+
+def unbalance(*, zetas=None, ratio=None, num: int = 1201, xscale: str = "linear", ylim=None,
+              ax: Axes | None = None) -> Figure:
+    """Draw the rotating-unbalance amplitude M X/(m e) against ω/ωn (Eq. 40).
+
+    Parameters
+    ----------
+    zetas, ratio, num, xscale, ylim
+        As for :func:`magnification`; the exact peak ratio of each curve
+        (:func:`symvib.unbalance_peak`) and r = 1 are grid points.
+    ax : matplotlib Axes, optional
+        Draw into this axes instead of a new figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes, one line per ζ; the reference lines (r = 1 and the
+        high-speed limit 1) are unlabelled.
+
+    Raises
+    ------
+    PlotError
+        For a negative ζ, a bad range or scale.
+    MatplotlibMissingError
+        If matplotlib is not installed.
+
+    Notes
+    -----
+    M X/(m e) = r²/sqrt((1 - r²)² + (2ζr)²) (Eq. 40), from
+    :func:`symvib.unbalance_ratio`: 1/(2ζ) at r = 1, tending to 1 for r >> 1
+    (the worked example of Fig. 11).
+
+    Examples
+    --------
+    >>> fig = unbalance(zetas=[0.1, 0.2])
+    >>> fig.axes[0].get_ylabel()
+    '$M X/(m e)$'
+    """
+    values = _damping_ratios(zetas, FORCED_ZETAS)
+    grid = _ratio_grid(ratio, _count(num), xscale, _peak_ratios(values, unbalance_peak))
+    expr = unbalance_ratio(r, zeta)
+    fig, ax = _single_axes(ax, (6.4, 4.2))
+    curves = []
+    for z, color in zip(values, _colors(len(values))):
+        curve = _curve(expr, grid, z)
+        curves.append((curve, z))
+        ax.plot(grid, curve, color=color, linewidth=1.5, label=rf"$\zeta = {_zeta_text(z)}$")
+    _ratio_axis(ax, grid, xscale)
+    ax.axhline(1.0, label="_nolegend_", **_REFERENCE)
+    ax.set_ylim(*_response_limits(curves, ylim))
+    _finish(ax, xlabel=r"$\omega/\omega_n$", ylabel=r"$M X/(m e)$",
+            title="Rotating unbalance: amplitude ratio, Eq. (40)")
+    ax.legend(loc="upper right", frameon=False, ncols=2 if len(values) > 3 else 1)
+    return fig
+
+
+# --- harmonic motion: Fig. 1 ------------------------------------------------------
+
+
+def _angle_ticks(ax, high: float) -> None:
+    ticker = _matplotlib().ticker
+    quarter = math.pi / 2
+    count = int(round(high / quarter))
+    names = {0: "$0$", 1: r"$\pi/2$", 2: r"$\pi$"}
+    labels = [names.get(i, rf"${i // 2}\pi$" if i % 2 == 0 else rf"${i}\pi/2$")
+              for i in range(count + 1)]
+    ax.xaxis.set_major_locator(ticker.FixedLocator([i * quarter for i in range(count + 1)]))
+    ax.xaxis.set_major_formatter(ticker.FixedFormatter(labels))
+
+
+def _projection_axes(axes):
+    """The circle's square axes and the trace's axes beside it, of the same height.
+
+    Placed by hand, so that the x scale of the two is the same and the circle
+    is round (the default figure); given ``axes`` are used as they are.
+    """
+    if axes is not None:
+        fig, pair, _ = _axes_pair(axes, None)
+        return fig, pair, False
+    width, height, box = 7.6, 3.3, 0.68                 # inches; box: axes height / figure
+    fig = _matplotlib().figure.Figure(figsize=(width, height))
+    side = box * height / width                          # a square, in figure fractions
+    circle_ax = fig.add_axes((0.09, 0.16, side, box))
+    left = 0.09 + side + 0.05
+    trace_ax = fig.add_axes((left, 0.16, 0.98 - left, box), sharey=circle_ax)
+    trace_ax.tick_params(labelleft=False)
+    return fig, (circle_ax, trace_ax), True
+
+
+def harmonic_motion(*, amplitude=1, omega=1, angle=sp.pi / 3, cycles: int = 1, num: int = 721,
+                    axes=None) -> Figure:
+    """Draw harmonic motion as the projection of a point moving on a circle (Fig. 1, Eq. 1).
+
+    Parameters
+    ----------
+    amplitude : number
+        A > 0, the radius of the circle.
+    omega : number
+        ω > 0, the angular speed of the line o-p.
+    angle : number
+        ωt at the instant drawn, 0 <= ωt <= 2π·cycles (default π/3).
+    cycles : int
+        Periods of the trace, 1 to 8.
+    num : int
+        Number of points of the trace.
+    axes : pair of matplotlib Axes, optional
+        Draw the circle and the trace into these instead of a new figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two axes: the circle with the rotating line o-p (lines with gid
+        ``"circle"`` and ``"phasor"``), and the trace x = A sin ωt against
+        ωt (gid ``"trace"``), joined at the current x by a dashed projection.
+
+    Raises
+    ------
+    PlotError
+        If A or ω is not positive, or an option is out of range.
+    MatplotlibMissingError
+        If matplotlib is not installed.
+
+    Notes
+    -----
+    x = A sin ωt (Eq. 1) from :class:`symvib.harmonic.HarmonicMotion`; it
+    repeats every 2π in ωt: τ = 2π/ω (Eq. 2).
+
+    Examples
+    --------
+    >>> fig = harmonic_motion(amplitude=2)
+    >>> [line.get_gid() for line in fig.axes[1].get_lines()]
+    ['trace', 'point', 'axis']
+    """
+    A = _number(amplitude, "amplitude A", low=0, strict_low=True)
+    w = _number(omega, "angular frequency omega", low=0, strict_low=True)
+    if isinstance(cycles, bool) or not isinstance(cycles, int) or not 1 <= cycles <= 8:
+        raise PlotError(f"cycles must be an integer from 1 to 8, got {cycles!r}")
+    span = 2 * math.pi * cycles
+    theta = float(_number(angle, "angle omega*t", low=0, high=2 * sp.pi * cycles))
+    motion = HarmonicMotion(A, w)
+    phases = np.linspace(0.0, span, _count(num))
+    trace = _evaluate(motion.displacement, (t,), phases / float(w))     # t = (ωt)/ω
+    A, now = float(A), float(_evaluate(motion.displacement, (t,), theta / float(w)))
+    fig, (circle_ax, trace_ax), created = _projection_axes(axes)
+    around = np.linspace(0.0, 2 * math.pi, 361)
+    px = A * math.cos(theta)
+    circle_ax.plot(A * np.cos(around), A * np.sin(around), color="0.2", linewidth=1.2, gid="circle")
+    circle_ax.plot([0, px], [0, now], color="C3", linewidth=2.0, marker="o", markevery=[1],
+                   gid="phasor")
+    arc = np.linspace(0.0, theta % (2 * math.pi), 60)
+    circle_ax.plot(0.28 * A * np.cos(arc), 0.28 * A * np.sin(arc), color="C3", linewidth=0.9,
+                   gid="arc")
+    middle = (theta % (2 * math.pi)) / 2
+    circle_ax.annotate(r"$\omega t$", (0.42 * A * math.cos(middle), 0.42 * A * math.sin(middle)),
+                       ha="center", va="center", color="C3")
+    along, normal = (math.cos(theta), math.sin(theta)), (-math.sin(theta), math.cos(theta))
+    for text, at, (dx, dy), color in (("$o$", (0, 0), (-along[0], -along[1]), "black"),
+                                      ("$p$", (px, now), along, "black"),
+                                      ("$A$", (px / 2, now / 2), normal, "C3")):
+        circle_ax.annotate(text, at, xytext=(10 * dx, 10 * dy), textcoords="offset points",
+                           ha="center", va="center", color=color)
+    circle_ax.axhline(0.0, color="0.6", linewidth=0.6)
+    circle_ax.axvline(0.0, color="0.6", linewidth=0.6)
+    circle_ax.set_xlim(-1.25 * A, 1.25 * A)
+    circle_ax.set_ylim(-1.25 * A, 1.25 * A)
+    circle_ax.set_xticks([])
+    circle_ax.set_ylabel(r"$x$")
+    circle_ax.spines[["top", "right", "bottom"]].set_visible(False)
+    trace_ax.plot(phases, trace, color="C0", linewidth=1.6, gid="trace",
+                  label=r"$x = A\sin\omega t$")
+    trace_ax.plot([theta], [now], color="C3", marker="o", linestyle="none", gid="point")
+    trace_ax.axhline(0.0, color="0.6", linewidth=0.6, gid="axis")
+    trace_ax.set_xlim(0, span)
+    _angle_ticks(trace_ax, span)
+    _finish(trace_ax, xlabel=r"$\omega t$ (rad)", ylabel="")
+    trace_ax.legend(loc="upper right", frameon=False)
+    link = _matplotlib().patches.ConnectionPatch(
+        (px, now), (theta, now), coordsA="data", coordsB="data", axesA=circle_ax,
+        axesB=trace_ax, color="0.4", linewidth=0.8, linestyle="--")
+    fig.add_artist(link)
+    title = "Fig. 1: harmonic motion as the projection of a point moving on a circle (Eq. 1)"
+    if created:
+        fig.suptitle(title, y=0.97)
+    else:
+        trace_ax.set_title(title)
+    return fig
+
+
+# --- registry and files ------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    """A named figure: the function that draws it, what it shows, and its ζ option.
+
+    ``damping`` is ``"zetas"`` when the function takes several damping ratios,
+    ``"zeta"`` when it takes one, and ``None`` when it takes none.
+    """
+
+    name: str
+    function: Callable[..., Figure]
+    description: str
+    damping: str | None
+
+
+FIGURES: dict[str, FigureSpec] = {
+    spec.name: spec
+    for spec in (
+        FigureSpec("free", damping_cases,
+                   "Fig. 6: the three damping cases from the same x(0)", "zetas"),
+        FigureSpec("underdamped", underdamped,
+                   "Fig. 4: underdamped free response with its envelope", "zeta"),
+        FigureSpec("overdamped", overdamped, "Fig. 5: overdamped (aperiodic) free response",
+                   "zeta"),
+        FigureSpec("critical", critically_damped, "Fig. 6: critically damped free response",
+                   None),
+        FigureSpec("magnification", magnification,
+                   "Fig. 9: magnification factor and phase against w/wn (Eqs. 35-36)", "zetas"),
+        FigureSpec("unbalance", unbalance,
+                   "rotating unbalance M X/(m e) against w/wn (Eq. 40)", "zetas"),
+        FigureSpec("harmonic", harmonic_motion,
+                   "Fig. 1: harmonic motion as the projection of a rotating vector", None),
+        FigureSpec("envelope", envelope, "the decay envelope exp(-zeta wn t) (Eq. 26)",
+                   "zetas"),
+    )
+}
+
+
+def _options(spec: FigureSpec, zetas, options: dict) -> dict:
+    accepted = [p for p in inspect.signature(spec.function).parameters if p not in ("ax", "axes")]
+    unknown = sorted(set(options) - set(accepted))
+    if unknown:
+        raise PlotError(f"figure {spec.name!r} has no option {', '.join(unknown)}; "
+                        f"it takes {', '.join(accepted) or 'no options'}")
+    if zetas is None:
+        return options
+    if spec.damping is None:
+        raise PlotError(f"figure {spec.name!r} takes no damping ratio, got zetas={zetas!r}")
+    values = _damping_ratios(zetas, ())
+    if spec.damping == "zeta":
+        if len(values) != 1:
+            raise PlotError(f"figure {spec.name!r} takes one damping ratio, got {len(values)}: "
+                            f"{', '.join(map(str, values))}")
+        return {**options, "zeta": values[0]}
+    return {**options, "zetas": values}
+
+
+def save_figure(name: str, path: str | PathLike, *, zetas=None, **options) -> Path:
+    """Draw the figure called ``name`` and write it to ``path`` (.png, .svg or .pdf).
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`FIGURES`: ``"free"``, ``"underdamped"``,
+        ``"overdamped"``, ``"critical"``, ``"magnification"``, ``"unbalance"``,
+        ``"harmonic"``, ``"envelope"``.
+    path : str or path-like
+        The file to write; its suffix chooses the format.
+    zetas : sequence of numbers, optional
+        The damping ratios, for the figures that take them (exactly one for
+        ``"underdamped"`` and ``"overdamped"``).
+    **options
+        Further keyword options of the figure's function.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+
+    Raises
+    ------
+    PlotError
+        For an unknown figure or file type, damping ratios the figure does not
+        take, or an unknown option.
+    MatplotlibMissingError
+        If matplotlib is not installed.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     out = save_figure("magnification", pathlib.Path(folder) / "fig9.svg", zetas=[0.1])
+    ...     out.name, out.stat().st_size > 0
+    ('fig9.svg', True)
+    """
+    if not isinstance(name, str) or name not in FIGURES:
+        raise PlotError(f"no figure named {name!r}; choose one of {', '.join(FIGURES)}")
+    if not isinstance(path, (str, PathLike)):
+        raise SymvibTypeError(f"path must be a file name, got {type(path).__name__} {path!r}")
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix not in SUFFIXES:
+        raise PlotError(f"cannot write {str(path)!r}: the file type {suffix or '(none)'!r} is "
+                        f"not one of {', '.join(SUFFIXES)}")
+    spec = FIGURES[name]
+    fig = spec.function(**_options(spec, zetas, options))
+    fig.savefig(path, format=suffix[1:], dpi=150)
+    return path
