@@ -8,6 +8,7 @@ takes; renderings live in :mod:`symvib.latex`.
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import dataclass, field
 
 import sympy as sp
@@ -101,7 +102,10 @@ class Derivation:
         }, indent=2, ensure_ascii=False)
 
     def _repr_latex_(self) -> str:
-        return "$\\displaystyle " + self.to_latex().replace("align", "aligned") + "$"
+        # no \label: a notebook page is one MathJax document, where a label shown
+        # twice (two derivations, or one re-rendered) is "multiply defined"
+        body = re.sub(r" ?\\label\{[^}]*\}", "", self.to_latex().replace("align", "aligned"))
+        return "$\\displaystyle " + body + "$"
 
     def _repr_markdown_(self) -> str:
         return self.to_markdown()

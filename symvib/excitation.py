@@ -200,6 +200,11 @@ class BaseExcitationResponse:
     phase: sp.Expr
     expression: sp.Expr
 
+    def _repr_latex_(self) -> str:
+        return (f"$\\displaystyle {sp.latex(self.expression)},\\quad "
+                f"\\text{{amplitude}} = {sp.latex(self.amplitude)},\\quad "
+                f"\\phi = {sp.latex(self.phase)}$")
+
 
 @dataclass(frozen=True)
 class BaseExcitation:
@@ -255,6 +260,16 @@ class BaseExcitation:
                            ("frequency", "base frequency omega")):
             if getattr(self, name).is_zero:
                 raise ModelError(f"{what} must be positive, got 0")
+
+    def _repr_latex_(self) -> str:
+        """The equation of motion m ẍ = -k (x - y) - c (ẋ - ẏ), with y = Y sin ωt."""
+        from .latex import relation_latex
+
+        x, y = self.coordinate, sp.Function("y")(t)
+        eom = sp.Eq(self.mass * x.diff(t, 2),
+                    -self.stiffness * (x - y) - self.damping * (x.diff(t) - y.diff(t)))
+        return (f"$\\displaystyle {relation_latex(eom)},\\quad "
+                f"y = {sp.latex(self.base_motion)}$")
 
     @property
     def base_motion(self) -> sp.Expr:

@@ -101,6 +101,11 @@ class HarmonicMotion:
         """The phase by which the acceleration leads the displacement: π (Eq. 4)."""
         return self._lead(self.acceleration / self.omega**2)
 
+    def _repr_latex_(self) -> str:
+        """x = A sin ωt with its period τ = 2π/ω (Eqs. 1-2)."""
+        return (f"$\\displaystyle x = {sp.latex(self.displacement)},\\quad "
+                f"\\tau = {sp.latex(self.period)}$")
+
     def _lead(self, signal: sp.Expr) -> sp.Expr:
         """The lead φ in [0, 2π) with ``signal = A sin(ωt + φ)``, found and checked."""
         wt = self.omega * t

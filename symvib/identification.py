@@ -90,6 +90,19 @@ class UnbalancePeakReading:
     relative_change: sp.Expr
     peak_ratio: sp.Expr
 
+    def _repr_latex_(self) -> str:
+        def shown(value: sp.Expr) -> str:
+            text = sp.latex(value)
+            if value.is_number and not value.is_Rational:
+                text += f" \\approx {sp.latex(sp.N(value, 4))}"
+            return text
+
+        return (f"$\\displaystyle \\zeta = {shown(self.zeta)},\\quad "
+                f"\\zeta_{{\\text{{seed}}}} = {shown(self.seed_reading)},\\quad "
+                f"\\frac{{\\zeta}}{{\\zeta_{{\\text{{seed}}}}}} - 1 = "
+                f"{shown(self.relative_change)},\\quad "
+                f"r_{{\\text{{peak}}}} = {shown(self.peak_ratio)}$")
+
 
 def damping_ratio_from_unbalance(resonant_amplitude, high_speed_amplitude, *,
                                  exact_peak: bool = False):

@@ -384,6 +384,40 @@ class SDOF:
 
         return nondimensional_steady_state(self, index)
 
+    # --- numeric evaluators (symvib.numeric) ---
+
+    def evaluator(self, response: str = "free", args=None, *, x0=None, v0=None,
+                  modules: str = "numpy", cse=True):
+        """A fast numeric function of the free, steady-state or total response.
+
+        Stable at every ζ, with the numeric parameters bound (and overridable);
+        see :func:`symvib.numeric.model_evaluator`.
+        """
+        from .numeric import model_evaluator
+
+        return model_evaluator(self, response, args, x0=x0, v0=v0, modules=modules, cse=cse)
+
+    # --- display ------------------------------------------------------------
+
+    def _repr_latex_(self) -> str:
+        """The equation of motion as the textbook writes it: m ẍ + c ẋ + k x = F(t) (Eq. 15)."""
+        from .latex import relation_latex
+
+        x = self.coordinate
+        terms = []
+        for coefficient, term in ((self.mass, x.diff(t, 2)), (self.damping, x.diff(t)),
+                                  (self.stiffness, x)):
+            if coefficient.is_zero:
+                continue
+            shown = relation_latex(term)
+            if coefficient != 1:
+                value = sp.latex(coefficient)
+                if isinstance(coefficient, sp.Add):
+                    value = f"\\left({value}\\right)"
+                shown = f"{value} {shown}"
+            terms.append(shown)
+        return f"$\\displaystyle {' + '.join(terms)} = {sp.latex(self.forcing)}$"
+
 
 def _normalize(ma, cv, ku, forcing):
     """Clear symbolic denominators, a shared numeric factor and a leading minus sign.
