@@ -1,19 +1,34 @@
-"""symvib: a symbolic derivation engine for mechanical vibration."""
+"""symvib: a symbolic derivation engine for mechanical vibration.
 
-from .body import FreeBody
-from .damping import DampingCase
+The names below follow the data flow: symbols and forces, the free body, the
+linear model and its damping case, the free and forced responses, numbers,
+derivations, parsing and checking. ``symvib.plots`` (matplotlib) loads on
+first use, so ``import symvib`` imports neither matplotlib nor scipy.
+"""
+
 from .errors import (
+    CheckTimeout,
+    EvaluatorError,
     IndeterminateCaseError,
     ModelError,
+    ModelFileError,
     NoEquilibriumError,
     NonHarmonicForcingError,
     NonlinearModelError,
+    ParseError,
     ResonanceError,
     SymvibError,
     SymvibTypeError,
     TimeVaryingModelError,
+    UnsupportedForcingError,
     VerificationError,
 )
+from .symbols import coordinate, omega, omega_d, omega_n, r, s, t, zeta
+from .forces import Force, damper, harmonic_force, spring, weight
+from .harmonic import HarmonicMotion
+from .body import FreeBody
+from .damping import DampingCase
+from .sdof import SDOF, natural_frequency_from_deflection
 from .forced import (
     SteadyState,
     magnification_factor,
@@ -22,11 +37,17 @@ from .forced import (
     unbalance_peak,
     unbalance_ratio,
 )
-from .forces import Force, damper, harmonic_force, spring, weight
-from .parsing import ParseError, parse
-from .sdof import SDOF, natural_frequency_from_deflection
-from .symbols import coordinate, omega, omega_d, omega_n, r, s, t, zeta
-from .errors import UnsupportedForcingError
+from .identification import (
+    UnbalancePeakReading,
+    damping_ratio_from_bandwidth,
+    damping_ratio_from_decrement,
+    damping_ratio_from_unbalance,
+    decrement_from_damping_ratio,
+    half_power_frequencies,
+    logarithmic_decrement,
+    quality_factor,
+    quality_factor_from_bandwidth,
+)
 from .excitation import (
     BaseExcitation,
     BaseExcitationResponse,
@@ -40,33 +61,44 @@ from .excitation import (
     step_response,
     transmissibility_phase,
 )
-from .identification import (
-    UnbalancePeakReading,
-    damping_ratio_from_bandwidth,
-    damping_ratio_from_decrement,
-    damping_ratio_from_unbalance,
-    decrement_from_damping_ratio,
-    half_power_frequencies,
-    logarithmic_decrement,
-    quality_factor,
-    quality_factor_from_bandwidth,
-)
+from .numeric import Evaluator, evaluator
+from .derivation import Derivation, Step, derive
+from .parsing import from_srepr, parse
+from .modelfile import load_model
+from .check import Counterexample, StepsVerdict, Verdict, check, check_steps
 
 __all__ = [
+    # symbols and forces
     "t", "s", "zeta", "omega_n", "omega_d", "omega", "r", "coordinate",
-    "Force", "spring", "damper", "weight", "harmonic_force",
+    "Force", "spring", "damper", "weight", "harmonic_force", "HarmonicMotion",
+    # the free body and the linear model
     "FreeBody", "SDOF", "natural_frequency_from_deflection", "DampingCase",
-    "SymvibError", "SymvibTypeError", "ModelError", "NonlinearModelError",
-    "TimeVaryingModelError", "NoEquilibriumError", "IndeterminateCaseError",
-    "VerificationError",
+    # forced response and measurements
     "SteadyState", "magnification_factor", "phase_angle", "unbalance_ratio",
-    "magnification_peak", "unbalance_peak", "NonHarmonicForcingError", "ResonanceError",
+    "magnification_peak", "unbalance_peak",
     "damping_ratio_from_unbalance", "UnbalancePeakReading", "logarithmic_decrement",
     "damping_ratio_from_decrement", "decrement_from_damping_ratio", "half_power_frequencies",
     "damping_ratio_from_bandwidth", "quality_factor", "quality_factor_from_bandwidth",
     "BaseExcitation", "BaseExcitationResponse", "displacement_transmissibility",
     "force_transmissibility", "transmissibility_phase", "relative_motion_ratio",
     "relative_motion_phase", "peak_of_transmissibility", "step_response", "impulse_response",
-    "duhamel_response", "UnsupportedForcingError",
-    "parse", "ParseError",
+    "duhamel_response",
+    # numbers, derivations, text, checking
+    "evaluator", "Evaluator", "derive", "Derivation", "Step", "parse", "from_srepr",
+    "load_model", "check", "check_steps", "Verdict", "StepsVerdict", "Counterexample",
+    # errors
+    "SymvibError", "SymvibTypeError", "ModelError", "NonlinearModelError",
+    "TimeVaryingModelError", "NoEquilibriumError", "IndeterminateCaseError",
+    "VerificationError", "NonHarmonicForcingError", "ResonanceError",
+    "UnsupportedForcingError", "ParseError", "EvaluatorError", "ModelFileError",
+    "CheckTimeout",
 ]
+
+
+def __getattr__(name: str):
+    """Load ``symvib.plots`` on first use, so ``import symvib`` never imports matplotlib."""
+    if name == "plots":
+        import importlib
+
+        return importlib.import_module(".plots", __name__)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

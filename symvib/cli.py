@@ -1,23 +1,48 @@
 """The ``symvib`` command: a thin front end over the library.
 
-``symvib derive [MODEL]`` prints the derivation of a standard model (the seed's
-damped spring-mass system of Fig. 3 by default); ``symvib models`` lists them.
-Errors on bad input print one line on stderr and exit with status 2.
+``symvib derive [MODEL.toml | NAME]`` prints the derivation of a model file or
+of a shipped example (the seed's damped spring-mass system of Fig. 3 by
+default), as text, LaTeX, Markdown or JSON, or compiles it to a PDF;
+``symvib models`` lists the shipped examples. Errors on bad input print one
+line on stderr and exit with status 2, never a traceback.
+
+Each subcommand is one ``_add_<name>(commands)`` function that adds its
+subparser and sets ``run``, the function that carries it out; to add a
+command, write such a function and list it in :data:`COMMANDS`.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import shutil
+import subprocess
 import sys
+import tempfile
+from collections.abc import Callable
 from fractions import Fraction
+from importlib import metadata
+from pathlib import Path
 
-from .derivation import derive
-from .errors import SymvibError, SymvibTypeError
-from .models import MODELS, get_model
+from .errors import SymvibError
+from .modelfile import ModelFile, example_path, examples, load_model
 
-__all__ = ["main"]
+__all__ = ["main", "COMMANDS"]
 
 _FORMATS = ("text", "latex", "markdown", "json")
+_DEFAULT_MODEL = "damped"
+_PDFLATEX_TIMEOUT = 120
+
+
+class _Failure(Exception):
+    """A failure of the command itself (a file it cannot write, pdflatex), for one line."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose usage errors are one line on stderr, exit status 2."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
 def _number(text: str) -> Fraction:
@@ -30,65 +55,243 @@ def _number(text: str) -> Fraction:
         ) from None
 
 
-def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog="symvib", description="Symbolic derivations for mechanical vibration."
-    )
-    commands = parser.add_subparsers(dest="command", required=True)
-    d = commands.add_parser("derive", help="derive a model step by step")
-    d.add_argument("model", nargs="?", default="damped",
-                   help=f"a standard model ({', '.join(MODELS)}); default: damped (Fig. 3)")
+def _version() -> str:
+    try:
+        return metadata.version("symvib")
+    except metadata.PackageNotFoundError:   # pragma: no cover - run from a source tree
+        return "unknown"
+
+
+# --------------------------------------------------------------------------- derive
+
+def _add_derive(commands) -> None:
+    d = commands.add_parser(
+        "derive", help="derive a model step by step",
+        description="Derive a model step by step: from the forces on the free body to the "
+                    "free and forced response.")
+    d.add_argument("model", nargs="?", default=_DEFAULT_MODEL, metavar="MODEL.toml | NAME",
+                   help="a model file, or a shipped example "
+                        f"({', '.join(examples())}); default: {_DEFAULT_MODEL} (Fig. 3)")
     d.add_argument("--x0", type=_number, help="initial displacement (a number)")
     d.add_argument("--v0", type=_number, help="initial velocity (a number)")
-    d.add_argument("--format", choices=_FORMATS, default="text")
-    d.add_argument("-o", "--output", help="write to FILE instead of standard output")
-    commands.add_parser("models", help="list the standard models")
+    output = d.add_mutually_exclusive_group()
+    output.add_argument("--format", choices=_FORMATS, default="text",
+                        help="text (default), latex (an align environment), markdown or json")
+    output.add_argument("--pdf", action="store_true",
+                        help="compile the LaTeX document with pdflatex into FILE.pdf "
+                             "(-o FILE; default: the model's name)")
+    d.add_argument("-o", "--output", metavar="FILE",
+                   help="write to FILE instead of standard output")
+    d.set_defaults(run=_derive)
+
+
+def _model(argument: str) -> ModelFile:
+    """The model a ``derive`` argument names: a file, or a shipped example."""
+    path = Path(argument)
+    if argument.endswith(".toml") or "/" in argument or os.sep in argument or path.is_file():
+        return load_model(path)
+    return load_model(example_path(argument))
+
+
+def _derive(args) -> int:
+    pdflatex = _pdflatex() if args.pdf else None
+    model = _model(args.model)
+    try:
+        derivation = model.derive(x0=args.x0, v0=args.v0)
+    except SymvibError as exc:
+        raise _Failure(f"{args.model}: {exc}") from exc
+    if args.pdf:
+        target = _pdf_target(args.output, Path(model.source).stem)
+        _compile(pdflatex, model.to_document(derivation), target)
+        print(f"wrote {target}")
+        return 0
+    if args.format == "text":
+        values = [p.describe() for p in model.parameters if p.value is not None]
+        numbers = f"with {', '.join(values)}\n\n" if values and model.substitute else ""
+        text = f"{model.heading()}\n\n{numbers}{derivation.to_text()}"
+    else:
+        text = {"latex": derivation.to_latex, "markdown": derivation.to_markdown,
+                "json": derivation.to_json}[args.format]()
+    _write(text, args.output)
+    return 0
+
+
+def _pdf_target(output: str | None, stem: str) -> Path:
+    target = Path(output) if output else Path(f"{stem}.pdf")
+    return target if target.suffix.lower() == ".pdf" else target.with_name(target.name + ".pdf")
+
+
+def _pdflatex() -> str:
+    found = shutil.which("pdflatex")
+    if found is None:
+        raise _Failure("--pdf needs pdflatex, which is not installed (Debian: apt install "
+                       "texlive-latex-base texlive-latex-recommended)")
+    return found
+
+
+def _compile(pdflatex: str, source: str, target: Path) -> None:
+    """Run pdflatex on ``source`` in a temporary directory; copy the PDF to ``target``."""
+    with tempfile.TemporaryDirectory(prefix="symvib-") as work:
+        (Path(work) / "derivation.tex").write_text(source, encoding="utf-8")
+        try:
+            done = subprocess.run(
+                [pdflatex, "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape",
+                 "derivation.tex"],
+                cwd=work, stdin=subprocess.DEVNULL, capture_output=True, text=True,
+                errors="replace", timeout=_PDFLATEX_TIMEOUT)
+        except subprocess.TimeoutExpired:
+            raise _Failure(f"pdflatex did not finish within {_PDFLATEX_TIMEOUT} s") from None
+        pdf = Path(work) / "derivation.pdf"
+        if done.returncode != 0 or not pdf.is_file():
+            first = next((line for line in done.stdout.splitlines() if line.startswith("!")),
+                         f"exit status {done.returncode}")
+            raise _Failure(f"pdflatex could not compile the document: {first.lstrip('! ')}")
+        try:
+            shutil.copyfile(pdf, target)
+        except OSError as exc:
+            raise _Failure(f"cannot write {str(target)!r}: {exc.strerror or exc}") from None
+
+
+def _write(text: str, output: str | None) -> None:
+    if not output:
+        print(text)
+        return
+    try:
+        with open(output, "w", encoding="utf-8") as handle:
+            handle.write(text + "\n")
+    except OSError as exc:
+        raise _Failure(f"cannot write {output!r}: {exc.strerror or exc}") from None
+
+
+# --------------------------------------------------------------------------- models
+
+def _add_models(commands) -> None:
+    m = commands.add_parser(
+        "models", help="list the shipped example models",
+        description="List the shipped example model files: name, figure of the seed note, "
+                    "title and path. Pass a name to 'symvib derive'.")
+    m.set_defaults(run=_models)
+
+
+def _models(_args) -> int:
+    rows = []
+    for name, path in examples().items():
+        model = load_model(path)
+        rows.append((name, model.figure or "-", model.title, str(path)))
+    widths = [max(len(row[i]) for row in rows) for i in range(3)]
+    for row in rows:
+        print("  ".join(f"{cell:<{w}}" for cell, w in zip(row, widths)) + "  " + row[3])
+    return 0
+
+
+# --------------------------------------------------------------------------- check
+
+def _add_check(commands) -> None:
+    from .check import QUANTITIES
+
+    c = commands.add_parser(
+        "check", help="check a hand derivation or result",
+        description="Check a result (text or LaTeX) against a reference, or against a "
+                    "model's quantity, or every step of a derivation file. Exit status: "
+                    "0 equivalent, 1 not equivalent, 2 error.")
+    c.add_argument("candidate", nargs="?", metavar="CANDIDATE",
+                   help="the answer to check, as text or LaTeX (omit with --steps)")
+    c.add_argument("reference", nargs="?", metavar="REFERENCE",
+                   help="the right result, as text or LaTeX (or use --model and --quantity)")
+    c.add_argument("--model", metavar="MODEL.toml | NAME",
+                   help="a model file or shipped example whose quantity is the reference")
+    c.add_argument("--quantity", choices=list(QUANTITIES), metavar="QUANTITY",
+                   help=f"with --model: one of {', '.join(QUANTITIES)}")
+    c.add_argument("--steps", metavar="FILE",
+                   help="a derivation, one step per line: report the first that does not follow")
+    c.add_argument("--x0", help="initial displacement of a response quantity")
+    c.add_argument("--v0", help="initial velocity of a response quantity")
+    c.add_argument("--case", help="damping case of a response quantity")
+    c.add_argument("--timeout", type=float, default=None, metavar="SECONDS",
+                   help="time limit per check")
+    c.add_argument("--format", choices=("text", "json"), default="text")
+    c.set_defaults(run=_check)
+
+
+def _check(args) -> int:
+    from .check import run_check_command
+
+    options = {} if args.timeout is None else {"timeout": args.timeout}
+    text, status = run_check_command(
+        args.candidate, args.reference, model_path=args.model, quantity=args.quantity,
+        steps_path=args.steps, fmt=args.format, x0=args.x0, v0=args.v0, case=args.case,
+        **options)
+    print(text)
+    return status
+
+
+# --------------------------------------------------------------------------- plot
+
+def _add_plot(commands) -> None:
+    from .plots import FIGURES
+
+    listing = "; ".join(f"{name}: {spec.description}" for name, spec in FIGURES.items())
+    p = commands.add_parser(
+        "plot", help="draw a figure of the seed note",
+        description=f"Draw a figure of the seed note and write it to a file. Figures: {listing}.")
+    p.add_argument("name", choices=list(FIGURES), metavar="NAME",
+                   help=f"the figure: {', '.join(FIGURES)}")
+    p.add_argument("-o", "--output", metavar="FILE",
+                   help="the file to write, .png, .svg or .pdf (default: NAME.png)")
+    p.add_argument("--zeta", type=_number, action="append", metavar="ZETA",
+                   help="a damping ratio; repeat for several (default: the figure's own)")
+    p.set_defaults(run=_plot)
+
+
+def _plot(args) -> int:
+    from .plots import save_figure
+
+    zetas = None if args.zeta is None else [float(z) for z in args.zeta]
+    target = save_figure(args.name, args.output or f"{args.name}.png", zetas=zetas)
+    print(f"wrote {target}")
+    return 0
+
+
+# --------------------------------------------------------------------------- main
+
+#: The subcommands, each a function that adds its subparser (and its ``run``).
+COMMANDS: list[Callable] = [_add_derive, _add_models, _add_check, _add_plot]
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="symvib", description="Symbolic derivations for mechanical vibration.")
+    parser.add_argument("--version", action="version", version=f"symvib {_version()}")
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for add in COMMANDS:
+        add(commands)
     return parser
 
 
-def _render(derivation, fmt: str) -> str:
-    return {
-        "text": derivation.to_text,
-        "latex": derivation.to_latex,
-        "markdown": derivation.to_markdown,
-        "json": derivation.to_json,
-    }[fmt]()
-
-
-def _derive(args) -> str:
-    if args.model.endswith(".toml"):
-        raise SymvibTypeError(
-            f"model files such as {args.model!r} are not supported yet; "
-            f"choose one of the standard models: {', '.join(MODELS)}"
-        )
-    entry = get_model(args.model)
-    conditions = {name: value for name, value in (("x0", args.x0), ("v0", args.v0))
-                  if value is not None}
-    derivation = derive(entry.build(), **conditions)
-    title = f"{entry.title} ({entry.figure})"
-    return f"{title}\n\n{_render(derivation, args.format)}" if args.format == "text" \
-        else _render(derivation, args.format)
-
-
-def _models(_args) -> str:
-    width = max(map(len, MODELS))
-    return "\n".join(f"{name:<{width}}  {e.figure:<8} {e.title}" for name, e in MODELS.items())
+def _one_line(message: object) -> str:
+    return " ".join(str(message).split())
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command; return the exit status."""
+    """Run the command; return the exit status: 0, 2 for bad input, 1 for a defect."""
     args = _parser().parse_args(argv)
     try:
-        text = {"derive": _derive, "models": _models}[args.command](args)
-    except SymvibError as exc:
-        print(f"symvib: error: {exc}", file=sys.stderr)
+        return args.run(args)
+    except (SymvibError, _Failure) as exc:
+        print(f"symvib: error: {_one_line(exc)}", file=sys.stderr)
         return 2
-    if getattr(args, "output", None):
-        with open(args.output, "w", encoding="utf-8") as handle:
-            handle.write(text + "\n")
-    else:
-        print(text)
-    return 0
+    except BrokenPipeError:           # the reader went away (symvib derive | head)
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
+    except OSError as exc:
+        print(f"symvib: error: {_one_line(exc.strerror or exc)}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("symvib: interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:          # a defect in symvib: still one line, and a distinct status
+        print(f"symvib: internal error: {type(exc).__name__}: {_one_line(exc)} "
+              "(please report it, with the model file)", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -20,6 +20,9 @@ __all__ = [
     "NonHarmonicForcingError",
     "ResonanceError",
     "ParseError",
+    "ModelFileError",
+    "EvaluatorError",
+    "CheckTimeout",
 ]
 
 
@@ -115,4 +118,30 @@ class ParseError(SymvibError, ValueError):
 
     The message names the problem (the construct, the name or the bound) and,
     where it helps, the position in the text.
+    """
+
+
+class ModelFileError(ModelError):
+    """A model file symvib cannot read: missing, not TOML, an unknown key or kind, ...
+
+    The message starts with the file and the place in it (the table and key, or
+    the line and column of a TOML syntax error), then names the problem and what
+    is allowed. Raised by :func:`symvib.modelfile.load_model`.
+    """
+
+
+class EvaluatorError(SymvibError, ValueError):
+    """A numeric evaluator that cannot be built or called as asked.
+
+    Free symbols of the expression missing from its arguments, an argument
+    named twice, or values whose shapes do not broadcast together (the
+    message names them). Raised by :func:`symvib.numeric.evaluator`.
+    """
+
+
+class CheckTimeout(SymvibError, TimeoutError):
+    """A check that did not finish within its time limit (or its CPU or memory limit).
+
+    Raised by :func:`symvib.check` and :func:`symvib.check_steps`; the worker
+    process that ran the check is stopped, so nothing keeps running.
     """

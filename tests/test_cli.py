@@ -1,29 +1,61 @@
 """The ``symvib`` command, run as a user would: as a subprocess."""
 
 import json
+import os
 import subprocess
 import sys
 
 import pytest
 
+from symvib import models
+from symvib.derivation import derive
+from symvib.modelfile import example_path
+from symvib.parsing import from_srepr
 
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "symvib.cli", *args],
+SPRING_MASS = """
+[model]
+title = "Mass on a spring"
+mass = "m"
+
+[symbols]
+m = { assume = "positive", value = 2, unit = "kg" }
+k = { assume = "positive", value = 50, unit = "N/m" }
+
+[[forces]]
+kind = "spring"
+stiffness = "k"
+
+[initial]
+x0 = 0.01
+"""
+
+
+def run(*args, cwd=None, env=None):
+    return subprocess.run([sys.executable, "-m", "symvib.cli", *args], cwd=cwd, env=env,
                           capture_output=True, text=True, timeout=300)
 
+
+def write(tmp_path, text, name="model.toml"):
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return str(path)
+
+
+# --------------------------------------------------------------------------- derive
 
 def test_derive_default_prints_the_fig3_derivation():
     """`symvib derive` with no model prints the damped system (Fig. 3) in full."""
     done = run("derive")
     assert done.returncode == 0, done.stderr
     out = done.stdout
-    assert out.startswith("Viscously damped spring-mass system (Fig. 3)")
+    assert out.startswith("Viscously damped spring-mass system (Fig. 3)\n\nDerivation for")
     for title in ("Newton's second law", "Static equilibrium", "Standard form",
                   "Natural frequency", "Damping ratio", "Characteristic equation",
                   "Characteristic roots", "Damping cases", "Free response, underdamped",
                   "Free response, critically damped", "Free response, overdamped"):
         assert title in out
     assert "Derivative(" not in out.split("\n1.")[1].split("\n2.")[0].split("\n", 2)[2]
+    assert done.stderr == ""
 
 
 def test_derive_with_numbers_decides_the_case():
@@ -32,15 +64,48 @@ def test_derive_with_numbers_decides_the_case():
     assert "Damping cases" in done.stdout and "x(0) = 1/100" in done.stdout
 
 
-@pytest.mark.parametrize("fmt, marker", [("latex", "\\begin{align}"), ("markdown", "$$"),
-                                         ("json", '"steps"')])
-def test_derive_formats(fmt, marker):
+@pytest.fixture(scope="module")
+def undamped():
+    return derive(models.undamped())
+
+
+@pytest.mark.parametrize("fmt, marker", [
+    ("text", "Undamped spring-mass system with weight (Fig. 2)\n"),
+    ("latex", "\\begin{align}"),
+    ("markdown", "$$"),
+    ("json", '"steps"'),
+])
+def test_derive_formats(fmt, marker, undamped):
     done = run("derive", "undamped", "--format", fmt)
     assert done.returncode == 0, done.stderr
     assert marker in done.stdout
-    if fmt == "json":
+    if fmt == "text":
+        assert done.stdout.strip().endswith(undamped.to_text().strip())
+    elif fmt == "latex":
+        assert done.stdout.strip() == undamped.to_latex()
+    elif fmt == "markdown":
+        assert done.stdout.strip() == undamped.to_markdown().strip()
+    else:
         steps = json.loads(done.stdout)["steps"]
+        assert [s["title"] for s in steps] == [s.title for s in undamped]
         assert steps[0]["title"] == "Forces on the free body"
+        for saved, step in zip(steps, undamped):       # srepr read back without eval
+            assert from_srepr(saved["srepr"]) == step.relation, step.title
+
+
+def test_derive_a_model_file_with_numbers(tmp_path):
+    """ωn = sqrt(50/2) = 5 (Eq. 7); x(0) = 0.01 from [initial] is exact, 1/100."""
+    done = run("derive", write(tmp_path, SPRING_MASS))
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[:3] == ["Mass on a spring", "", "with m = 2 kg, k = 50 N/m"]
+    assert "x(0) = 1/100" in done.stdout and "ωₙ = 5" in done.stdout
+
+
+def test_derive_the_shipped_harmonic_example():
+    done = run("derive", "harmonic", "--format", "markdown")
+    assert done.returncode == 0, done.stderr
+    assert "Steady-state amplitude" in done.stdout and "X = \\frac{1}{10}" in done.stdout
 
 
 def test_derive_writes_to_a_file(tmp_path):
@@ -51,26 +116,203 @@ def test_derive_writes_to_a_file(tmp_path):
     assert "Newton's second law" in target.read_text()
 
 
-def test_models_lists_the_seed_systems():
+def test_pdf_is_compiled_with_pdflatex(pdflatex, tmp_path):
+    """`--pdf -o notes` writes notes.pdf, from the to_document() LaTeX."""
+    done = run("derive", write(tmp_path, SPRING_MASS, "spring.toml"), "--pdf", "-o", "notes",
+               cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "wrote notes.pdf"
+    pdf = tmp_path / "notes.pdf"
+    assert pdf.read_bytes().startswith(b"%PDF") and pdf.stat().st_size > 1000
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.pdf", "spring.toml"]
+
+
+def test_pdf_is_named_after_the_model_by_default(pdflatex, tmp_path):
+    done = run("derive", "harmonic", "--pdf", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "harmonic.pdf").read_bytes().startswith(b"%PDF")
+
+
+def test_pdf_without_pdflatex_says_so_in_one_line(tmp_path):
+    env = {**os.environ, "PATH": str(tmp_path)}          # an empty directory: no pdflatex
+    done = run("derive", "--pdf", cwd=tmp_path, env=env)
+    assert done.returncode == 2
+    assert done.stderr == ("symvib: error: --pdf needs pdflatex, which is not installed "
+                           "(Debian: apt install texlive-latex-base texlive-latex-recommended)\n")
+    assert list(tmp_path.iterdir()) == []
+
+
+# --------------------------------------------------------------------------- models, help
+
+def test_models_lists_the_shipped_examples():
     done = run("models")
+    assert done.returncode == 0, done.stderr
+    rows = [line.split() for line in done.stdout.splitlines()]
+    assert [row[0] for row in rows] == ["undamped", "damped", "forced", "harmonic", "unbalance"]
+    assert rows[1][1:3] == ["Fig.", "3"]
+    assert "Viscously damped spring-mass system" in done.stdout.splitlines()[1]
+    assert [row[-1] for row in rows] == [str(example_path(row[0])) for row in rows]
+
+
+@pytest.mark.parametrize("args, expected", [
+    ((), ["derive", "models", "--version"]),
+    (("derive",), ["MODEL.toml | NAME", "--format", "--pdf", "--x0", "--v0", "-o FILE"]),
+    (("models",), ["List the shipped example model files"]),
+])
+def test_help(args, expected):
+    done = run(*args, "--help")
+    assert done.returncode == 0 and done.stderr == ""
+    for text in expected:
+        assert text in done.stdout
+
+
+def test_version():
+    done = run("--version")
     assert done.returncode == 0
-    names = [line.split()[0] for line in done.stdout.splitlines()]
-    assert names == ["undamped", "damped", "forced", "unbalance"]
+    assert done.stdout.startswith("symvib ") and done.stdout.count("\n") == 1
+
+
+# --------------------------------------------------------------------------- errors
+
+HEAD = '[model]\nmass = "m"\n[symbols]\nm = "positive"\nk = "positive"\n'
+ERRORS = [
+    # (model file text or None, arguments, the message)
+    (None, ("derive", "missing.toml"),
+     "symvib: error: cannot read the model file 'missing.toml': No such file or directory"),
+    (None, ("derive", "nope"), "symvib: error: no model file or shipped example named 'nope'"),
+    ('[model]\nmass = "m\n', ("derive", "{file}"),
+     "symvib: error: {file}, line 2, column 10: invalid TOML: Illegal character '\\n'"),
+    (HEAD + '[[forces]]\nkind = "spring"\nstiffnes = "k"\n', ("derive", "{file}"),
+     "symvib: error: {file}: [[forces]] #1 (spring): unknown key 'stiffnes' (did you mean "
+     "'stiffness'?); the keys of a spring are kind, stiffness, offset, label"),
+    (HEAD + '[[forces]]\nkind = "sprung"\n', ("derive", "{file}"),
+     "symvib: error: {file}: [[forces]] #1: unknown kind 'sprung' (did you mean 'spring'?)"),
+    (HEAD + '[[forces]]\nkind = "damper"\n', ("derive", "{file}"),
+     "symvib: error: {file}: [[forces]] #1 (damper): missing the required key 'coefficient'"),
+    (HEAD + '[[forces]]\nkind = "force"\nexpr = "__import__(\'os\').system(\'touch pwned\')"\n',
+     ("derive", "{file}"), "expr: cannot use \"__import__('os').system('touch pwned')\": "
+     "the name '__import__' is not allowed"),
+    (HEAD + '[[forces]]\nkind = "force"\nexpr = "-k*(x"\n', ("derive", "{file}"),
+     "symvib: error: {file}: [[forces]] #1 (force) expr: cannot use '-k*(x': cannot read"),
+    (HEAD + '[[forces]]\nkind = "spring"\nstiffness = "kk"\n', ("derive", "{file}"),
+     "stiffness: the symbol 'kk' is not declared; declare it under [symbols]"),
+    (HEAD + '[[forces]]\nkind = "force"\nexpr = "-k*x**3"\n', ("derive", "{file}"),
+     "symvib: error: {file}: the equation of motion is nonlinear: the term k*x(t)**3 is not "
+     "linear in the coordinate and its derivatives"),
+    (HEAD + '[[forces]]\nkind = "spring"\nstiffness = "k"\n', ("derive", "{file}", "-o",
+     "no/such/dir/out.txt"), "symvib: error: cannot write 'no/such/dir/out.txt': No such file "
+     "or directory"),
+    (None, ("derive", "--format", "pdf"), "symvib derive: error: argument --format: invalid "
+     "choice: 'pdf'"),
+    (None, ("derive", "--pdf", "--format", "json"), "symvib derive: error: argument --format: "
+     "not allowed with argument --pdf"),
+    (None, ("derive", "--x0", "__import__('os')"), "symvib derive: error: argument --x0: "
+     "expected a number such as 0.01 or 1/2, got \"__import__('os')\""),
+    (None, (), "symvib: error: the following arguments are required: COMMAND"),
+    (None, ("plot",), "symvib plot: error: the following arguments are required: NAME"),
+    (None, ("frobnicate",), "symvib: error: argument COMMAND: invalid choice: 'frobnicate'"),
+]
+
+
+@pytest.fixture(scope="module")
+def error_runs(tmp_path_factory):
+    """Run every row of ERRORS at once, each in its own directory (they are independent)."""
+    started = []
+    for text, args, _ in ERRORS:
+        where = tmp_path_factory.mktemp("error")
+        file = write(where, text) if text is not None else ""
+        command = [sys.executable, "-m", "symvib.cli", *(a.format(file=file) for a in args)]
+        started.append((where, file, subprocess.Popen(command, cwd=where, text=True,
+                                                      stdout=subprocess.PIPE,
+                                                      stderr=subprocess.PIPE)))
+    return [(where, file, *process.communicate(timeout=300), process.returncode)
+            for where, file, process in started]
+
+
+@pytest.mark.parametrize("index", range(len(ERRORS)),
+                         ids=[f"error-{i}" for i in range(len(ERRORS))])
+def test_errors_are_one_line_on_stderr_and_exit_2(index, error_runs):
+    where, file, stdout, stderr, status = error_runs[index]
+    message = ERRORS[index][2]
+    assert status == 2, stderr
+    assert message.format(file=file) in stderr
+    assert len(stderr.splitlines()) == 1 and stderr.endswith("\n")
+    assert "Traceback" not in stderr and stdout == ""
+    assert not (where / "pwned").exists()
+
+
+@pytest.mark.parametrize("name, suffix, magic", [
+    ("magnification", ".png", b"\x89PNG"),
+    ("free", ".svg", b"<?xml"),
+    ("unbalance", ".pdf", b"%PDF"),
+])
+def test_plot_writes_the_figure(name, suffix, magic, tmp_path):
+    """`symvib plot NAME -o FILE` writes the seed figure in the format of the suffix."""
+    target = tmp_path / f"figure{suffix}"
+    done = run("plot", name, "-o", str(target), "--zeta", "0.1", "--zeta", "0.3")
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == f"wrote {target}"
+    assert target.read_bytes().startswith(magic)
+
+
+def test_plot_defaults_to_name_png(tmp_path):
+    done = run("plot", "harmonic", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "harmonic.png").stat().st_size > 1000
 
 
 @pytest.mark.parametrize("args, message", [
-    (("derive", "nope"), "no standard model named 'nope'"),
-    (("derive", "model.toml"), "model files such as 'model.toml' are not supported yet"),
+    (("plot", "nope"), "invalid choice: 'nope'"),
+    (("plot", "free", "-o", "x.gif"), "the file type '.gif' is not one of .png, .svg, .pdf"),
+    (("plot", "underdamped", "--zeta", "0.1", "--zeta", "0.2"),
+     "figure 'underdamped' takes one damping ratio, got 2"),
+    (("plot", "harmonic", "--zeta", "0.1"), "harmonic"),
+    (("plot", "free", "--zeta", "abc"), "expected a number"),
 ])
-def test_errors_are_one_line_exit_2(args, message):
+def test_plot_errors_are_one_line_exit_2(args, message, tmp_path):
+    done = run(*args, cwd=tmp_path)
+    assert done.returncode == 2
+    assert message in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1 and "Traceback" not in done.stderr
+    assert not list(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize("args, status, first_line", [
+    (("check", "sqrt(k/m)", "--model", "damped", "--quantity", "natural_frequency"), 0,
+     "equivalent (exact)"),
+    (("check", "x0*cos(omega_n*t)", "x0*cos(omega_n*t) + v0/omega_n*sin(omega_n*t)"), 1,
+     "not equivalent (numeric sampling)"),
+    (("check", "\\frac{c}{2\\sqrt{k m}}", "c/(2*sqrt(k*m))"), 0, "equivalent (exact)"),
+])
+def test_check_exit_status_says_the_verdict(args, status, first_line):
+    """`symvib check`: 0 equivalent, 1 not equivalent (Eqs. 7, 10, 23)."""
+    done = run(*args)
+    assert done.returncode == status, done.stderr
+    assert done.stdout.splitlines()[0] == first_line
+
+
+def test_check_json_names_the_quadrant_mistake():
+    done = run("check", "atan(2*zeta*r/(1-r^2))", "atan2(2*zeta*r, 1-r^2)", "--format", "json")
+    assert done.returncode == 1
+    verdict = json.loads(done.stdout)
+    assert verdict["equivalent"] is False and verdict["diagnosis"] == "quadrant"
+
+
+def test_check_steps_reports_the_first_wrong_step(tmp_path):
+    steps = tmp_path / "steps.txt"
+    steps.write_text("m*s^2 + c*s + k = 0\ns^2 + c/m*s + k/m = 0\ns^2 + c/m*s - k/m = 0\n")
+    done = run("check", "--steps", str(steps))
+    assert done.returncode == 1
+    assert "step 3: does NOT follow" in done.stdout and "wrong sign" in done.stdout
+
+
+@pytest.mark.parametrize("args, message", [
+    (("check",), "symvib: error: give the candidate answer to check"),
+    (("check", "__import__('os')", "x"), "the name '__import__' is not allowed"),
+    (("check", "x", "--model", "damped", "--quantity", "nope"), "invalid choice: 'nope'"),
+])
+def test_check_errors_are_one_line_exit_2(args, message):
     done = run(*args)
     assert done.returncode == 2
     assert message in done.stderr
-    assert len(done.stderr.strip().splitlines()) == 1
-    assert "Traceback" not in done.stderr
-
-
-def test_bad_number_is_refused_without_eval():
-    done = run("derive", "--x0", "__import__('os')")
-    assert done.returncode == 2
-    assert "expected a number" in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1 and "Traceback" not in done.stderr

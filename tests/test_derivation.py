@@ -8,6 +8,7 @@ import sympy as sp
 from symvib import SDOF, DampingCase, coordinate, models, omega_n, t, zeta
 from symvib.derivation import Derivation, Step, derive
 from symvib.errors import SymvibTypeError
+from symvib.parsing import from_srepr
 
 m, c, k, g, Delta = models.m, models.c, models.k, models.g, models.Delta
 x = models.x
@@ -61,8 +62,7 @@ def test_numeric_model_has_one_case():
 def test_json_reloads_to_equal_relations():
     d = derive(models.undamped())
     for original, saved in zip(d, json.loads(d.to_json())["steps"]):
-        # srepr is symvib's own trusted output here, so sympify may read it
-        assert sp.sympify(saved["srepr"]) == original.relation
+        assert from_srepr(saved["srepr"]) == original.relation
 
 
 def test_renderings_use_textbook_notation():

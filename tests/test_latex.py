@@ -1,7 +1,5 @@
 """Rendering: textbook notation, and LaTeX documents that compile with pdflatex."""
 
-import os
-import shutil
 import subprocess
 
 import pytest
@@ -39,19 +37,9 @@ def test_text_latex_escapes_and_maps_greek(text, expected):
     assert text_latex(text) == expected
 
 
-def _pdflatex():
-    found = shutil.which("pdflatex")
-    if found is None:
-        if os.environ.get("CI"):
-            pytest.fail("pdflatex is required in CI (.ci/run installs TeX Live)")
-        pytest.skip("pdflatex is not installed (Debian: texlive-latex-base, -recommended)")
-    return found
-
-
 @pytest.mark.parametrize("name", sorted(models.MODELS))
-def test_document_of_each_seed_model_compiles(name, tmp_path):
+def test_document_of_each_seed_model_compiles(name, tmp_path, pdflatex):
     """to_document() of every shipped model compiles with pdflatex, without errors."""
-    pdflatex = _pdflatex()
     source = derive(models.get_model(name).build()).to_document()
     assert source.startswith(r"\documentclass") and source.rstrip().endswith(r"\end{document}")
     (tmp_path / "doc.tex").write_text(source)
