@@ -13,7 +13,7 @@ import sympy as sp
 
 from .errors import IndeterminateCaseError, ModelError, SymvibTypeError
 
-__all__ = ["DampingCase", "as_case", "case_conditions", "damping_case"]
+__all__ = ["DampingCase", "as_case", "case_conditions", "damping_case", "resolve_case"]
 
 
 class DampingCase(enum.Enum):
@@ -142,3 +142,41 @@ def damping_case(model, values=None) -> DampingCase:
     if c_sign == 1 and d_sign == -1:
         return DampingCase.UNDERDAMPED
     raise IndeterminateCaseError(disc, case_conditions(model))
+
+
+_NEEDS = {
+    DampingCase.UNDAMPED: "c = 0",
+    DampingCase.UNDERDAMPED: "0 < c < 2*sqrt(k*m)",
+    DampingCase.CRITICALLY_DAMPED: "c = 2*sqrt(k*m) > 0",
+    DampingCase.OVERDAMPED: "c > 2*sqrt(k*m)",
+}
+
+
+def resolve_case(model, case) -> DampingCase | None:
+    """The case to use: ``case`` if given (and not contradicted), else the decided one.
+
+    ``None`` when no case is given and the model does not decide one.
+
+    Raises
+    ------
+    ModelError
+        If ``case`` contradicts the model's numbers or its symbols' assumptions.
+    """
+    if case is None:
+        try:
+            return damping_case(model)
+        except IndeterminateCaseError:
+            return None
+    case = as_case(case)
+    try:
+        actual = damping_case(model)
+    except IndeterminateCaseError:
+        if case_conditions(model)[case] is sp.false:
+            raise ModelError(
+                f"case={case.value!r} was asked for, but the assumptions on the model's "
+                f"symbols exclude it: it needs {_NEEDS[case]}, and c = {model.damping}"
+            ) from None
+        return case
+    if actual is not case:
+        raise ModelError(f"case={case.value!r} was asked for, but the model is {actual.value}")
+    return case

@@ -21,9 +21,8 @@ import sympy as sp
 from ._sympify import sympify_strict
 from ._verify import require_zero
 from .body import FreeBody
-from .damping import DampingCase, as_case, case_conditions, damping_case
+from .damping import DampingCase, case_conditions, resolve_case
 from .errors import (
-    IndeterminateCaseError,
     ModelError,
     ResonanceError,
     SymvibTypeError,
@@ -414,26 +413,9 @@ def peak_of_transmissibility(zeta) -> ResonancePeak:
 # --- step, impulse and convolution responses ------------------------------------
 
 
-def _decided_case(model, case):
-    """``case`` checked against the model, the model's own case, or None if undecided."""
-    if case is None:
-        try:
-            return damping_case(model)
-        except IndeterminateCaseError:
-            return None
-    case = as_case(case)
-    try:
-        actual = damping_case(model)
-    except IndeterminateCaseError:
-        return case
-    if actual is not case:
-        raise ModelError(f"case={case.value!r} was asked for, but the model is {actual.value}")
-    return case
-
-
 def _per_case(model, case, build) -> sp.Expr:
     """``build(case)`` for the model's case, or a Piecewise over the cases allowed."""
-    decided = _decided_case(model, case)
+    decided = resolve_case(model, case)
     if decided is not None:
         return build(decided)
     return sp.Piecewise(*[

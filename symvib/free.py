@@ -19,8 +19,8 @@ import sympy as sp
 
 from ._sympify import sympify_strict
 from ._verify import is_identically_zero, require_zero
-from .damping import DampingCase, as_case, case_conditions, damping_case
-from .errors import IndeterminateCaseError, ModelError, SymvibTypeError, VerificationError
+from .damping import DampingCase, case_conditions, resolve_case
+from .errors import ModelError, SymvibTypeError, VerificationError
 from .numeric import damped_cos, damped_sinc
 from .symbols import t
 
@@ -28,12 +28,6 @@ __all__ = ["free_response", "compare_routes", "case_model", "stable_free_respons
 
 _METHODS = ("characteristic", "dsolve")
 _FORMS = ("standard", "amplitude_phase")
-_NEEDS = {
-    DampingCase.UNDAMPED: "c = 0",
-    DampingCase.UNDERDAMPED: "0 < c < 2*sqrt(k*m)",
-    DampingCase.CRITICALLY_DAMPED: "c = 2*sqrt(k*m) > 0",
-    DampingCase.OVERDAMPED: "c > 2*sqrt(k*m)",
-}
 
 
 def case_model(model, case: DampingCase):
@@ -168,31 +162,6 @@ def _all_cases(model, x0, v0, method, form, stable: bool) -> sp.Piecewise:
     ])
 
 
-def _checked_case(model, case):
-    """The case to use: ``case`` if given (and not contradicted), else the decided one.
-
-    ``None`` when no case is given and the model does not decide one.
-    """
-    if case is None:
-        try:
-            return damping_case(model)
-        except IndeterminateCaseError:
-            return None
-    case = as_case(case)
-    try:
-        actual = damping_case(model)
-    except IndeterminateCaseError:
-        if case_conditions(model)[case] is sp.false:
-            raise ModelError(
-                f"case={case.value!r} was asked for, but the assumptions on the model's "
-                f"symbols exclude it: it needs {_NEEDS[case]}, and c = {model.damping}"
-            ) from None
-        return case
-    if actual is not case:
-        raise ModelError(f"case={case.value!r} was asked for, but the model is {actual.value}")
-    return case
-
-
 def _initial_value(value, name: str, model) -> sp.Expr:
     """``value`` as an exact real constant, or the symbol ``name`` if omitted."""
     if value is None:
@@ -288,7 +257,7 @@ def free_response(model, x0=None, v0=None, *, case=None, method: str = "characte
         )
     x0 = _initial_value(x0, "x0", model)
     v0 = _initial_value(v0, "v0", model)
-    decided = _checked_case(model, case)
+    decided = resolve_case(model, case)
     x = model.coordinate
     if decided is not None:
         return sp.Eq(x, _one_case(model, x0, v0, decided, method, form))
@@ -315,7 +284,7 @@ def stable_free_response(model, x0=None, v0=None, *, case=None) -> sp.Expr:
     """
     x0 = _initial_value(x0, "x0", model)
     v0 = _initial_value(v0, "v0", model)
-    decided = _checked_case(model, case)
+    decided = resolve_case(model, case)
     if decided is not None:
         return _one_case(model, x0, v0, decided, "characteristic", "standard", stable=True)
     return _all_cases(model, x0, v0, "characteristic", "standard", stable=True)
@@ -350,7 +319,7 @@ def compare_routes(model, x0=None, v0=None, *, case=None) -> bool:
     >>> compare_routes(SDOF(1, 3, 1), 1, 0)
     True
     """
-    cases = [_checked_case(model, case)]
+    cases = [resolve_case(model, case)]
     if cases[0] is None:
         cases = [c for c, cond in case_conditions(model).items() if cond is not sp.false]
     for c in cases:
