@@ -130,6 +130,12 @@ class FreeBody:
         object.__setattr__(self, "forces", forces)
         object.__setattr__(self, "attached", tuple(pairs))
 
+    def _repr_latex_(self) -> str:
+        """Newton's second law of the body, in textbook notation."""
+        from .latex import relation_latex
+
+        return f"$\\displaystyle {relation_latex(self.equation_of_motion())}$"
+
     @property
     def total_mass(self) -> sp.Expr:
         """The mass of the body and all attached masses (M in Eq. 37)."""

@@ -129,6 +129,15 @@ class Counterexample:
         """The point as ``{name: value}``."""
         return dict(self.point)
 
+    def _repr_latex_(self) -> str:
+        """The point, then both values: ``m = 41/20: yours ..., reference ...``."""
+        point = ",\\ ".join(f"{sp.latex(sp.Symbol(name))} = {sp.latex(value)}"
+                             for name, value in self.point)
+        shown = [sp.latex(sp.N(v, 6)) if v is not None else r"\text{undefined}"
+                 for v in (self.candidate, self.reference)]
+        return (f"$\\displaystyle {point}:\\quad \\text{{yours }} {shown[0]},\\ "
+                f"\\text{{reference }} {shown[1]}$")
+
     def __str__(self) -> str:
         where = ", ".join(f"{show(sp.Symbol(name))} = {_decimal(value)}"
                           for name, value in self.point)
@@ -302,6 +311,20 @@ class StepsVerdict:
                 "explanation": self.explanation,
                 "steps": [sp.sstr(s) for s in self.steps],
                 "verdicts": [v.to_dict() for v in self.verdicts]}
+
+    def _repr_latex_(self) -> str:
+        """The steps one per row, each marked whether it follows from the one before."""
+        rows = []
+        for number, step in enumerate(self.steps, start=1):
+            if number == 1:
+                mark = r"\text{given}"
+            else:
+                follows = self.verdicts[number - 2].equivalent if number - 2 < len(
+                    self.verdicts) else None
+                mark = {True: r"\text{follows}", False: r"\text{does not follow}",
+                        None: r"\text{not checked}"}[follows]
+            rows.append(f"{number}.\\ & {_latex(step)} & {mark}")
+        return "$\\displaystyle \\begin{array}{rll} " + r" \\ ".join(rows) + r" \end{array}$"
 
     def _repr_markdown_(self) -> str:
         lines = []

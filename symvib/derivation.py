@@ -19,7 +19,7 @@ from .body import FreeBody
 from .damping import DampingCase
 from .errors import IndeterminateCaseError, SymvibTypeError, VerificationError
 from .sdof import SDOF
-from .symbols import omega_d, omega_n, s, t, zeta
+from .symbols import omega_n, zeta
 
 __all__ = ["Step", "Derivation", "derive"]
 
@@ -36,6 +36,11 @@ class Step:
     relation: sp.Basic
     justification: str
     equation: str | None = None   # the seed's equation number(s), e.g. "Eq. 18"
+
+    def _repr_latex_(self) -> str:
+        from .latex import relation_latex
+
+        return f"$\\displaystyle {relation_latex(self.relation)}$"
 
 
 @dataclass(frozen=True)
@@ -146,7 +151,6 @@ def _forces_steps(body: FreeBody) -> list[Step]:
 
 
 def _model_steps(model: SDOF, x0, v0) -> list[Step]:
-    x = model.coordinate
     steps = [
         Step("Equation of motion", model.equation_of_motion(),
              "linear, constant coefficients: m x'' + c x' + k x = F(t)", "Eq. 15"),

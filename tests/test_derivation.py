@@ -5,7 +5,7 @@ import json
 import pytest
 import sympy as sp
 
-from symvib import SDOF, DampingCase, coordinate, models, omega_n, t, zeta
+from symvib import SDOF, DampingCase, models, omega_n, t, zeta
 from symvib.derivation import Derivation, Step, derive
 from symvib.errors import SymvibTypeError
 from symvib.parsing import from_srepr

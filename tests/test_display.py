@@ -117,3 +117,17 @@ def test_derivation_latex_has_no_labels_to_collide():
     assert "\\label" not in shown
     assert shown.startswith("$\\displaystyle \\begin{aligned}") and shown.endswith("\\end{aligned}$")
     assert "\\label{eq:step1}" in derive(models.undamped()).to_latex()    # pdflatex keeps them
+
+
+def test_free_body_step_and_check_results_show_latex():
+    """FreeBody (Newton, Eq. 6), a derivation Step, StepsVerdict and Counterexample display as math."""
+    body = models.undamped()
+    assert body._repr_latex_() == r"$\displaystyle m \ddot{x} = g m - k \left(\Delta + x\right)$"
+    step = derive(body)[2]
+    assert step._repr_latex_() == r"$\displaystyle \Delta = \frac{g m}{k}$"
+    steps = symvib.check_steps(["m*s^2 + c*s + k = 0", "s^2 + c/m*s - k/m = 0"])
+    shown = steps._repr_latex_()
+    assert shown.startswith(r"$\displaystyle \begin{array}{rll} 1.\ &") and "does not follow" in shown
+    verdict = symvib.check("2*x", "3*x")
+    point = verdict.counterexample._repr_latex_()
+    assert point.startswith("$\\displaystyle x = ") and "\\text{yours }" in point
