@@ -14,12 +14,12 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ._sympify import sympify_strict
-from ._verify import is_identically_zero
+from ._verify import is_identically_zero, require_zero
 from .body import FreeBody
 from .damping import DampingCase
 from .errors import IndeterminateCaseError, SymvibTypeError, VerificationError
 from .sdof import SDOF
-from .symbols import omega_n, zeta
+from .symbols import omega_n, s, t, zeta
 
 __all__ = ["Step", "Derivation", "derive"]
 
@@ -144,17 +144,44 @@ def _forces_steps(body: FreeBody) -> list[Step]:
         steps.append(Step("Static equilibrium", sp.Eq(unknown, value, evaluate=False),
                           "at rest the constant loads balance (k Δ = w)", "Eq. 5"))
         shifted = body.about_equilibrium().equation_of_motion()
+        # the shifted law is Newton's with the balance put in (x -> x + x_e, or Δ -> its value)
+        shift = {body.x: body.x + value} if unknown == body.x else {unknown: value}
+        _require_same(shifted, eom.subs(shift).doit(), "Measured from static equilibrium")
         steps.append(Step("Measured from static equilibrium", shifted,
                           "the weight and the static spring force cancel", "Eq. 6"))
-        eom = shifted
     return steps
 
 
+def _difference(relation: sp.Equality) -> sp.Expr:
+    return relation.lhs - relation.rhs
+
+
+def _require_same(relation: sp.Equality, previous: sp.Equality, title: str, *,
+                  factor=1) -> None:
+    """Verify that ``relation`` is ``previous`` divided by ``factor`` before recording it."""
+    residual = sp.expand(_difference(relation) - _difference(previous) / factor)
+    for f in residual.atoms(sp.core.function.AppliedUndef):   # x(t), x', x'' as plain symbols
+        residual = residual.xreplace({f.diff(t, 2): sp.Dummy(), f.diff(t): sp.Dummy()})
+        residual = residual.xreplace({f: sp.Dummy()})
+    require_zero(residual, what=f"derivation step {title!r}")
+
+
 def _model_steps(model: SDOF, x0, v0) -> list[Step]:
+    x = model.coordinate
+    eom, standard = model.equation_of_motion(), model.standard_form()
+    _require_same(standard, eom, "Standard form", factor=model.mass)
+    trial = sp.exp(s * t)
+    characteristic = model.characteristic_equation()
+    _require_same(characteristic, sp.Eq(model.homogeneous_lhs().subs(x, trial).doit() / trial, 0),
+                  "Characteristic equation")
+    s1, s2 = model.characteristic_roots()
+    for root in (s1, s2):
+        require_zero(_difference(characteristic).subs(s, root),
+                     what="derivation step 'Characteristic roots'")
     steps = [
-        Step("Equation of motion", model.equation_of_motion(),
+        Step("Equation of motion", eom,
              "linear, constant coefficients: m x'' + c x' + k x = F(t)", "Eq. 15"),
-        Step("Standard form", model.standard_form(),
+        Step("Standard form", standard,
              "divide by m; 2 ζ ωn = c/m and ωn² = k/m", "Eq. 8"),
         Step("Natural frequency", sp.Eq(omega_n, model.natural_frequency, evaluate=False),
              "ωn² = k/m", "Eq. 7"),
@@ -170,9 +197,8 @@ def _model_steps(model: SDOF, x0, v0) -> list[Step]:
             Step("Damping ratio", sp.Eq(zeta, model.damping_ratio, evaluate=False),
                  "ζ = c/c_c", "Eq. 23"),
         ]
-    s1, s2 = model.characteristic_roots()
     steps += [
-        Step("Characteristic equation", model.characteristic_equation(),
+        Step("Characteristic equation", characteristic,
              "substitute the trial solution x = e^{st} into the homogeneous equation", "Eq. 18"),
         Step("Characteristic roots",
              sp.Tuple(sp.Eq(sp.Symbol("s_1"), s1, evaluate=False),

@@ -108,3 +108,19 @@ def test_unbalance_model_cites_eqs_38_to_41():
     cites = [step.equation for step in derive(models.unbalance())]
     for eq in ("Eq. 37", "Eq. 38", "Eq. 39", "Eq. 40", "Eq. 41"):
         assert eq in cites
+
+
+def test_each_step_is_verified_before_it_is_recorded(monkeypatch):
+    """A wrong shift of origin (Eq. 6) or standard form (Eq. 8) is refused, not recorded."""
+    from symvib.body import FreeBody
+    from symvib.errors import VerificationError
+
+    wrong = FreeBody(m, x, [models.spring(2 * k, x)])
+    monkeypatch.setattr(FreeBody, "about_equilibrium", lambda self: wrong)
+    with pytest.raises(VerificationError, match="Measured from static equilibrium"):
+        derive(models.undamped())
+    monkeypatch.undo()
+    monkeypatch.setattr(SDOF, "standard_form", lambda self, symbolic=False: sp.Eq(
+        self.coordinate.diff(t, 2) + self.stiffness * self.coordinate, 0))
+    with pytest.raises(VerificationError, match="Standard form"):
+        derive(SDOF(m, c, k))
