@@ -30,7 +30,7 @@ from .errors import (
 )
 from .forced import ResonancePeak
 from .forces import Force
-from .free import case_model, free_response
+from .free import case_model, free_response, stable_free_response
 from .symbols import coordinate as make_coordinate
 from .symbols import is_coordinate, t
 
@@ -414,13 +414,27 @@ def peak_of_transmissibility(zeta) -> ResonancePeak:
 
 
 def _per_case(model, case, build) -> sp.Expr:
-    """``build(case)`` for the model's case, or a Piecewise over the cases allowed."""
+    """``build(case, False)`` for the model's case, or a Piecewise of ``build(c, True)``.
+
+    The second argument asks for the stable branches of
+    :func:`symvib.free.stable_free_response` (damped_cos, damped_sinc): the
+    all-case ``Piecewise`` is evaluated branch by branch everywhere by
+    ``numpy.select``, so each branch must be finite at every ζ; a case given or
+    decided keeps the textbook formula.
+    """
     decided = resolve_case(model, case)
     if decided is not None:
-        return build(decided)
+        return build(decided, False)
     return sp.Piecewise(*[
-        (build(c), cond) for c, cond in case_conditions(model).items() if cond is not sp.false
+        (build(c, True), cond) for c, cond in case_conditions(model).items() if cond is not sp.false
     ])
+
+
+def _free(model, x0, v0, case: DampingCase, stable: bool) -> sp.Expr:
+    """The free response of ``case``: the stable form or the textbook one."""
+    if stable:
+        return stable_free_response(model, x0, v0, case=case)
+    return free_response(model, x0, v0, case=case).rhs
 
 
 def _verify_response(model, case, expr, forcing, x0, v0, what) -> None:
@@ -477,8 +491,8 @@ def step_response(model, magnitude=None, *, case=None) -> sp.Equality:
         raise ModelError("the step response needs a positive stiffness k, got k = 0")
     static = f0 / model.stiffness
 
-    def build(c: DampingCase) -> sp.Expr:
-        expr = static + free_response(model, -static, 0, case=c).rhs
+    def build(c: DampingCase, stable: bool) -> sp.Expr:
+        expr = static + _free(model, -static, 0, c, stable)
         _verify_response(model, c, expr, f0, 0, 0, "step response")
         return expr
 
@@ -518,8 +532,8 @@ def impulse_response(model, impulse=1, *, case=None) -> sp.Equality:
     impulse = _constant(impulse, "impulse", sp.Integer(1))
     v0 = impulse / model.mass
 
-    def build(c: DampingCase) -> sp.Expr:
-        expr = free_response(model, 0, v0, case=c).rhs
+    def build(c: DampingCase, stable: bool) -> sp.Expr:
+        expr = _free(model, 0, v0, c, stable)
         _verify_response(model, c, expr, 0, 0, v0, "impulse response")
         return expr
 
@@ -747,12 +761,12 @@ def duhamel_response(model, forcing=None, x0=0, v0=0, *, case=None,
     v0 = _constant(v0, "v0", sp.Integer(0))
 
     if unevaluated:
-        def build(c: DampingCase) -> sp.Expr:
+        def build(c: DampingCase, stable: bool) -> sp.Expr:
             tau = sp.Symbol("tau", real=True)
             if tau in forcing.free_symbols | model.free_symbols:
                 tau = sp.Dummy("tau", real=True)
-            kernel = impulse_response(model, 1, case=c).rhs
-            free = free_response(model, x0, v0, case=c).rhs if (x0, v0) != (0, 0) else 0
+            kernel = _free(model, 0, 1 / model.mass, c, stable)              # h(t)
+            free = _free(model, x0, v0, c, stable) if (x0, v0) != (0, 0) else 0
             return free + sp.Integral(forcing.subs(t, tau) * kernel.subs(t, t - tau), (tau, 0, t))
 
         return sp.Eq(x, _per_case(model, case, build))
@@ -764,7 +778,7 @@ def duhamel_response(model, forcing=None, x0=0, v0=0, *, case=None,
     parameters = set().union(*(getattr(real_model, name).free_symbols
                                for name in ("mass", "damping", "stiffness")))
 
-    def build(c: DampingCase) -> sp.Expr:
+    def build(c: DampingCase, stable: bool) -> sp.Expr:
         kernel, kernel_model, back = _kernel(real_model, c)
         forced = _convolution(real_forcing, kernel, back)
         if real_forcing.free_symbols & parameters:
@@ -774,7 +788,7 @@ def duhamel_response(model, forcing=None, x0=0, v0=0, *, case=None,
             _verify_response(kernel_model, c, forced, real_forcing, 0, 0, "convolution integral")
             forced = _tidy(forced.xreplace(back))
         if (rx0, rv0) != (0, 0):
-            forced += free_response(real_model, rx0, rv0, case=c).rhs
+            forced += _free(real_model, rx0, rv0, c, stable)
         return forced
 
     return sp.Eq(x, _per_case(real_model, case, build).xreplace(to_user))

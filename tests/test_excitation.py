@@ -1,6 +1,8 @@
 """Base excitation, the transmissibility peak, and step, impulse and convolution
 (Duhamel) responses, checked against the ODE, sympy.dsolve and solve_ivp."""
 
+import warnings
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -305,6 +307,52 @@ def test_step_response_of_a_symbolic_model_is_a_piecewise_over_the_cases():
         model = CASES[name]
         values = {m: model.mass, c: model.damping, k: model.stiffness}
         assert sp.simplify(step.subs(values) - step_response(model, F0).rhs) == 0
+
+
+ZETAS = (sp.Rational(3, 10), sp.Integer(1), sp.Integer(3), sp.Integer(1000))
+
+
+def mpmath_reference(response, zetas, times):
+    """The case-specific response of SDOF(1, 2ζ, 1) per ζ, by mpmath at 30 digits."""
+    import mpmath
+
+    rows = []
+    with mpmath.workdps(30):
+        for zeta in zetas:
+            f = sp.lambdify(t, response(SDOF(1, 2 * zeta, 1)).rhs, "mpmath")
+            rows.append([float(f(mpmath.mpf(float(time)))) for time in times])
+    return np.array(rows)
+
+
+@pytest.mark.parametrize("response", [
+    lambda model: step_response(model, 1),
+    lambda model: impulse_response(model, 1),
+], ids=["step", "impulse"])
+def test_all_case_step_and_impulse_lambdify_stably_at_every_zeta(response):
+    """Plain numpy lambdify of the all-case Piecewise: one call over ζ in {0.3, 1, 3, 1e3}
+    (c = 2ζ sqrt(km), m = k = 1), t in [0, 10], exact to 1e-12 of the scale, no warning."""
+    expr = response(SDOF(m, c, k)).rhs
+    assert isinstance(expr, sp.Piecewise)
+    f = sp.lambdify((t, m, c, k), expr, "numpy")
+    times = np.linspace(0, 10, 201)
+    zetas = np.array([float(v) for v in ZETAS])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with np.errstate(all="raise", under="ignore"):
+            got = f(times[None, :], 1.0, 2 * zetas[:, None], 1.0)
+    expected = mpmath_reference(response, ZETAS, times)
+    scale = np.max(np.abs(expected), axis=1, keepdims=True)
+    assert got.shape == expected.shape and np.all(np.isfinite(got))
+    assert np.max(np.abs(got - expected) / scale) < 1e-12
+
+
+def test_step_response_of_a_decided_case_keeps_the_textbook_form():
+    """Only the all-case Piecewise gets damped_cos/damped_sinc; a case given does not."""
+    from symvib.numeric import damped_cos, damped_sinc
+
+    step = step_response(SDOF(m, c, k), F0, case="underdamped").rhs
+    assert not step.has(damped_cos, damped_sinc) and step.has(sp.sin, sp.cos)
+    assert step_response(SDOF(m, c, k), F0).rhs.has(damped_cos, damped_sinc)
 
 
 def test_impulse_response_default_is_the_unit_impulse():
