@@ -28,7 +28,7 @@ from .errors import (
     SymvibTypeError,
     UnsupportedForcingError,
 )
-from .forced import ResonancePeak
+from .forced import ResonancePeak, phase_angle, unbalance_ratio
 from .forces import Force
 from .free import case_model, free_response, stable_free_response
 from .symbols import coordinate as make_coordinate
@@ -155,10 +155,10 @@ def relative_motion_ratio(r, zeta) -> sp.Expr:
     --------
     >>> from symvib import r, zeta
     >>> relative_motion_ratio(r, zeta)
-    r**2/sqrt(4*r**2*zeta**2 + (1 - r**2)**2)
+    r**2/sqrt(4*r**2*zeta**2 + (1 - r)**2*(r + 1)**2)
     """
     r, zeta = _off_resonance(r, zeta, "relative motion ratio")
-    return r**2 / sp.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
+    return unbalance_ratio(r, zeta)
 
 
 def relative_motion_phase(r, zeta) -> sp.Expr:
@@ -175,7 +175,7 @@ def relative_motion_phase(r, zeta) -> sp.Expr:
     pi/2
     """
     r, zeta = _off_resonance(r, zeta, "phase")
-    return sp.atan2(2 * zeta * r, 1 - r**2)
+    return phase_angle(r, zeta)
 
 
 # --- base excitation: the model ---------------------------------------------------

@@ -1268,16 +1268,7 @@ class _Builder:
 
     def power(self, base: sp.Expr, exponent: sp.Expr) -> sp.Expr:
         """``base**exponent``, refused before SymPy computes it when it would be huge."""
-        limits = self.limits
-        if exponent.is_Rational:
-            if abs(exponent.p) > limits.exponent or exponent.q > limits.exponent:
-                raise ParseError(f"the exponent {exponent} is too large: at most "
-                                 f"{limits.exponent} in size is accepted")
-            if base.is_Rational and base != 0:
-                bits = base.p.bit_length() + base.q.bit_length()
-                if bits * abs(exponent.p) > limits.number_bits:
-                    raise ParseError(f"{base}**{exponent} is a number of more than "
-                                     f"{limits.number_bits} bits; it is too large")
+        _check_power(base, exponent, self.limits)
         return self.checked(sp.Pow(base, exponent))
 
     def checked(self, value: sp.Expr) -> sp.Expr:
@@ -1463,6 +1454,19 @@ _SREPR_NODES = 100_000
 _SREPR_DEPTH = 150
 
 
+def _check_power(base: sp.Basic, exponent: sp.Basic, limits: Limits) -> None:
+    """Refuse ``base**exponent`` before SymPy computes it, when it would be huge."""
+    if exponent.is_Rational:
+        if abs(exponent.p) > limits.exponent or exponent.q > limits.exponent:
+            raise ParseError(f"the exponent {exponent} is too large: at most "
+                             f"{limits.exponent} in size is accepted")
+        if base.is_Rational and base != 0:
+            bits = base.p.bit_length() + base.q.bit_length()
+            if bits * abs(exponent.p) > limits.number_bits:
+                raise ParseError(f"{base}**{exponent} is a number of more than "
+                                 f"{limits.number_bits} bits; it is too large")
+
+
 def from_srepr(text: str, *, limits: Limits | None = None) -> sp.Basic:
     """Rebuild a SymPy object from its ``srepr`` text, without ``eval``.
 
@@ -1640,16 +1644,7 @@ class _SreprReader:
             raise ParseError(f"cannot rebuild {name}(...): {error}") from None
 
     def power(self, base: sp.Basic, exponent: sp.Basic) -> sp.Basic:
-        limits = self.limits
-        if exponent.is_Rational:
-            if abs(exponent.p) > limits.exponent or exponent.q > limits.exponent:
-                raise ParseError(f"the exponent {exponent} is too large: at most "
-                                 f"{limits.exponent} in size is accepted")
-            if base.is_Rational and base != 0:
-                bits = base.p.bit_length() + base.q.bit_length()
-                if bits * abs(exponent.p) > limits.number_bits:
-                    raise ParseError(f"{base}**{exponent} is a number of more than "
-                                     f"{limits.number_bits} bits; it is too large")
+        _check_power(base, exponent, self.limits)
         return sp.Pow(base, exponent)
 
     def float(self, node: ast.Call) -> sp.Float:

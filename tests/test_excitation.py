@@ -172,8 +172,11 @@ def test_transmissibility_symbolic_forms():
     assert displacement_transmissibility(r, z) == sp.sqrt(1 + 4 * z**2 * r**2) / sp.sqrt(
         (1 - r**2) ** 2 + 4 * z**2 * r**2)
     assert force_transmissibility(r, z) == displacement_transmissibility(r, z)
-    assert relative_motion_ratio(r, z) == r**2 / sp.sqrt((1 - r**2) ** 2 + 4 * z**2 * r**2)
-    assert relative_motion_phase(r, z) == sp.atan2(2 * z * r, 1 - r**2)
+    # Z/Y is Eq. 40's curve and its lag Eq. 36's, written with (1 - r)(1 + r) for 1 - r²
+    assert relative_motion_ratio(r, z) == r**2 / sp.sqrt((1 - r) ** 2 * (1 + r) ** 2
+                                                         + 4 * z**2 * r**2)
+    assert relative_motion_phase(r, z) == sp.atan2(2 * z * r, (1 - r) * (1 + r))
+    assert sp.expand((1 - r) ** 2 * (1 + r) ** 2 - (1 - r**2) ** 2) == 0
     assert transmissibility_phase(r, z) == sp.atan2(2 * z * r**3, 1 - r**2 + 4 * z**2 * r**2)
 
 
