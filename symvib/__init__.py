@@ -29,14 +29,7 @@ from .harmonic import HarmonicMotion
 from .body import FreeBody
 from .damping import DampingCase
 from .sdof import SDOF, natural_frequency_from_deflection
-from .forced import (
-    SteadyState,
-    magnification_factor,
-    magnification_peak,
-    phase_angle,
-    unbalance_peak,
-    unbalance_ratio,
-)
+from .forced import SteadyState
 from .identification import (
     UnbalancePeakReading,
     damping_ratio_from_bandwidth,
@@ -48,24 +41,32 @@ from .identification import (
     quality_factor,
     quality_factor_from_bandwidth,
 )
+from .curves import (
+    displacement_transmissibility,
+    force_transmissibility,
+    magnification_factor,
+    magnification_peak,
+    peak_of_transmissibility,
+    phase_angle,
+    relative_motion_phase,
+    relative_motion_ratio,
+    transmissibility_phase,
+    unbalance_peak,
+    unbalance_ratio,
+)
 from .excitation import (
     BaseExcitation,
     BaseExcitationResponse,
-    displacement_transmissibility,
     duhamel_response,
-    force_transmissibility,
     impulse_response,
-    peak_of_transmissibility,
-    relative_motion_phase,
-    relative_motion_ratio,
     step_response,
-    transmissibility_phase,
 )
 from .numeric import Evaluator, evaluator
 from .derivation import Derivation, Step, derive
-from .parsing import from_srepr, parse
+from .parsing import parse
+from .srepr import from_srepr
 from .modelfile import load_model
-from .check import Counterexample, StepsVerdict, Verdict, check, check_steps
+from .checking import Counterexample, StepsVerdict, Verdict, check, check_steps
 
 __all__ = [
     # symbols and forces

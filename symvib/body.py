@@ -14,6 +14,8 @@ import sympy as sp
 from ._sympify import sympify_strict
 from .errors import ModelError, NoEquilibriumError, SymvibTypeError
 from .forces import Force, Spring, as_force
+from .latex import relation_latex
+from .sdof import SDOF
 from .symbols import is_coordinate, t
 
 __all__ = ["FreeBody"]
@@ -132,8 +134,6 @@ class FreeBody:
 
     def _repr_latex_(self) -> str:
         """Newton's second law of the body, in textbook notation."""
-        from .latex import relation_latex
-
         return f"$\\displaystyle {relation_latex(self.equation_of_motion())}$"
 
     @property
@@ -282,8 +282,6 @@ class FreeBody:
         NoEquilibriumError
             If constant loads act with no static equilibrium to measure from.
         """
-        from .sdof import SDOF
-
         model = SDOF.from_equation(self.equation_of_motion(), self.x)
         if not (about_equilibrium and self.has_constant_loads()):
             return model

@@ -14,6 +14,7 @@ command, write such a function and list it in :data:`COMMANDS`.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import shutil
 import subprocess
@@ -24,8 +25,10 @@ from fractions import Fraction
 from importlib import metadata
 from pathlib import Path
 
-from .errors import SymvibError
+from .checking import DEFAULT_TIMEOUT, QUANTITIES, check, check_steps
+from .errors import SymvibError, SymvibTypeError
 from .modelfile import ModelFile, example_path, examples, load_model
+from .models import get_model
 
 __all__ = ["main", "COMMANDS"]
 
@@ -187,8 +190,6 @@ def _models(_args) -> int:
 # --------------------------------------------------------------------------- check
 
 def _add_check(commands) -> None:
-    from .check import QUANTITIES
-
     c = commands.add_parser(
         "check", help="check a hand derivation or result",
         description="Check a result (text or LaTeX) against a reference, or against a "
@@ -214,15 +215,114 @@ def _add_check(commands) -> None:
 
 
 def _check(args) -> int:
-    from .check import run_check_command
-
     options = {} if args.timeout is None else {"timeout": args.timeout}
-    text, status = run_check_command(
+    text, status = _run_check_command(
         args.candidate, args.reference, model_path=args.model, quantity=args.quantity,
         steps_path=args.steps, fmt=args.format, x0=args.x0, v0=args.v0, case=args.case,
         **options)
     print(text)
     return status
+
+
+def _run_check_command(candidate: str | None, reference: str | None, *, model_path=None,
+                      quantity: str | None = None, steps_path=None, fmt: str = "text",
+                      x0: str | None = None, v0: str | None = None, case: str | None = None,
+                      timeout: float = DEFAULT_TIMEOUT) -> tuple[str, int]:
+    """Run ``symvib check`` and return ``(output, exit status)``.
+
+    Parameters
+    ----------
+    candidate : str or None
+        The answer as text or LaTeX (None with ``steps_path``).
+    reference : str or None
+        The right result as text or LaTeX; or None with ``model_path`` and
+        ``quantity``.
+    model_path : str, optional
+        A model file (``.toml``, read by :func:`symvib.modelfile.load_model`) or
+        the name of a standard model (``damped``, ``forced``, ...).
+    quantity : str, optional
+        With a model: one of :data:`QUANTITIES`.
+    steps_path : str, optional
+        A file with one step of a derivation per line (blank lines and lines
+        starting with ``#`` or ``%`` are skipped); checked with :func:`check_steps`.
+    fmt : {"text", "json"}
+    x0, v0, case : str, optional
+        Initial conditions and damping case of a model's response.
+    timeout : float
+        Seconds per check.
+
+    Returns
+    -------
+    (str, int)
+        The report, and 0 if equivalent (every step follows), 1 if not.
+
+    Raises
+    ------
+    SymvibError
+        For bad input (the command prints it and exits with status 2).
+
+    Examples
+    --------
+    >>> text, status = _run_check_command("sqrt(k/m)", None, model_path="damped",
+    ...                                   quantity="natural_frequency")
+    >>> status, text.splitlines()[0]
+    (0, 'equivalent (exact)')
+    """
+    if fmt not in ("text", "json"):
+        raise SymvibTypeError(f"format must be 'text' or 'json', got {fmt!r}")
+    if steps_path is not None:
+        if candidate is not None:
+            raise SymvibTypeError("give either a candidate or a steps file, not both")
+        if reference is not None or model_path is not None:
+            raise SymvibTypeError("a steps file is checked on its own: drop the reference "
+                                  "and --model")
+        result = check_steps(_read_steps(steps_path), timeout=timeout)
+        output = result.to_text() if fmt == "text" else json.dumps(result.to_dict(), indent=2)
+        return output, 0 if result.follows else 1
+    if candidate is None:
+        raise SymvibTypeError("give the candidate answer to check")
+    if model_path is not None:
+        if reference is not None:
+            raise SymvibTypeError("give either a reference or --model with --quantity, not both")
+        if quantity is None:
+            raise SymvibTypeError(f"--model needs --quantity, one of {', '.join(QUANTITIES)}")
+        model, initial = _load_model(model_path)
+        x0 = x0 if x0 is not None else initial[0]
+        v0 = v0 if v0 is not None else initial[1]
+        verdict = check(candidate, model, quantity=quantity, x0=x0, v0=v0, case=case,
+                        timeout=timeout)
+    else:
+        if reference is None:
+            raise SymvibTypeError("give a reference, or --model with --quantity")
+        if quantity is not None or x0 is not None or v0 is not None:
+            raise SymvibTypeError("--quantity, --x0 and --v0 go with --model")
+        verdict = check(candidate, reference, case=case, timeout=timeout)
+    output = verdict.to_text() if fmt == "text" else json.dumps(verdict.to_dict(), indent=2)
+    return output, 0 if verdict.equivalent else 1
+
+
+def _read_steps(path) -> list[str]:
+    try:
+        with open(path, encoding="utf-8") as handle:
+            text = handle.read(256 * 1024 + 1)
+    except OSError as error:
+        raise SymvibTypeError(f"cannot read the steps file {str(path)!r}: "
+                              f"{error.strerror or error}") from None
+    if len(text) > 256 * 1024:
+        raise SymvibTypeError(f"the steps file {str(path)!r} is larger than 256 KiB")
+    return [line.strip() for line in text.splitlines()
+            if line.strip() and not line.lstrip().startswith(("#", "%"))]
+
+
+def _load_model(path):
+    """The model and its file's initial conditions: a ``.toml`` file or a standard name."""
+    text = str(path)
+    if text.endswith(".toml"):
+        model = load_model(path)
+        values = model.values if model.substitute else {}
+        initial = tuple(None if v is None else v.subs(values) for v in (model.x0, model.v0))
+        return model, initial
+    return get_model(text), (None, None)
 
 
 # --------------------------------------------------------------------------- plot

@@ -12,6 +12,7 @@ import enum
 import sympy as sp
 
 from .errors import IndeterminateCaseError, ModelError, SymvibTypeError
+from .symbols import zeta
 
 __all__ = ["DampingCase", "as_case", "case_conditions", "damping_case", "resolve_case"]
 
@@ -27,8 +28,6 @@ class DampingCase(enum.Enum):
     @property
     def zeta_condition(self) -> sp.Basic:
         """The case as a condition on the damping ratio symbol ζ."""
-        from .symbols import zeta
-
         return {
             DampingCase.UNDAMPED: sp.Eq(zeta, 0),
             DampingCase.UNDERDAMPED: sp.And(zeta > 0, zeta < 1),

@@ -16,10 +16,20 @@ import sympy as sp
 from ._sympify import sympify_strict
 from ._verify import is_identically_zero, require_zero
 from .body import FreeBody
+from .curves import unbalance_ratio
 from .damping import DampingCase
 from .errors import IndeterminateCaseError, SymvibTypeError, VerificationError
+from .latex import (
+    derivation_document,
+    derivation_latex,
+    derivation_markdown,
+    display,
+    relation_latex,
+)
 from .sdof import SDOF
 from .symbols import omega_n, s, t, zeta
+from .symbols import r as r_symbol
+from .symbols import zeta as zeta_symbol
 
 __all__ = ["Step", "Derivation", "derive"]
 
@@ -38,8 +48,6 @@ class Step:
     equation: str | None = None   # the seed's equation number(s), e.g. "Eq. 18"
 
     def _repr_latex_(self) -> str:
-        from .latex import relation_latex
-
         return f"$\\displaystyle {relation_latex(self.relation)}$"
 
 
@@ -62,8 +70,6 @@ class Derivation:
 
     def to_text(self) -> str:
         """Readable terminal text, with SymPy's pretty printer."""
-        from .latex import display
-
         lines = [self.title, "=" * len(self.title), ""]
         for number, step in enumerate(self.steps, 1):
             cite = f"  [{step.equation}]" if step.equation else ""
@@ -76,26 +82,18 @@ class Derivation:
 
     def to_latex(self) -> str:
         """An ``align`` environment, one numbered, labelled line per step."""
-        from .latex import derivation_latex
-
         return derivation_latex(self)
 
     def to_markdown(self) -> str:
         """Markdown with one ``$$`` block per step."""
-        from .latex import derivation_markdown
-
         return derivation_markdown(self)
 
     def to_document(self, *, title: str | None = None) -> str:
         """A complete LaTeX article (forces, steps, results) that compiles with pdflatex."""
-        from .latex import derivation_document
-
         return derivation_document(self, title=title)
 
     def to_json(self) -> str:
         """JSON: each step's relation as LaTeX and as ``srepr``, so it can be reloaded."""
-        from .latex import relation_latex
-
         return json.dumps({
             "title": self.title,
             "steps": [
@@ -229,9 +227,7 @@ def _model_steps(model: SDOF, x0, v0) -> list[Step]:
                           f"x(0) = {x0}, x'(0) = {v0}; checked in the ODE and against dsolve",
                           equations[case]))
     if model.forcing != 0:
-        from .forced import forced_steps
-
-        steps += [Step(*row) for row in forced_steps(model)]
+        steps += [Step(*row) for row in _forced_steps(model)]
         for case in cases:
             total = model.response(x0, v0, case=case)
             condition = "" if len(cases) == 1 else f" ({_ZETA_TEXT[case]})"
@@ -239,6 +235,54 @@ def _model_steps(model: SDOF, x0, v0) -> list[Step]:
                               "transient plus steady state, meeting the initial conditions",
                               "Eqs. 29-30"))
     return steps
+
+
+def _forced_steps(model) -> list[tuple[str, sp.Basic, str, str]]:
+    """The steps of the steady-state derivation, as ``(title, relation, justification, equation)``.
+
+    Rows in the field order of :class:`symvib.derivation.Step`, so that
+    ``Step(*row)`` builds each; empty for an unforced model. Nondimensional
+    rows are added when the model has a spring and a single harmonic.
+
+    Examples
+    --------
+    >>> from symvib import models
+    >>> [row[0] for row in _forced_steps(models.forced().sdof())]  # doctest: +NORMALIZE_WHITESPACE
+    ['Steady-state amplitude', 'Phase lag', 'Steady-state response',
+     'Magnification factor', 'Phase lag, nondimensional']
+    """
+    if model.forcing == 0:
+        return []
+    state = model.steady_state()
+    X, phi = sp.Symbol("X"), sp.Symbol("phi")
+    x_p = sp.Symbol(f"{model.coordinate.func.__name__}_p")
+    single = len(state.components) == 1
+    form = state.nondimensional() if single and not model.stiffness.is_zero else None
+    unbalance = form is not None and form.static_deflection.has(r_symbol) and not sp.simplify(
+        form.static_deflection / r_symbol**2).has(r_symbol)      # F0 = m e ω² (Eq. 37)
+    cite = ("Eq. 38", "Eq. 39", "Eq. 40", "Eq. 41") if unbalance else (
+        "Eq. 31", "Eq. 32", "Eq. 35", "Eq. 36")
+    rows = []
+    if single:
+        rows += [
+            ("Steady-state amplitude", sp.Eq(X, state.amplitude, evaluate=False),
+             "substitute x_p = X sin(ωt − φ) and match the sin and cos terms", cite[0]),
+            ("Phase lag", sp.Eq(phi, state.phase, evaluate=False),
+             "tan φ = cω/(k − mω²), taken in [0, π]", cite[1]),
+        ]
+    rows.append(("Steady-state response", sp.Eq(x_p, state.expression, evaluate=False),
+                 "checked in the equation of motion", "Eq. 30"))
+    if form is not None:
+        scale = form.static_deflection / r_symbol**2 if unbalance else form.static_deflection
+        curve = unbalance_ratio(r_symbol, zeta_symbol) if unbalance else form.magnification
+        rows += [
+            ("Unbalance ratio" if unbalance else "Magnification factor",
+             sp.Eq(X / scale, curve, evaluate=False),
+             f"r = ω/ωn = {sp.sstr(form.values[r_symbol])}, ζ = c/c_c", cite[2]),
+            ("Phase lag, nondimensional", sp.Eq(phi, form.phase, evaluate=False),
+             "cω/k = 2ζr", cite[3]),
+        ]
+    return rows
 
 
 def derive(model, **initial_conditions) -> Derivation:

@@ -28,154 +28,20 @@ from .errors import (
     SymvibTypeError,
     UnsupportedForcingError,
 )
-from .forced import ResonancePeak, phase_angle, unbalance_ratio
 from .forces import Force
 from .free import case_model, free_response, stable_free_response
+from .latex import relation_latex
+from .sdof import SDOF
 from .symbols import coordinate as make_coordinate
 from .symbols import is_coordinate, t
 
 __all__ = [
     "BaseExcitationResponse",
     "BaseExcitation",
-    "displacement_transmissibility",
-    "force_transmissibility",
-    "transmissibility_phase",
-    "relative_motion_ratio",
-    "relative_motion_phase",
-    "peak_of_transmissibility",
     "step_response",
     "impulse_response",
     "duhamel_response",
 ]
-
-
-def _nonnegative(value, what: str) -> sp.Expr:
-    expr = sympify_strict(value, what=what)
-    if expr.is_negative or expr.is_extended_real is False:
-        raise ModelError(f"{what} must be a non-negative real number, got {expr}")
-    return expr
-
-
-def _ratio_and_zeta(r, zeta) -> tuple:
-    return (_nonnegative(r, "frequency ratio r"), _nonnegative(zeta, "damping ratio zeta"))
-
-
-def _off_resonance(r, zeta, what: str) -> tuple:
-    """r and ζ, refusing the undamped resonance r = 1, ζ = 0, where ``what`` is undefined."""
-    r, zeta = _ratio_and_zeta(r, zeta)
-    if zeta.is_zero and (r - 1).is_zero:
-        raise ResonanceError(
-            f"the {what} is undefined at r = 1 with zeta = 0: the undamped system at "
-            "resonance has no steady state"
-        )
-    return r, zeta
-
-
-# --- base excitation: nondimensional curves --------------------------------------
-
-
-def displacement_transmissibility(r, zeta) -> sp.Expr:
-    """Return X/Y = sqrt(1 + (2ζr)²) / sqrt((1 - r²)² + (2ζr)²) for base motion Y sin ωt.
-
-    The amplitude of the absolute motion of a mass whose base moves
-    harmonically, the spring and damper acting on x - y.
-
-    Raises
-    ------
-    ModelError
-        If r or ζ is negative.
-    ResonanceError
-        At the undamped resonance r = 1, ζ = 0 (unbounded).
-
-    Examples
-    --------
-    >>> from symvib import r, zeta
-    >>> displacement_transmissibility(r, zeta)
-    sqrt(4*r**2*zeta**2 + 1)/sqrt(4*r**2*zeta**2 + (1 - r**2)**2)
-    """
-    r, zeta = _off_resonance(r, zeta, "transmissibility")
-    return sp.sqrt(1 + (2 * zeta * r) ** 2) / sp.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
-
-
-def force_transmissibility(r, zeta) -> sp.Expr:
-    """Return F_T/F0, the force passed to the foundation per unit harmonic force F0.
-
-    The spring and damper pass F_T = k x + c x' of a mass driven by
-    F0 sin ωt (Eq. 29); its amplitude ratio is the same expression as the
-    displacement transmissibility X/Y, and lags the force by
-    :func:`transmissibility_phase`.
-
-    Examples
-    --------
-    >>> force_transmissibility(0, 0)
-    1
-    """
-    return displacement_transmissibility(r, zeta)
-
-
-def transmissibility_phase(r, zeta) -> sp.Expr:
-    """Return the lag, in [0, π], of x behind y (and of F_T behind the force).
-
-    Raises
-    ------
-    ResonanceError
-        At r = 1 with ζ = 0, where the phase is undefined.
-
-    Notes
-    -----
-    X/Y = (1 + 2iζr)/(1 - r² + 2iζr), whose argument is minus
-    atan2(2ζr³, 1 - r² + (2ζr)²); atan2 keeps the lag in [0, π].
-
-    Examples
-    --------
-    >>> from symvib import r, zeta
-    >>> transmissibility_phase(r, zeta)
-    atan2(2*r**3*zeta, 4*r**2*zeta**2 - r**2 + 1)
-    >>> transmissibility_phase(2, 0)
-    pi
-    """
-    r, zeta = _off_resonance(r, zeta, "phase")
-    return sp.atan2(2 * zeta * r**3, 1 - r**2 + (2 * zeta * r) ** 2)
-
-
-def relative_motion_ratio(r, zeta) -> sp.Expr:
-    """Return Z/Y = r² / sqrt((1 - r²)² + (2ζr)²) for the relative motion z = x - y.
-
-    The same curve as the unbalance ratio M X/(m e) of Eq. 40: both are
-    driven by a force proportional to ω²; its peak is :func:`symvib.unbalance_peak`.
-
-    Raises
-    ------
-    ModelError
-        If r or ζ is negative.
-    ResonanceError
-        At r = 1, ζ = 0 (unbounded).
-
-    Examples
-    --------
-    >>> from symvib import r, zeta
-    >>> relative_motion_ratio(r, zeta)
-    r**2/sqrt(4*r**2*zeta**2 + (1 - r)**2*(r + 1)**2)
-    """
-    r, zeta = _off_resonance(r, zeta, "relative motion ratio")
-    return unbalance_ratio(r, zeta)
-
-
-def relative_motion_phase(r, zeta) -> sp.Expr:
-    """Return the lag, in [0, π], of z = x - y behind y: atan2(2ζr, 1 - r²) (as Eq. 36).
-
-    Raises
-    ------
-    ResonanceError
-        At r = 1 with ζ = 0, where the phase is undefined.
-
-    Examples
-    --------
-    >>> relative_motion_phase(1, 1)
-    pi/2
-    """
-    r, zeta = _off_resonance(r, zeta, "phase")
-    return phase_angle(r, zeta)
 
 
 # --- base excitation: the model ---------------------------------------------------
@@ -262,8 +128,6 @@ class BaseExcitation:
 
     def _repr_latex_(self) -> str:
         """The equation of motion m ẍ = -k (x - y) - c (ẋ - ẏ), with y = Y sin ωt."""
-        from .latex import relation_latex
-
         x, y = self.coordinate, sp.Function("y")(t)
         eom = sp.Eq(self.mass * x.diff(t, 2),
                     -self.stiffness * (x - y) - self.damping * (x.diff(t) - y.diff(t)))
@@ -355,59 +219,6 @@ class BaseExcitation:
             require_zero(residual.subs(t, at),
                          what=f"{what} base-excitation steady state ({label} part)")
         return BaseExcitationResponse(amplitude, phase, expression)
-
-
-# --- the peak of the transmissibility ---------------------------------------------
-
-
-def peak_of_transmissibility(zeta) -> ResonancePeak:
-    """Return the peak of the transmissibility T = X/Y = F_T/F0.
-
-    The peaks of Eq. 35 and Eq. 40 (and of Z/Y, the same curve as Eq. 40)
-    are :func:`symvib.magnification_peak` and :func:`symvib.unbalance_peak`.
-
-    Parameters
-    ----------
-    zeta : expression
-        The damping ratio, ζ > 0.
-
-    Returns
-    -------
-    ResonancePeak
-        With w = sqrt(1 + 8ζ²): ``ratio = sqrt(2/(1 + w))`` (below 1) and
-        ``value = (1 + w)^{3/2}/(2√2 ζ sqrt(3 + w))``. Unlike Eqs. 35 and 40,
-        T has a peak for every ζ > 0 (it tends to r = 0, T = 1 as ζ grows);
-        ``condition`` is ζ > 0 when the assumptions do not decide it.
-
-    Raises
-    ------
-    ResonanceError
-        For ζ = 0: T is unbounded at r = 1.
-    ModelError
-        For a negative ζ.
-
-    Notes
-    -----
-    dT²/d(r²) = 0 gives 4ζ² r⁴ + 2r² - 2 = 0, so r² = 2/(1 + w). The value
-    is (1 + w)/sqrt((w - 1)(w + 3)), written without the cancellation in
-    w - 1 = 8ζ²/(1 + w).
-
-    Examples
-    --------
-    >>> peak = peak_of_transmissibility(1)
-    >>> peak.ratio, peak.value
-    (sqrt(2)/2, 2*sqrt(3)/3)
-    """
-    zeta = _nonnegative(zeta, "damping ratio zeta")
-    if zeta.is_zero:
-        raise ResonanceError(
-            "an undamped system (zeta = 0) has no finite peak: the transmissibility is "
-            "unbounded at r = 1"
-        )
-    w = sp.sqrt(1 + 8 * zeta**2)
-    value = (1 + w) ** sp.Rational(3, 2) / (2 * sp.sqrt(2) * zeta * sp.sqrt(3 + w))
-    condition = sp.true if zeta.is_positive else sp.Gt(zeta, 0)
-    return ResonancePeak(sp.sqrt(2 / (1 + w)), value, condition)
 
 
 # --- step, impulse and convolution responses ------------------------------------
@@ -677,8 +488,6 @@ def _kernel(model, case: DampingCase) -> tuple:
     that SymPy sees the structure of the roots; ``model_h`` is the model in
     those parameters and ``back`` maps them to the model's.
     """
-    from .sdof import SDOF
-
     m, c, k = model.mass, model.damping, model.stiffness
     if not (m.free_symbols | c.free_symbols | k.free_symbols):
         return impulse_response(model, 1, case=case).rhs, case_model(model, case), {}

@@ -21,7 +21,7 @@ from ._sympify import sympify_strict
 from ._verify import is_identically_zero, require_zero
 from .damping import DampingCase, case_conditions, resolve_case
 from .errors import ModelError, SymvibTypeError, VerificationError
-from .numeric import damped_cos, damped_sinc
+from .special import damped_cos, damped_sinc
 from .symbols import t
 
 __all__ = ["free_response", "compare_routes", "case_model", "stable_free_response"]

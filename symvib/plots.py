@@ -33,9 +33,11 @@ import sympy as sp
 from ._sympify import sympify_strict
 from .damping import DampingCase
 from .errors import SymvibError, SymvibTypeError
-from .forced import magnification_factor, magnification_peak, phase_angle, unbalance_peak
-from .forced import unbalance_ratio
+from .curves import (
+    magnification_factor, magnification_peak, phase_angle, unbalance_peak, unbalance_ratio,
+)
 from .harmonic import HarmonicMotion
+from .numeric import evaluator
 from .sdof import SDOF
 from .symbols import r, t, zeta
 
@@ -83,15 +85,7 @@ class MatplotlibMissingError(SymvibError, ImportError):
 
 
 def _numeric(expr: sp.Expr, args: Sequence[sp.Symbol]) -> Callable:
-    """A numpy function of ``args`` for ``expr``.
-
-    symvib's evaluator (:mod:`symvib.numeric`, accurate and warning-free for
-    every ζ) when it is available, else ``sympy.lambdify``.
-    """
-    try:
-        from .numeric import evaluator
-    except ImportError:
-        return sp.lambdify(tuple(args), expr, modules="numpy")
+    """A numpy function of ``args`` for ``expr``: symvib's evaluator, accurate for every ζ."""
     return evaluator(expr, tuple(args))
 
 

@@ -20,7 +20,10 @@ from .errors import (
     SymvibTypeError,
     TimeVaryingModelError,
 )
+from .forced import nondimensional_steady_state, response, steady_state
 from .free import free_response
+from .latex import relation_latex
+from .numeric import model_evaluator
 from .symbols import coordinate as make_coordinate
 from .symbols import is_coordinate, omega_n, s, t, zeta
 
@@ -367,21 +370,15 @@ class SDOF:
 
     def steady_state(self):
         """The harmonic steady state (Eqs. 30-34); see :func:`symvib.forced.steady_state`."""
-        from .forced import steady_state
-
         return steady_state(self)
 
     def response(self, x0=None, v0=None, case=None) -> sp.Equality:
         """The total response ``Eq(x(t), ...)``; see :func:`symvib.forced.response`."""
-        from .forced import response
-
         return response(self, x0, v0, case=case)
 
     def nondimensional_steady_state(self, index=None):
         """X and φ in r = ω/ωn and ζ (Eqs. 35-36, 40-41); see
         :func:`symvib.forced.nondimensional_steady_state`."""
-        from .forced import nondimensional_steady_state
-
         return nondimensional_steady_state(self, index)
 
     # --- numeric evaluators (symvib.numeric) ---
@@ -393,16 +390,12 @@ class SDOF:
         Stable at every ζ, with the numeric parameters bound (and overridable);
         see :func:`symvib.numeric.model_evaluator`.
         """
-        from .numeric import model_evaluator
-
         return model_evaluator(self, response, args, x0=x0, v0=v0, modules=modules, cse=cse)
 
     # --- display ------------------------------------------------------------
 
     def _repr_latex_(self) -> str:
         """The equation of motion as the textbook writes it: m ẍ + c ẋ + k x = F(t) (Eq. 15)."""
-        from .latex import relation_latex
-
         x = self.coordinate
         terms = []
         for coefficient, term in ((self.mass, x.diff(t, 2)), (self.damping, x.diff(t)),

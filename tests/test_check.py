@@ -16,10 +16,8 @@ from symvib import (
     SDOF, CheckTimeout, DampingCase, ParseError, StepsVerdict, SymvibError, Verdict,
     check, check_steps, magnification_factor, models, phase_angle, r, t, unbalance_ratio, zeta,
 )
-from symvib import _sandbox
-from symvib.check import (
-    QUANTITIES, Counterexample, reference_quantity, run_check_command,
-)
+from symvib.checking import QUANTITIES, Counterexample, reference_quantity, sandbox
+from symvib.cli import _run_check_command as run_check_command
 from symvib.errors import SymvibTypeError
 from symvib.modelfile import example_path
 
@@ -536,12 +534,12 @@ def _kill_with_sigxcpu():
 
 
 def test_hanging_job_is_stopped_within_the_limit():
-    _sandbox.run(math.factorial, 3, timeout=5)               # a worker is running
+    sandbox.run(math.factorial, 3, timeout=5)               # a worker is running
     start = time.perf_counter()
     with pytest.raises(CheckTimeout, match="longer than the time limit of 1 s"):
-        _sandbox.run(time.sleep, 60, timeout=1)
+        sandbox.run(time.sleep, 60, timeout=1)
     assert time.perf_counter() - start < 1 + 1.0
-    assert _sandbox.run(math.factorial, 4, timeout=5) == 24  # and a fresh one takes over
+    assert sandbox.run(math.factorial, 4, timeout=5) == 24  # and a fresh one takes over
 
 
 def test_hanging_simplification_is_stopped_within_the_limit():
@@ -573,34 +571,34 @@ def test_slow_evaluation_gives_a_verdict_within_the_limit():
 ])
 def test_worker_limits_and_errors(function, args, error, message):
     with pytest.raises(error, match=message):
-        _sandbox.run(function, *args, timeout=10)
+        sandbox.run(function, *args, timeout=10)
 
 
 def test_worker_that_cannot_start(monkeypatch):
-    _sandbox.shutdown()
+    sandbox.shutdown()
     monkeypatch.setattr("sys.executable", "/bin/false")
     with pytest.raises(SymvibError, match="did not start"):
-        _sandbox.run(math.factorial, 3, timeout=1)
+        sandbox.run(math.factorial, 3, timeout=1)
 
 
 def test_worker_that_died_between_jobs():
-    _sandbox.run(math.factorial, 3, timeout=5)
-    worker = _sandbox._worker
+    sandbox.run(math.factorial, 3, timeout=5)
+    worker = sandbox._worker
     worker.process.stdin.close()
     with pytest.raises(SymvibError, match="has died; try again"):
         worker.call(math.factorial, (3,), 1)
-    _sandbox.shutdown()
+    sandbox.shutdown()
 
 
 def test_worker_errors_keep_their_class():
     with pytest.raises(ParseError, match="the name '__x' is not allowed"):
-        _sandbox.run(symvib.parse, "__x", timeout=5)
+        sandbox.run(symvib.parse, "__x", timeout=5)
 
 
 def test_worker_writes_no_files(tmp_path):
     target = tmp_path / "out.bin"
     with pytest.raises(SymvibError, match="File too large|failed inside the worker"):
-        _sandbox.run(_write_bytes, str(target), timeout=5)
+        sandbox.run(_write_bytes, str(target), timeout=5)
     assert not target.exists() or target.stat().st_size == 0
 
 

@@ -10,7 +10,7 @@ import pytest
 from symvib import models
 from symvib.derivation import derive
 from symvib.modelfile import example_path
-from symvib.parsing import from_srepr
+from symvib.srepr import from_srepr
 
 SPRING_MASS = """
 [model]

@@ -8,7 +8,7 @@ import sympy as sp
 from symvib import SDOF, DampingCase, models, omega_n, t, zeta
 from symvib.derivation import Derivation, Step, derive
 from symvib.errors import SymvibTypeError
-from symvib.parsing import from_srepr
+from symvib.srepr import from_srepr
 
 m, c, k, g, Delta = models.m, models.c, models.k, models.g, models.Delta
 x = models.x

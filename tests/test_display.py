@@ -75,7 +75,7 @@ def _balanced(text: str) -> bool:
 def _results():
     forced = models.forced().sdof()
     steady = forced.steady_state()
-    from symvib.check import check
+    from symvib.checking import check
 
     return {
         "SDOF": forced,

@@ -19,18 +19,15 @@ from symvib import (
     t,
 )
 from symvib.errors import UnsupportedForcingError
-from symvib.excitation import (
-    BaseExcitation,
-    duhamel_response,
+from symvib.curves import (
     displacement_transmissibility,
     force_transmissibility,
-    impulse_response,
     peak_of_transmissibility,
     relative_motion_phase,
     relative_motion_ratio,
-    step_response,
     transmissibility_phase,
 )
+from symvib.excitation import BaseExcitation, duhamel_response, impulse_response, step_response
 
 x = coordinate("x")
 m, c, k, Y, w = sp.symbols("m c k Y omega", positive=True)
@@ -351,7 +348,7 @@ def test_all_case_step_and_impulse_lambdify_stably_at_every_zeta(response):
 
 def test_step_response_of_a_decided_case_keeps_the_textbook_form():
     """Only the all-case Piecewise gets damped_cos/damped_sinc; a case given does not."""
-    from symvib.numeric import damped_cos, damped_sinc
+    from symvib.special import damped_cos, damped_sinc
 
     step = step_response(SDOF(m, c, k), F0, case="underdamped").rhs
     assert not step.has(damped_cos, damped_sinc) and step.has(sp.sin, sp.cos)

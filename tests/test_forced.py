@@ -38,11 +38,11 @@ from symvib import (
 from symvib.forced import (
     HarmonicResponse,
     NondimensionalForm,
-    forced_steps,
     nondimensional_steady_state,
     response,
     steady_state,
 )
+from symvib.derivation import _forced_steps as forced_steps
 from symvib.free import case_model
 
 x = coordinate("x")

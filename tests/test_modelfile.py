@@ -12,7 +12,8 @@ from symvib.errors import ModelFileError
 from symvib.latex import relation_latex
 from symvib.modelfile import (ModelFile, Parameter, example_path, examples, load_model,
                               read_model)
-from symvib.parsing import from_srepr, parse
+from symvib.parsing import parse
+from symvib.srepr import from_srepr
 
 x = coordinate("x")
 m, c, k, g, F0, w, Y, e, M = sp.symbols("m c k g F_0 omega Y e M", positive=True)

@@ -36,7 +36,7 @@ from symvib import (
     unbalance_ratio,
     zeta,
 )
-from symvib.numeric import damped_cos, damped_sinc
+from symvib.special import damped_cos, damped_sinc
 
 ZETAS = [0, 1e-6, 0.3, 1 - 1e-12, 1 - 1e-9, 1, 1 + 1e-12, 1 + 1e-9, 3, 1e3, 1e6]
 EPS = np.finfo(float).eps

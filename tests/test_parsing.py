@@ -570,7 +570,7 @@ def test_a_node_outside_the_whitelist_is_named():
 
 # --------------------------------------------------------------------------- from_srepr
 
-from symvib.parsing import from_srepr  # noqa: E402
+from symvib.srepr import from_srepr  # noqa: E402
 
 pos_k, pos_m = sp.symbols("k m", positive=True)
 SREPR_OBJECTS = [

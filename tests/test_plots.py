@@ -17,7 +17,6 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 
 import subprocess
 import sys
-import types
 
 import numpy as np
 import pytest
@@ -66,25 +65,19 @@ def test_missing_matplotlib_raises_clear_error(monkeypatch):
     assert isinstance(info.value, SymvibError) and isinstance(info.value, ImportError)
 
 
-def test_numbers_come_from_symvib_numeric_when_it_exists(monkeypatch):
-    """The one switch: symvib.numeric.evaluator, when importable, computes every curve."""
+def test_numbers_come_from_symvib_evaluators(monkeypatch):
+    """Every curve is computed by symvib's own evaluator, accurate and silent for every zeta."""
     calls = []
+    real = plots.evaluator
 
-    def evaluator(expr, args):
+    def spy(expr, args):
         calls.append((expr, tuple(args)))
-        return sp.lambdify(args, expr, modules="numpy")
+        return real(expr, args)
 
-    fake = types.ModuleType("symvib.numeric")
-    fake.evaluator = evaluator
-    monkeypatch.setitem(sys.modules, "symvib.numeric", fake)
-    plots.magnification(zetas=[0.1])
+    monkeypatch.setattr(plots, "evaluator", spy)
+    x, y = labelled(plots.magnification(zetas=[0.1], num=11).axes[0])[r"$\zeta = 0.1$"]
     assert calls and calls[0] == (symvib.magnification_factor(symvib.r, symvib.zeta),
                                   (symvib.r, symvib.zeta))
-
-
-def test_numbers_fall_back_to_lambdify_without_symvib_numeric(monkeypatch):
-    monkeypatch.setitem(sys.modules, "symvib.numeric", None)
-    x, y = labelled(plots.magnification(zetas=[0.1], num=11).axes[0])[r"$\zeta = 0.1$"]
     assert_allclose(y, 1 / np.sqrt((1 - x**2) ** 2 + (0.2 * x) ** 2), rtol=1e-12)
 
 

@@ -1,8 +1,8 @@
 """The domain of a comparison: assumptions, definitions, random points, values, tolerance.
 
-Shared by :mod:`symvib._compare` (deciding) and :mod:`symvib._diagnose` (saying
+Shared by :mod:`symvib.checking.compare` (deciding) and :mod:`symvib.checking.diagnose` (saying
 how two results differ), which run in the worker process of
-:mod:`symvib._sandbox`:
+:mod:`symvib.checking.sandbox`:
 
 * a symbol without assumptions is a positive physical parameter (``x_0``,
   ``v_0``, phases and constants ``A``, ``B`` are real; ``s`` stays complex);
@@ -24,8 +24,9 @@ from dataclasses import dataclass, field
 import mpmath
 import sympy as sp
 
-from ._sandbox import OutOfTime, budget, expired
-from .symbols import t as time_symbol
+from ..latex import display
+from .budget import OutOfTime, budget, expired
+from ..symbols import t as time_symbol
 
 __all__ = [
     "Job", "Outcome", "Context", "Sides", "Points", "Sampler", "Tolerance", "DIGITS", "EXACT",
@@ -115,7 +116,6 @@ def show(expr, *, limit: int = 120) -> str:
     >>> show(sp.Symbol("x_0") * sp.exp(-sp.Symbol("zeta") * sp.Symbol("omega_n")))
     'x0 exp(-ωn ζ)'
     """
-    from .latex import display
 
     if isinstance(expr, sp.core.relational.Relational) and expr.rel_op in ("==", "<", "<=",
                                                                           ">", ">=", "!="):

@@ -7,14 +7,14 @@ where the two differ, with both values) and ``.explanation`` (what to fix).
 :func:`check_steps` finds the first step of a derivation that does not follow
 from the one before.
 
-The pipeline (the comparison itself is :mod:`symvib._compare`):
+The pipeline (the comparison itself is :mod:`symvib.checking.compare`):
 
 1. *read*: text through :func:`symvib.parse` (never ``eval``; bounded), with the
    reference's symbols, so every name takes the reference's assumptions; a
    function is called with those symbols, its ``math``/``numpy`` calls mapped
    to SymPy's;
 2. *decide*, in a worker process under a time, CPU and memory limit
-   (:mod:`symvib._sandbox`): exact simplification under the assumptions; then
+   (:mod:`symvib.checking.sandbox`): exact simplification under the assumptions; then
    random points of the physical domain at 40 digits; relations as relations;
 3. *diagnose*: sign, constant factor, missing or extra term, sin/cos swapped,
    ωn for ωd, the phase's quadrant, the equation of motion and the initial
@@ -74,266 +74,36 @@ Examples
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from fractions import Fraction
 from numbers import Real
 
 import sympy as sp
 
-from . import _sandbox
-from ._candidate import (
+from . import sandbox
+from .candidate import (
     as_basic, match_names, names_of, place_decimals, read_candidate, read_text,
     with_assumptions,
 )
-from ._compare import compare
-from ._domain import Job, Outcome, show
-from ._sympify import sympify_strict
-from .damping import DampingCase, as_case, damping_case
-from .errors import CheckTimeout, IndeterminateCaseError, SymvibError, SymvibTypeError
-from .latex import display
-from .parsing import NAME, parse
-from .symbols import t
+from .compare import compare
+from .verdict import Counterexample, StepsVerdict, Verdict
+from .domain import Job, Outcome
+from .._sympify import sympify_strict
+from ..body import FreeBody
+from ..damping import DampingCase, as_case, damping_case
+from ..errors import CheckTimeout, IndeterminateCaseError, SymvibError, SymvibTypeError
+from ..free import case_model
+from ..models import StandardModel
+from ..parsing import NAME, parse
+from ..sdof import SDOF
+from ..symbols import omega_d, omega_n, r, t, zeta
 
-__all__ = [
-    "check", "check_steps", "Verdict", "Counterexample", "StepsVerdict",
-    "reference_quantity", "run_check_command", "QUANTITIES", "DEFAULT_TIMEOUT",
-]
+__all__ = ["check", "check_steps", "reference_quantity", "QUANTITIES", "DEFAULT_TIMEOUT"]
 
 #: Seconds a check may take by default.
 DEFAULT_TIMEOUT = 5.0
-
-
-# --------------------------------------------------------------------------- results
-
-@dataclass(frozen=True)
-class Counterexample:
-    """A point where the candidate and the reference differ, with both values.
-
-    Attributes
-    ----------
-    point : tuple of (name, value)
-        The values of the symbols, exact (``("m", 41/20)``).
-    candidate, reference : sympy.Float or None
-        The two values there (40 digits); None where one is undefined.
-    """
-
-    point: tuple
-    candidate: sp.Expr | None
-    reference: sp.Expr | None
-
-    @property
-    def values(self) -> dict:
-        """The point as ``{name: value}``."""
-        return dict(self.point)
-
-    def _repr_latex_(self) -> str:
-        """The point, then both values: ``m = 41/20: yours ..., reference ...``."""
-        point = ",\\ ".join(f"{sp.latex(sp.Symbol(name))} = {sp.latex(value)}"
-                             for name, value in self.point)
-        shown = [sp.latex(sp.N(v, 6)) if v is not None else r"\text{undefined}"
-                 for v in (self.candidate, self.reference)]
-        return (f"$\\displaystyle {point}:\\quad \\text{{yours }} {shown[0]},\\ "
-                f"\\text{{reference }} {shown[1]}$")
-
-    def __str__(self) -> str:
-        where = ", ".join(f"{show(sp.Symbol(name))} = {_decimal(value)}"
-                          for name, value in self.point)
-        return (f"at {where}: " if where else "") + \
-            f"yours {_decimal(self.candidate)}, reference {_decimal(self.reference)}"
-
-    def to_dict(self) -> dict:
-        """JSON-ready: names to decimal strings, the two values as decimal strings."""
-        return {"point": {name: _decimal(value, 15) for name, value in self.point},
-                "candidate": _decimal(self.candidate, 15),
-                "reference": _decimal(self.reference, 15)}
-
-
-def _decimal(value, digits: int = 6) -> str:
-    if value is None:
-        return "undefined"
-    value = sp.sympify(value)
-    if value.is_Integer:
-        return str(value)
-    text = sp.sstr(sp.N(value, digits))
-    return text.rstrip("0").rstrip(".") if "." in text and "e" not in text else text
-
-
-@dataclass(frozen=True)
-class Verdict:
-    """Whether a candidate equals its reference, how that was decided, and why not.
-
-    Attributes
-    ----------
-    equivalent : bool
-        The answer; ``bool(verdict)`` is the same.
-    method : str
-        How it was decided: ``"exact"`` (simplification), ``"numeric sampling"``
-        (random points at 40 digits; ``"... (within rounding)"`` for typed
-        decimals), ``"relation"`` (an equation rearranged or scaled),
-        ``"relation (solved for s)"``, ...
-    explanation : str
-        One or two sentences to act on.
-    counterexample : Counterexample or None
-        A point where they differ (None when equivalent, or decided exactly
-        without one).
-    diagnosis : str or None
-        The kind of mistake found: ``"sign"``, ``"term sign"``,
-        ``"constant factor"``, ``"factor"``, ``"missing term"``, ``"extra term"``,
-        ``"term factor"``, ``"sin/cos swapped"``, ``"omega_n for omega_d"``,
-        ``"frequency"``, ``"decay rate"``, ``"quadrant"``, ``"case"``,
-        ``"region"``, ``"offset"``, ``"initial conditions"``,
-        ``"equation of motion"``, ``"extra symbols"``, ``"undefined"``,
-        ``"not real"``, ``"relation"``, ``"structure"``; None if none was found.
-    candidate, reference : sympy object
-        Both as compared (the candidate parsed, its names matched).
-    candidate_latex : str or None
-        The candidate as LaTeX; for a Python function, as latexify-py shows it.
-    """
-
-    equivalent: bool
-    method: str
-    explanation: str
-    counterexample: Counterexample | None = None
-    diagnosis: str | None = None
-    candidate: sp.Basic | None = field(default=None, compare=False)
-    reference: sp.Basic | None = field(default=None, compare=False)
-    candidate_latex: str | None = field(default=None, compare=False)
-
-    def __bool__(self) -> bool:
-        return self.equivalent
-
-    def headline(self) -> str:
-        """``"equivalent (exact)"`` or ``"not equivalent (numeric sampling)"``."""
-        return f"{'equivalent' if self.equivalent else 'not equivalent'} ({self.method})"
-
-    def to_text(self) -> str:
-        """The headline, the explanation and the counterexample, one per line."""
-        lines = [self.headline(), self.explanation]
-        if self.counterexample is not None:
-            lines.append(f"counterexample: {self.counterexample}")
-        return "\n".join(lines)
-
-    def to_dict(self) -> dict:
-        """JSON-ready fields (expressions as SymPy strings)."""
-        return {
-            "equivalent": self.equivalent, "method": self.method,
-            "diagnosis": self.diagnosis, "explanation": self.explanation,
-            "counterexample": None if self.counterexample is None
-            else self.counterexample.to_dict(),
-            "candidate": None if self.candidate is None else sp.sstr(self.candidate),
-            "reference": None if self.reference is None else sp.sstr(self.reference),
-        }
-
-    def __str__(self) -> str:
-        return self.to_text()
-
-    def _math(self) -> str:
-        relation = r"\equiv" if self.equivalent else r"\not\equiv"
-        candidate = self.candidate_latex or _latex(self.candidate)
-        return f"{candidate} \\quad {relation} \\quad {_latex(self.reference)}"
-
-    def _repr_latex_(self) -> str:
-        return f"$\\displaystyle {self._math()} \\qquad \\text{{({self.method})}}$"
-
-    def _repr_markdown_(self) -> str:
-        verdict = "Equivalent" if self.equivalent else "Not equivalent"
-        text = f"**{verdict}** ({self.method}). {self.explanation}\n\n$$ {self._math()} $$"
-        if self.counterexample is not None:
-            text += f"\n\nCounterexample: {self.counterexample}"
-        return text
-
-
-def _latex(expr) -> str:
-    if expr is None:
-        return ""
-    text = sp.latex(display(expr))
-    if isinstance(expr, sp.core.relational.Relational):
-        return f"\\left[\\, {text} \\,\\right]"
-    return text
-
-
-@dataclass(frozen=True)
-class StepsVerdict:
-    """The first step of a derivation that does not follow from the one before.
-
-    Attributes
-    ----------
-    follows : bool
-        True when every step follows from its predecessor; ``bool()`` is the same.
-    steps : tuple
-        The steps as read (SymPy objects).
-    verdicts : tuple of Verdict
-        One per pair checked: step 1 against step 0, ..., up to the first failure.
-    index : int or None
-        The position (from 0) of the first step that does not follow; None if all do.
-    previous, step : sympy object or None
-        That step and the one before it.
-    verdict : Verdict or None
-        Its verdict against the step before.
-    """
-
-    follows: bool
-    steps: tuple
-    verdicts: tuple
-    index: int | None = None
-    previous: sp.Basic | None = None
-    step: sp.Basic | None = None
-    verdict: Verdict | None = None
-
-    def __bool__(self) -> bool:
-        return self.follows
-
-    @property
-    def explanation(self) -> str:
-        """One sentence, then the failing step's explanation."""
-        if self.follows:
-            return f"Each of the {len(self.steps)} steps follows from the one before."
-        return (f"Step {self.index + 1} does not follow from step {self.index} (taken as "
-                f"the reference): {self.verdict.explanation}")
-
-    def to_text(self) -> str:
-        """A line per checked step, then the failing step's explanation."""
-        lines = []
-        for number, verdict in enumerate(self.verdicts, start=2):
-            mark = "follows" if verdict.equivalent else "does NOT follow"
-            lines.append(f"step {number}: {mark} ({verdict.method})")
-        lines.append(self.explanation)
-        if self.verdict is not None and self.verdict.counterexample is not None:
-            lines.append(f"counterexample: {self.verdict.counterexample}")
-        return "\n".join(lines)
-
-    def to_dict(self) -> dict:
-        """JSON-ready fields; ``index`` counts from 0."""
-        return {"follows": self.follows, "index": self.index,
-                "explanation": self.explanation,
-                "steps": [sp.sstr(s) for s in self.steps],
-                "verdicts": [v.to_dict() for v in self.verdicts]}
-
-    def _repr_latex_(self) -> str:
-        """The steps one per row, each marked whether it follows from the one before."""
-        rows = []
-        for number, step in enumerate(self.steps, start=1):
-            if number == 1:
-                mark = r"\text{given}"
-            else:
-                follows = self.verdicts[number - 2].equivalent if number - 2 < len(
-                    self.verdicts) else None
-                mark = {True: r"\text{follows}", False: r"\text{does not follow}",
-                        None: r"\text{not checked}"}[follows]
-            rows.append(f"{number}.\\ & {_latex(step)} & {mark}")
-        return "$\\displaystyle \\begin{array}{rll} " + r" \\ ".join(rows) + r" \end{array}$"
-
-    def _repr_markdown_(self) -> str:
-        lines = []
-        for number, step in enumerate(self.steps, start=1):
-            mark = ""
-            if self.index is not None and number - 1 == self.index:
-                mark = " ← does not follow"
-            lines.append(f"{number}. $ {_latex(step)} ${mark}")
-        return "\n".join(lines) + f"\n\n{self.explanation}"
 
 
 # --------------------------------------------------------------------------- options
@@ -466,10 +236,6 @@ class _Reference:
 
 
 def _sdof(model):
-    from .body import FreeBody
-    from .models import StandardModel
-    from .sdof import SDOF
-
     if isinstance(model, SDOF):
         return model
     if isinstance(model, StandardModel):
@@ -484,10 +250,6 @@ def _sdof(model):
 
 
 def _is_model(value) -> bool:
-    from .body import FreeBody
-    from .models import StandardModel
-    from .sdof import SDOF
-
     return isinstance(value, (SDOF, FreeBody, StandardModel)) or callable(
         getattr(value, "free_body", None))
 
@@ -495,7 +257,6 @@ def _is_model(value) -> bool:
 def _model_reference(model, name: str, x0=None, v0=None, case=None) -> _Reference:
     if not isinstance(name, str) or name not in QUANTITIES:
         raise SymvibTypeError(f"quantity must be one of {', '.join(QUANTITIES)}; got {name!r}")
-    from .free import case_model
 
     sdof = _sdof(model)
     case = None if case is None else as_case(case)
@@ -538,7 +299,6 @@ def _model_reference(model, name: str, x0=None, v0=None, case=None) -> _Referenc
 
 
 def _model_definitions(sdof, case) -> tuple:
-    from .symbols import omega_d, omega_n, r, zeta
     out = [(zeta, sdof.damping_ratio), (omega_n, sdof.natural_frequency)] \
         if not sdof.stiffness.is_zero else []
     if out:
@@ -716,7 +476,7 @@ def _decide(expr, reference, decimals, latex, ref, *, timeout, tolerance, domain
     job = Job(placed, reference, timeout, decimals=holders, unplaced=unplaced,
               tolerance=tolerance, domain=domain, case=case, definitions=definitions,
               ode=ode, initial=ref.initial)
-    outcome: Outcome = _sandbox.run(compare, job, timeout=timeout)
+    outcome: Outcome = sandbox.run(compare, job, timeout=timeout)
     counterexample = None if outcome.point is None else Counterexample(
         outcome.point, outcome.candidate_value, outcome.reference_value)
     return Verdict(outcome.equivalent, outcome.method, outcome.explanation, counterexample,
@@ -801,110 +561,3 @@ def _read_step(step, previous: list, options: dict) -> sp.Basic:
                              coordinate=sorted(coordinates) or None)
         return match_names(expr, symbols, _assumptions(options.get("assumptions")))
     return match_names(as_basic(step, "step"), symbols, {})
-
-
-# --------------------------------------------------------------------------- command
-
-def run_check_command(candidate: str | None, reference: str | None, *, model_path=None,
-                      quantity: str | None = None, steps_path=None, fmt: str = "text",
-                      x0: str | None = None, v0: str | None = None, case: str | None = None,
-                      timeout: float = DEFAULT_TIMEOUT) -> tuple[str, int]:
-    """Run ``symvib check`` and return ``(output, exit status)``.
-
-    Parameters
-    ----------
-    candidate : str or None
-        The answer as text or LaTeX (None with ``steps_path``).
-    reference : str or None
-        The right result as text or LaTeX; or None with ``model_path`` and
-        ``quantity``.
-    model_path : str, optional
-        A model file (``.toml``, read by :func:`symvib.modelfile.load_model`) or
-        the name of a standard model (``damped``, ``forced``, ...).
-    quantity : str, optional
-        With a model: one of :data:`QUANTITIES`.
-    steps_path : str, optional
-        A file with one step of a derivation per line (blank lines and lines
-        starting with ``#`` or ``%`` are skipped); checked with :func:`check_steps`.
-    fmt : {"text", "json"}
-    x0, v0, case : str, optional
-        Initial conditions and damping case of a model's response.
-    timeout : float
-        Seconds per check.
-
-    Returns
-    -------
-    (str, int)
-        The report, and 0 if equivalent (every step follows), 1 if not.
-
-    Raises
-    ------
-    SymvibError
-        For bad input (the command prints it and exits with status 2).
-
-    Examples
-    --------
-    >>> text, status = run_check_command("sqrt(k/m)", None, model_path="damped",
-    ...                                  quantity="natural_frequency")
-    >>> status, text.splitlines()[0]
-    (0, 'equivalent (exact)')
-    """
-    if fmt not in ("text", "json"):
-        raise SymvibTypeError(f"format must be 'text' or 'json', got {fmt!r}")
-    if steps_path is not None:
-        if candidate is not None:
-            raise SymvibTypeError("give either a candidate or a steps file, not both")
-        if reference is not None or model_path is not None:
-            raise SymvibTypeError("a steps file is checked on its own: drop the reference "
-                                  "and --model")
-        result = check_steps(_read_steps(steps_path), timeout=timeout)
-        output = result.to_text() if fmt == "text" else json.dumps(result.to_dict(), indent=2)
-        return output, 0 if result.follows else 1
-    if candidate is None:
-        raise SymvibTypeError("give the candidate answer to check")
-    if model_path is not None:
-        if reference is not None:
-            raise SymvibTypeError("give either a reference or --model with --quantity, not both")
-        if quantity is None:
-            raise SymvibTypeError(f"--model needs --quantity, one of {', '.join(QUANTITIES)}")
-        model, initial = _load_model(model_path)
-        x0 = x0 if x0 is not None else initial[0]
-        v0 = v0 if v0 is not None else initial[1]
-        verdict = check(candidate, model, quantity=quantity, x0=x0, v0=v0, case=case,
-                        timeout=timeout)
-    else:
-        if reference is None:
-            raise SymvibTypeError("give a reference, or --model with --quantity")
-        if quantity is not None or x0 is not None or v0 is not None:
-            raise SymvibTypeError("--quantity, --x0 and --v0 go with --model")
-        verdict = check(candidate, reference, case=case, timeout=timeout)
-    output = verdict.to_text() if fmt == "text" else json.dumps(verdict.to_dict(), indent=2)
-    return output, 0 if verdict.equivalent else 1
-
-
-def _read_steps(path) -> list[str]:
-    try:
-        with open(path, encoding="utf-8") as handle:
-            text = handle.read(256 * 1024 + 1)
-    except OSError as error:
-        raise SymvibTypeError(f"cannot read the steps file {str(path)!r}: "
-                              f"{error.strerror or error}") from None
-    if len(text) > 256 * 1024:
-        raise SymvibTypeError(f"the steps file {str(path)!r} is larger than 256 KiB")
-    return [line.strip() for line in text.splitlines()
-            if line.strip() and not line.lstrip().startswith(("#", "%"))]
-
-
-def _load_model(path):
-    """The model and its file's initial conditions: a ``.toml`` file or a standard name."""
-    text = str(path)
-    if text.endswith(".toml"):
-        from .modelfile import load_model
-
-        model = load_model(path)
-        values = model.values if model.substitute else {}
-        initial = tuple(None if v is None else v.subs(values) for v in (model.x0, model.v0))
-        return model, initial
-    from .models import get_model
-
-    return get_model(text), (None, None)

@@ -4,7 +4,7 @@
 simplification can take unbounded time on some inputs; a thread cannot be
 stopped, but a process can. So every comparison runs here:
 
-* one worker process (``python -m symvib._sandbox``), started on first use and
+* one worker process (``python -m symvib.checking.sandbox``), started on first use and
   reused, so a check costs a round trip through a pipe rather than a start-up;
 * its limits are set inside it: address space (``RLIMIT_AS``, start-up size
   plus :data:`MEMORY_BUDGET`), CPU seconds per job (``RLIMIT_CPU``), no file
@@ -26,6 +26,7 @@ sampling before the hard limit is reached.
 from __future__ import annotations
 
 import contextlib
+import importlib
 import math
 import os
 import pickle
@@ -37,9 +38,10 @@ import sys
 import threading
 import time
 
-from .errors import CheckTimeout, SymvibError
+from ..errors import CheckTimeout, SymvibError
+from .budget import OutOfTime
 
-__all__ = ["run", "budget", "expired", "OutOfTime", "MEMORY_BUDGET", "shutdown"]
+__all__ = ["run", "shutdown", "MEMORY_BUDGET"]
 
 #: Bytes of address space a job may use beyond the worker's size at start-up.
 MEMORY_BUDGET = 1 << 30
@@ -49,70 +51,6 @@ START_TIMEOUT = 60.0
 GRACE = 0.3
 
 _HEADER = struct.Struct("!Q")
-
-
-class OutOfTime(Exception):
-    """Raised inside the worker when a :func:`budget` runs out (internal)."""
-
-
-_deadlines: list[float] = []
-
-
-def _alarm(_signum, _frame):
-    raise OutOfTime
-
-
-def expired() -> bool:
-    """Whether the innermost running :func:`budget` has run out."""
-    return bool(_deadlines) and _deadlines[-1] <= time.monotonic()
-
-
-@contextlib.contextmanager
-def budget(seconds: float):
-    """Interrupt the block with :class:`OutOfTime` after ``seconds`` (main thread, POSIX).
-
-    Budgets nest: an inner one never outlasts the outer, and when the outer
-    has run out by the time the inner block ends, :class:`OutOfTime` is raised
-    there. Pure-Python work is interrupted between bytecodes; a long call into
-    C finishes first. Where ``SIGALRM`` is unavailable, or off the main thread,
-    the block runs unbounded (the worker's hard limit still applies).
-
-    Examples
-    --------
-    >>> import time
-    >>> try:
-    ...     with budget(0.05):
-    ...         time.sleep(1)
-    ... except OutOfTime:
-    ...     print("stopped")
-    stopped
-    """
-    usable = (hasattr(signal, "setitimer")
-              and threading.current_thread() is threading.main_thread())
-    if not usable:
-        yield
-        return
-    now = time.monotonic()
-    deadline = now + max(seconds, 0.0)
-    if _deadlines:
-        deadline = min(deadline, _deadlines[-1])
-    if deadline <= now:
-        raise OutOfTime
-    previous = signal.signal(signal.SIGALRM, _alarm) if not _deadlines else None
-    _deadlines.append(deadline)
-    signal.setitimer(signal.ITIMER_REAL, deadline - now)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        _deadlines.pop()
-        if _deadlines:
-            left = _deadlines[-1] - time.monotonic()
-            if left <= 0:
-                raise OutOfTime
-            signal.setitimer(signal.ITIMER_REAL, left)
-        else:
-            signal.signal(signal.SIGALRM, previous)
 
 
 # --------------------------------------------------------------------------- parent side
@@ -138,14 +76,14 @@ def _read(stream):
 class _Worker:
     """The worker process, its pipe and a thread that reads its answers."""
 
-    def __init__(self) -> None:
+    def __init__(self, preload: str) -> None:
         env = dict(os.environ)
         env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
         env["PYTHONDONTWRITEBYTECODE"] = "1"
         for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
             env[name] = "1"
         self.process = subprocess.Popen(
-            [sys.executable, "-m", "symvib._sandbox"],
+            [sys.executable, "-m", "symvib.checking.sandbox", preload],
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
             env=env, close_fds=True,
         )
@@ -227,7 +165,7 @@ def run(function, *args, timeout: float):
     global _worker
     with _lock:
         if _worker is None or not _worker.alive():
-            _worker = _Worker()
+            _worker = _Worker(function.__module__)
         worker = _worker
         start = time.perf_counter()
         try:
@@ -263,8 +201,6 @@ def run(function, *args, timeout: float):
 
 def _rebuild(module: str, name: str, message: str) -> Exception:
     """The worker's exception, as its own class when that is a symvib error."""
-    import importlib
-
     cls = None
     with contextlib.suppress(Exception):
         cls = getattr(importlib.import_module(module), name)
@@ -320,14 +256,13 @@ def _set_cpu_limit(timeout: float) -> None:
     _limit(resource, "RLIMIT_CPU", int(math.ceil(used + timeout)) + 1)
 
 
-def _serve() -> None:
-    """The worker's loop: read (function, args, timeout), answer, until stdin closes."""
+def _serve(preload: str) -> None:
+    """The worker's loop: import ``preload``, then read (function, args, timeout), answer, until stdin closes."""
     inbox = sys.stdin.buffer
     outbox = os.fdopen(os.dup(sys.stdout.fileno()), "wb")
     os.dup2(sys.stderr.fileno(), sys.stdout.fileno())     # stray prints cannot corrupt answers
     sys.dont_write_bytecode = True
-    import symvib.check  # noqa: F401  (import everything a check needs before the limits)
-
+    importlib.import_module(preload)   # everything a job needs, before the limits
     _set_static_limits()
     _write(outbox, ("ready", os.getpid()))
     while True:
@@ -353,7 +288,7 @@ def _serve() -> None:
                                       f"the result could not be sent back: {error}")))
 
 
-if __name__ == "__main__":       # run as ``python -m symvib._sandbox``: serve as the module
-    from symvib._sandbox import _serve as serve     # one OutOfTime class, not a __main__ copy
+if __name__ == "__main__":       # run as ``python -m symvib.checking.sandbox``: serve as the module
+    from symvib.checking.sandbox import _serve as serve     # one module, not a __main__ copy
 
-    serve()
+    serve(sys.argv[1])

@@ -1,7 +1,7 @@
 """Decide whether a candidate equals a reference, and say how it differs.
 
 This is the part of :func:`symvib.check` that runs in the worker process of
-:mod:`symvib._sandbox`. It receives a :class:`Job` -- candidate and reference
+:mod:`symvib.checking.sandbox`. It receives a :class:`Job` -- candidate and reference
 already parsed, their names matched -- and returns an :class:`Outcome`:
 
 1. *shapes*: a value against a value; ``x(t) = ...`` or ``X k/F0 = ...`` against
@@ -12,11 +12,11 @@ already parsed, their names matched -- and returns an :class:`Outcome`:
    symbols (ζ, ωn, ωd, r, c_c) are written in m, c, k when the other side uses
    those;
 3. *exact*: simplification of the difference under those assumptions, within a
-   share of the time limit (:func:`symvib._sandbox.budget`);
+   share of the time limit (:func:`symvib.checking.budget.budget`);
 4. *numeric*: otherwise, values at random points of the physical domain,
-   evaluated to 40 digits (:mod:`symvib._domain`);
+   evaluated to 40 digits (:mod:`symvib.checking.domain`);
 5. *diagnosis*: when they differ, the mistake a student most likely made
-   (:mod:`symvib._diagnose`).
+   (:mod:`symvib.checking.diagnose`).
 """
 
 from __future__ import annotations
@@ -27,15 +27,15 @@ from dataclasses import replace
 import mpmath
 import sympy as sp
 
-from ._diagnose import diagnose, explain
-from ._domain import (
+from .diagnose import diagnose, explain
+from .domain import (
     DIGITS, DISPLAY, EXACT, UNDEFINED, Context, Job, Outcome, Sides, Tolerance,
     align_definitions, as_sympy, definitions_text, differs, domain_text, draw_sample, evaluate,
     is_monomial, join, nested_context, number_text, physical, point_pairs, point_text, show,
 )
-from ._sandbox import OutOfTime, budget
-from ._verify import is_identically_zero
-from .symbols import t as time_symbol
+from .budget import OutOfTime, budget
+from .._verify import is_identically_zero
+from ..symbols import t as time_symbol
 
 __all__ = ["compare"]
 

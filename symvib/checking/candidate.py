@@ -4,7 +4,7 @@
   reference's symbols, so each name takes the reference's assumptions; a ``±``
   (``\\pm``, ``+/-``) gives the two cases as a tuple;
 * the decimals the student typed are found, with the half unit of their last
-  digit, for the tolerance policy (:class:`symvib._domain.Tolerance`);
+  digit, for the tolerance policy (:class:`symvib.checking.domain.Tolerance`);
 * a Python function is called with the reference's symbols, its ``math`` and
   ``numpy`` functions mapped to SymPy's, and shown with latexify-py;
 * names the reference spells differently are matched: ``x0`` to ``x_0``,
@@ -20,11 +20,11 @@ import types
 
 import sympy as sp
 
-from ._domain import substitute
-from ._sympify import sympify_strict
-from .errors import SymvibError, SymvibTypeError
-from .parsing import parse
-from .symbols import omega, omega_d, omega_n, zeta
+from .domain import substitute
+from .._sympify import sympify_strict
+from ..errors import SymvibError, SymvibTypeError
+from ..parsing import parse
+from ..symbols import omega, omega_d, omega_n, zeta
 
 __all__ = ["read_candidate", "read_text", "as_basic", "names_of", "match_names",
            "with_assumptions", "place_decimals"]

@@ -16,12 +16,12 @@ from dataclasses import dataclass
 import mpmath
 import sympy as sp
 
-from ._domain import (
+from .domain import (
     DIAGNOSIS_POINTS, DIGITS, EXACT, Context, Points, Sides, brief, defined_label, differs,
     evaluate, is_monomial, is_real, join, number_text, point_text, show, textbook, to_mpf,
 )
-from ._sandbox import OutOfTime, budget
-from .symbols import t as time_symbol
+from .budget import OutOfTime, budget
+from ..symbols import t as time_symbol
 
 __all__ = ["Finding", "diagnose", "explain"]
 

@@ -1,0 +1,16 @@
+"""Checking hand derivations: candidate reading, domain and sampling, comparison, diagnosis.
+
+The pipeline, one module a stage: :mod:`.candidate` reads the student's answer
+(text, LaTeX, SymPy or a function) with the reference's symbols;
+:mod:`.domain` draws the sample points of the physical domain;
+:mod:`.compare` decides, exactly first and then numerically, under the time
+:mod:`.budget` of the worker process that :mod:`.sandbox` runs;
+:mod:`.diagnose` names the mistake; :mod:`.verdict` holds the answer;
+:mod:`.checker` is the public entry, :func:`check` and :func:`check_steps`.
+"""
+
+from .checker import DEFAULT_TIMEOUT, QUANTITIES, check, check_steps, reference_quantity
+from .verdict import Counterexample, StepsVerdict, Verdict
+
+__all__ = ["check", "check_steps", "reference_quantity", "Verdict", "StepsVerdict",
+           "Counterexample", "QUANTITIES", "DEFAULT_TIMEOUT"]
