@@ -1,9 +1,27 @@
-"""Shared fixtures."""
+"""Shared fixtures, and the ``slow`` marker for the tests a contributor skips while iterating.
+
+``pytest -m "not slow"`` leaves out the notebooks (a Jupyter kernel each), the
+command run as a subprocess, the property-based tests and the PDF compiles;
+CI runs everything.
+"""
 
 import os
 import shutil
+from pathlib import Path
 
 import pytest
+
+#: Test files whose every test is slow: a subprocess, a kernel or many generated examples each.
+SLOW_FILES = {"test_notebooks.py", "test_cli.py"}
+SLOW_SUFFIX = "_properties.py"
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        name = Path(str(item.fspath)).name
+        if name in SLOW_FILES or name.endswith(SLOW_SUFFIX) or "pdflatex" in getattr(
+                item, "fixturenames", ()):
+            item.add_marker(pytest.mark.slow)
 
 
 @pytest.fixture
