@@ -26,6 +26,7 @@ in ascending order: never a silently chosen root.
 from __future__ import annotations
 
 import functools
+import itertools
 import math
 
 import mpmath
@@ -384,7 +385,7 @@ def _scan(value, slope, is_root, grid, depth: int = 0) -> list:
     roots, or a root where it touches zero)."""
     values = [value(point) for point in grid]
     roots = [point for point, v in zip(grid, values) if v == 0]
-    for i, (a, b) in enumerate(zip(grid, grid[1:])):
+    for i, (a, b) in enumerate(itertools.pairwise(grid)):
         fa, fb = values[i], values[i + 1]
         if fa is not None and fb is not None and fa * fb < 0:
             root = _refine(value, a, b)
@@ -442,8 +443,9 @@ def _numeric_solutions(f, d, x, low, high, shown):
         for root in _numeric_candidates(value, slope, is_root, _grid(lo, hi)):
             number = sp.Float(root, DIGITS)
             if not is_root(root):
-                rejected.append((number, "a sign change without a root (a discontinuity): "
-                                         f"the residual is {mpmath.nstr(abs(value(root)), 3)}"))
+                residual = mpmath.nstr(abs(value(root)), 3)
+                reason = f"a sign change without a root (a discontinuity): the residual is {residual}"
+                rejected.append((number, reason))
             elif x.is_integer and abs(root - mpmath.nint(root)) > RESIDUAL * (1 + abs(root)):
                 rejected.append((number, f"not integer ({x} is declared integer)"))
             elif x.is_nonzero and root == 0:

@@ -3,6 +3,7 @@ checked against an answer derived here independently (by hand, or by mpmath and
 scipy at a stated tolerance), and every refusal with its message."""
 
 import math
+import threading
 import time
 
 import mpmath
@@ -11,12 +12,24 @@ import scipy.optimize
 import sympy as sp
 
 from symvib import (
-    SDOF, FreeBody, ModelError, SymvibTypeError, VerificationError, coordinate,
-    damping_ratio_from_decrement, displacement_transmissibility, logarithmic_decrement,
-    magnification_factor, spring, stiffness,
+    SDOF,
+    FreeBody,
+    ModelError,
+    SymvibTypeError,
+    VerificationError,
+    coordinate,
+    damping_ratio_from_decrement,
+    displacement_transmissibility,
+    logarithmic_decrement,
+    magnification_factor,
+    spring,
+    stiffness,
 )
 from symvib.design import (
-    DIGITS, IndeterminateSolutionError, NoSolutionError, solve_design,
+    DIGITS,
+    IndeterminateSolutionError,
+    NoSolutionError,
+    solve_design,
 )
 
 m, w, k, k1, k2 = sp.symbols("m omega k k1 k2", positive=True)
@@ -384,3 +397,15 @@ def test_a_slow_exact_route_gives_way_to_the_numeric_one(monkeypatch):
     monkeypatch.setattr(sp, "solveset", slow)
     (solution,) = solve_design(sp.sqrt(x) - 3, x, interval=(0, 20), time_limit=0.2)
     assert abs(solution - 9) < sp.Float(10) ** -(DIGITS - 2)
+
+
+def test_off_the_main_thread_the_exact_route_still_runs():
+    """budget() cannot use SIGALRM off the main thread; the degree and size limits bound
+    the work there, and the answer is the same."""
+    results = []
+    condition = sp.Eq(magnification_factor(r, 0.1), 3)
+    worker = threading.Thread(target=lambda: results.append(solve_design(condition, r)))
+    worker.start()
+    worker.join(timeout=120)
+    assert not worker.is_alive()
+    assert results == [solve_design(condition, r)]
