@@ -62,6 +62,8 @@ from .excitation import (
     step_response,
 )
 from .numeric import Evaluator, evaluator
+from . import stiffness
+from .design import IndeterminateSolutionError, NoSolutionError, solve_design
 from .derivation import Derivation, Step, derive
 from .parsing import parse
 from .srepr import from_srepr
@@ -84,6 +86,8 @@ __all__ = [
     "force_transmissibility", "transmissibility_phase", "relative_motion_ratio",
     "relative_motion_phase", "peak_of_transmissibility", "step_response", "impulse_response",
     "duhamel_response",
+    # design and equivalent stiffness
+    "stiffness", "solve_design", "NoSolutionError", "IndeterminateSolutionError",
     # numbers, derivations, text, checking
     "evaluator", "Evaluator", "derive", "Derivation", "Step", "parse", "from_srepr",
     "load_model", "check", "check_steps", "Verdict", "StepsVerdict", "Counterexample",
