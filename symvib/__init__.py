@@ -27,6 +27,7 @@ from .symbols import coordinate, omega, omega_d, omega_n, r, s, t, zeta
 from .forces import Force, damper, harmonic_force, spring, weight
 from .harmonic import HarmonicMotion
 from .body import FreeBody
+from .energy import EnergyModel
 from .damping import DampingCase
 from .sdof import SDOF, natural_frequency_from_deflection
 from .forced import SteadyState
@@ -75,7 +76,7 @@ __all__ = [
     "t", "s", "zeta", "omega_n", "omega_d", "omega", "r", "coordinate",
     "Force", "spring", "damper", "weight", "harmonic_force", "HarmonicMotion",
     # the free body and the linear model
-    "FreeBody", "SDOF", "natural_frequency_from_deflection", "DampingCase",
+    "FreeBody", "EnergyModel", "SDOF", "natural_frequency_from_deflection", "DampingCase",
     # forced response and measurements
     "SteadyState", "magnification_factor", "phase_angle", "unbalance_ratio",
     "magnification_peak", "unbalance_peak",
