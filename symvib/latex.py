@@ -24,22 +24,54 @@ def _coordinates(expr: sp.Basic) -> set:
 
 
 class _Dotted(sp.Symbol):
-    """A displayed derivative such as ẋ: sorts and pretty-prints as ẋ, LaTeX ``\\dot{x}``."""
+    """A displayed derivative such as ẋ or θ̈: prints as the textbook does.
+
+    Its name is the text form (the dots on the letter, before any subscript:
+    ẋ₁, θ̈); its LaTeX is ``\\dot{x}_{1}``, ``\\ddot{\\theta}``.
+    """
+
+    def __new__(cls, base: str, order: int):
+        head = base.split("_", 1)[0]
+        mark = "\u0308" if order == 2 else "\u0307"
+        shown_head = sp.pretty(sp.Symbol(head), use_unicode=True)
+        shown = sp.pretty(sp.Symbol(base), use_unicode=True)
+        if not shown.startswith(shown_head):        # SymPy left the name as it is
+            shown_head = shown
+        obj = super().__new__(cls, shown_head + mark + shown[len(shown_head):])
+        obj._base, obj._order = base, order
+        return obj
+
+    def __getnewargs__(self):
+        return (self._base, self._order)
 
     def _latex(self, printer) -> str:
-        base, mark = self.name[:-1], self.name[-1]
-        accent = "ddot" if mark == "\u0308" else "dot"
-        return f"\\{accent}{{{base}}}"
+        head = self._base.split("_", 1)[0]
+        whole, top = printer._print(sp.Symbol(self._base)), printer._print(sp.Symbol(head))
+        accent = "ddot" if self._order == 2 else "dot"
+        if not whole.startswith(top):
+            return f"\\{accent}{{{whole}}}"
+        return f"\\{accent}{{{top}}}{whole[len(top):]}"
 
 
 def display(expr: sp.Basic) -> sp.Basic:
-    """Replace ``x(t)`` and its time derivatives by the symbols x, ẋ, ẍ for display."""
+    """Replace ``x(t)`` and its time derivatives by the symbols x, ẋ, ẍ for display.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import coordinate
+    >>> theta, x1 = coordinate("theta"), coordinate("x_1")
+    >>> print(sp.latex(display(theta.diff(t, 2))), sp.latex(display(x1.diff(t))))
+    \\ddot{\\theta} \\dot{x}_{1}
+    >>> print(sp.pretty(display(theta.diff(t, 2)), use_unicode=True))
+    θ̈
+    """
     functions = _coordinates(expr)
     mapping = {}
     for f in functions:
         name = f.func.__name__
-        mapping[f.diff(t, 2)] = _Dotted(name + "\u0308")
-        mapping[f.diff(t)] = _Dotted(name + "\u0307")
+        mapping[f.diff(t, 2)] = _Dotted(name, 2)
+        mapping[f.diff(t)] = _Dotted(name, 1)
     shown = expr.xreplace(mapping)
     return shown.xreplace({f: sp.Symbol(f.func.__name__) for f in functions})
 
