@@ -9,10 +9,11 @@ equilibrium position).
 from __future__ import annotations
 
 import sympy as sp
+from sympy.core.function import UndefinedFunction
 
 from .errors import SymvibTypeError
 
-__all__ = ["t", "s", "zeta", "omega_n", "omega_d", "omega", "r", "coordinate", "is_coordinate"]
+__all__ = ["t", "s", "zeta", "omega_n", "omega_d", "omega", "r", "coordinate", "is_coordinate", "is_angular"]
 
 #: Time.
 t = sp.Symbol("t", real=True)
@@ -30,8 +31,16 @@ omega = sp.Symbol("omega", positive=True)
 r = sp.Symbol("r", nonnegative=True)
 
 
-def coordinate(name: str = "x") -> sp.Expr:
+def coordinate(name: str = "x", *, angular: bool = False) -> sp.Expr:
     """Return the coordinate ``name`` as the applied function ``name(t)``.
+
+    Parameters
+    ----------
+    name : str
+        The coordinate's name, an identifier (``x``, ``x_1``, ``theta``).
+    angular : bool
+        True for an angle: a body on it turns, so its derivation speaks of
+        moments, the mass moment of inertia and torsional elements.
 
     Examples
     --------
@@ -40,10 +49,27 @@ def coordinate(name: str = "x") -> sp.Expr:
     x(t)
     >>> x.diff(t, 2)
     Derivative(x(t), (t, 2))
+    >>> is_angular(coordinate("theta", angular=True)), is_angular(x)
+    (True, False)
     """
     if not isinstance(name, str) or not name.isidentifier():
         raise SymvibTypeError(f"coordinate name must be an identifier string, got {name!r}")
+    if not isinstance(angular, bool):
+        raise SymvibTypeError(f"angular must be True or False, got {angular!r}")
+    if angular:
+        return UndefinedFunction(name, angular=True)(t)     # part of its identity: θ(t) ≠ angle θ(t)
     return sp.Function(name)(t)
+
+
+def is_angular(x) -> bool:
+    """Whether the coordinate ``x`` (or an expression of it) is an angle.
+
+    A coordinate is angular when :func:`coordinate` made it so; an expression
+    is angular when every coordinate in it is.
+    """
+    found = [f for f in sp.sympify(x).atoms(sp.core.function.AppliedUndef) if f.args == (t,)] \
+        if isinstance(x, sp.Basic) else []
+    return bool(found) and all(f.func._kwargs.get("angular", False) for f in found)
 
 
 def is_coordinate(x) -> bool:
