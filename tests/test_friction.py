@@ -82,7 +82,7 @@ def _rao():
 
 
 def test_rao_coefficient_of_friction_from_the_decay():
-    """μ = k (x0 - x5)/(4 · 5 · m g) = 0.1132 (Rao, Example 2.?? on Coulomb damping)."""
+    """μ = k (x0 - x5)/(4 · 5 · m g) = 0.1132 (Rao, Mechanical Vibrations, ch. 2, Coulomb damping)."""
     model, friction = _rao()
     assert model.natural_frequency == 5 * sp.pi
     assert model.decay_per_cycle == sp.Rational(18, 1000)
