@@ -340,7 +340,7 @@ class CoulombDamped:
         x = self.coordinate
         if motion.first is None:
             return sp.Eq(x, motion.rest)
-        wn, k, first = self.natural_frequency, self.stiffness, motion.first
+        wn, first = self.natural_frequency, motion.first
         residual = self._residual
         # the first half cycle, from the general state (x0, v0)
         piece = (first.center + (motion.x0 - first.center) * sp.cos(wn * t)

@@ -8,6 +8,7 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 
 from symvib import ModelError, SymvibTypeError, coordinate, t
+from symvib.derivation import Step
 from symvib.friction import (
     MAX_HALF_CYCLES,
     CoulombDamped,
@@ -130,7 +131,7 @@ CASES = [
 def test_each_piece_solves_its_half_cycle_equation(m, k, F, x0, v0):
     """m x'' + k x = -F sign(x') on every half cycle, with the sign x' has there."""
     model = CoulombDamped(m, k, F)
-    pieces, rest = _pieces(model.free_response(x0, v0))
+    pieces, _ = _pieces(model.free_response(x0, v0))
     cycles = model.half_cycles(x0, v0)
     assert len(pieces) == len(cycles)
     for (expr, end), cycle in zip(pieces, cycles):
@@ -357,8 +358,7 @@ def test_steps_rows():
     residual = (m_ * half.diff(t, 2) + k_ * half - F_).subs(wn, sp.sqrt(k_ / m_))
     assert sp.simplify(residual) == 0
     assert rows[5][1] == sp.And(sp.Eq(x.diff(t), 0), sp.Le(sp.Abs(x), F_ / k_))
-    from symvib.derivation import Step
-    assert [Step(*row).title for row in rows][0] == "Equation of motion"
+    assert [Step(*row).title for row in rows] == [row[0] for row in rows]
 
 
 # --- equivalent viscous damping -----------------------------------------------------
