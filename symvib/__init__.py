@@ -2,7 +2,8 @@
 
 The names below follow the data flow: symbols and forces, the free body, the
 linear model and its damping case, the free and forced responses, numbers,
-derivations, parsing and checking. ``symvib.plots`` (matplotlib) loads on
+derivations, parsing and checking. ``symvib.plots`` (matplotlib) and
+``symvib.identify`` (scipy) load on
 first use, so ``import symvib`` imports neither matplotlib nor scipy.
 """
 
@@ -62,6 +63,7 @@ from .excitation import (
     impulse_response,
     step_response,
 )
+from .friction import CoulombDamped, HalfCycle, equivalent_viscous_damping
 from .numeric import Evaluator, evaluator
 from . import stiffness
 from .design import IndeterminateSolutionError, NoSolutionError, solve_design
@@ -87,6 +89,8 @@ __all__ = [
     "force_transmissibility", "transmissibility_phase", "relative_motion_ratio",
     "relative_motion_phase", "peak_of_transmissibility", "step_response", "impulse_response",
     "duhamel_response",
+    # dry friction and equivalent damping
+    "CoulombDamped", "HalfCycle", "equivalent_viscous_damping",
     # design and equivalent stiffness
     "stiffness", "solve_design", "NoSolutionError", "IndeterminateSolutionError",
     # numbers, derivations, text, checking
@@ -102,9 +106,9 @@ __all__ = [
 
 
 def __getattr__(name: str):
-    """Load ``symvib.plots`` on first use, so ``import symvib`` never imports matplotlib."""
-    if name == "plots":
+    """Load ``symvib.plots`` and ``symvib.identify`` on first use (matplotlib, scipy)."""
+    if name in ("plots", "identify"):
         import importlib
 
-        return importlib.import_module(".plots", __name__)
+        return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
