@@ -3,8 +3,8 @@
 The names below follow the data flow: symbols and forces, the free body, the
 linear model and its damping case, the free and forced responses, numbers,
 derivations, parsing and checking. ``symvib.plots`` (matplotlib) and
-``symvib.identify`` (scipy) load on
-first use, so ``import symvib`` imports neither matplotlib nor scipy.
+``symvib.identify`` (scipy) load on first use, so ``import symvib`` imports
+neither matplotlib nor scipy.
 """
 
 from .errors import (
