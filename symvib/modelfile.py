@@ -448,10 +448,13 @@ class _Reader:
         if isinstance(value, dict):
             self.fail(f"[{key}]", f"write each entry as [[{key}]] (an array of tables), "
                                   f"not as one table [{key}]")
-        if not isinstance(value, list) or not all(isinstance(v, dict) for v in value):
+        if not isinstance(value, list):
             self.fail(key, f"expected an array of tables [[{key}]], got {_kind_of(value)}")
         if len(value) > limit:
             self.fail(f"[[{key}]]", f"{len(value)} entries; at most {limit} are accepted")
+        for index, entry in enumerate(value, 1):
+            if not isinstance(entry, dict):
+                self.fail(f"[[{key}]] #{index}", f"expected a table, got {_kind_of(entry)}")
         return value
 
     # expressions
@@ -557,12 +560,23 @@ class _Reader:
             where = f"[symbols] {name}"
             self.check_name(name, where)
             if isinstance(spec, str):
-                spec = {"assume": spec}
+                spec, said = {"assume": spec}, where
+            elif isinstance(spec, dict):
+                said = f"{where} assume"
+            else:
+                self.fail(where, "expected an assumption such as \"positive\" or a table such "
+                                 "as { assume = \"positive\", value = 2 }, got "
+                                 f"{_kind_of(spec)}")
             self.keys(spec, where, (), _SYMBOL_KEYS, what="a symbol")
             assumption = spec.get("assume", "positive")
+            if not isinstance(assumption, str):
+                self.fail(said, f"expected one of {', '.join(ASSUMPTIONS)} (a string), got "
+                                f"{_kind_of(assumption)}")
             if assumption not in ASSUMPTIONS:
-                self.fail(where, f"unknown assumption {assumption!r}; choose one of "
-                                 f"{', '.join(ASSUMPTIONS)}")
+                close = difflib.get_close_matches(assumption, ASSUMPTIONS, n=1)
+                hint = f" (did you mean {close[0]!r}?)" if close else ""
+                self.fail(said, f"unknown assumption {assumption!r}{hint}; choose one of "
+                                f"{', '.join(ASSUMPTIONS)}")
             symbol = sp.Symbol(name, **ASSUMPTIONS[assumption])
             value = self.number(spec["value"], f"{where} value") if "value" in spec else None
             if value is not None:
@@ -597,11 +611,13 @@ class _Reader:
         if "kind" not in raw:
             self.fail(where, f"missing the required key 'kind' (one of {', '.join(KINDS)})")
         kind = raw["kind"]
-        if not isinstance(kind, str) or kind not in KINDS:
-            close = difflib.get_close_matches(kind, KINDS, n=1) if isinstance(kind, str) else []
+        if not isinstance(kind, str):
+            self.fail(f"{where} kind", f"expected one of {', '.join(KINDS)} (a string), got "
+                                       f"{_kind_of(kind)}")
+        if kind not in KINDS:
+            close = difflib.get_close_matches(kind, KINDS, n=1)
             hint = f" (did you mean {close[0]!r}?)" if close else ""
-            shown = repr(kind) if isinstance(kind, str) else _kind_of(kind)
-            self.fail(where, f"unknown kind {shown}{hint}; the kinds are {', '.join(KINDS)}")
+            self.fail(where, f"unknown kind {kind!r}{hint}; the kinds are {', '.join(KINDS)}")
         spec = KINDS[kind]
         where = f"{where} ({kind})"
         optional = (*spec.optional, "label") if spec.labelled else spec.optional
