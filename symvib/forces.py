@@ -13,13 +13,9 @@ import sympy as sp
 
 from ._sympify import sympify_strict
 from .errors import ModelError, SymvibTypeError
-from .symbols import is_coordinate, t
+from .symbols import g, is_coordinate, t
 
 __all__ = ["Force", "Spring", "Damper", "as_force", "spring", "damper", "weight", "harmonic_force"]
-
-#: Standard gravity as a positive symbol; pass a number to ``weight`` for values.
-g = sp.Symbol("g", positive=True)
-
 
 @dataclass(frozen=True)
 class Force:

@@ -25,12 +25,12 @@ from .free import free_response
 from .latex import relation_latex
 from .numeric import model_evaluator
 from .symbols import coordinate as make_coordinate
-from .symbols import is_coordinate, omega_n, s, t, zeta
+from .symbols import g, is_coordinate, omega_n, s, t, zeta
 
 __all__ = ["SDOF", "natural_frequency_from_deflection"]
 
 
-def natural_frequency_from_deflection(delta, g=sp.Symbol("g", positive=True)) -> sp.Expr:
+def natural_frequency_from_deflection(delta, g=g) -> sp.Expr:
     """Return fn = (1/2π) sqrt(g/Δ) from the static deflection Δ (Eq. 13).
 
     Examples

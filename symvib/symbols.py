@@ -12,7 +12,8 @@ import sympy as sp
 
 from .errors import SymvibTypeError
 
-__all__ = ["t", "s", "zeta", "omega_n", "omega_d", "omega", "r", "coordinate", "is_coordinate"]
+__all__ = ["t", "s", "zeta", "omega_n", "omega_d", "omega", "r", "g", "STANDARD_GRAVITY",
+           "coordinate", "is_coordinate"]
 
 #: Time.
 t = sp.Symbol("t", real=True)
@@ -28,6 +29,13 @@ omega_d = sp.Symbol("omega_d", positive=True)
 omega = sp.Symbol("omega", positive=True)
 #: Frequency ratio r = ω/ω_n.
 r = sp.Symbol("r", nonnegative=True)
+#: Gravitational acceleration g: the weight is m g (Eq. 5), the static deflection
+#: Δ = m g/k gives fn = sqrt(g/Δ)/(2π) (Eq. 13). The one g of symvib: the forces,
+#: the standard models and the model files all use this symbol.
+g = sp.Symbol("g", positive=True)
+#: The standard value of g, 9.80665 m/s² exactly (by definition), kept for the units
+#: work (g = 9.80665 m/s² = 386.09 in/s²); nothing substitutes it yet.
+STANDARD_GRAVITY = sp.Rational("9.80665")
 
 
 def coordinate(name: str = "x") -> sp.Expr:
