@@ -26,9 +26,10 @@ from importlib import metadata
 from pathlib import Path
 
 from .checking import DEFAULT_TIMEOUT, QUANTITIES, check, check_steps
+from .checking.candidate import read_text
 from .errors import SymvibError, SymvibTypeError
-from .modelfile import ModelFile, example_path, examples, load_model
-from .models import get_model
+from .modelfile import ModelFile, example_path, load_model
+from .models import MODELS
 
 __all__ = ["main", "COMMANDS"]
 
@@ -74,7 +75,7 @@ def _add_derive(commands) -> None:
                     "free and forced response.")
     d.add_argument("model", nargs="?", default=_DEFAULT_MODEL, metavar="MODEL.toml | NAME",
                    help="a model file, or a shipped example "
-                        f"({', '.join(examples())}); default: {_DEFAULT_MODEL} (Fig. 3)")
+                        f"({', '.join(MODELS)}); default: {_DEFAULT_MODEL} (Fig. 3)")
     d.add_argument("--x0", type=_number, help="initial displacement (a number)")
     d.add_argument("--v0", type=_number, help="initial velocity (a number)")
     output = d.add_mutually_exclusive_group()
@@ -89,7 +90,11 @@ def _add_derive(commands) -> None:
 
 
 def _model(argument: str) -> ModelFile:
-    """The model a ``derive`` argument names: a file, or a shipped example."""
+    """The model a ``MODEL.toml | NAME`` argument names: a file, or a standard model.
+
+    ``derive`` and ``check --model`` both read their argument here, so every name
+    ``symvib models`` lists works in both.
+    """
     path = Path(argument)
     if argument.endswith(".toml") or "/" in argument or os.sep in argument or path.is_file():
         return load_model(path)
@@ -177,10 +182,8 @@ def _add_models(commands) -> None:
 
 
 def _models(_args) -> int:
-    rows = []
-    for name, path in examples().items():
-        model = load_model(path)
-        rows.append((name, model.figure or "-", model.title, str(path)))
+    rows = [(name, entry.figure or "-", entry.title, str(entry.path))
+            for name, entry in MODELS.items()]
     widths = [max(len(row[i]) for row in rows) for i in range(3)]
     for row in rows:
         print("  ".join(f"{cell:<{w}}" for cell, w in zip(row, widths)) + "  " + row[3])
@@ -239,7 +242,9 @@ def _run_check_command(candidate: str | None, reference: str | None, *, model_pa
         ``quantity``.
     model_path : str, optional
         A model file (``.toml``, read by :func:`symvib.modelfile.load_model`) or
-        the name of a standard model (``damped``, ``forced``, ...).
+        the name of a standard model (``damped``, ``harmonic``, ...; see
+        :data:`symvib.models.MODELS`). Its numeric values are substituted into
+        the reference, except for the parameters the candidate writes as symbols.
     quantity : str, optional
         With a model: one of :data:`QUANTITIES`.
     steps_path : str, optional
@@ -286,11 +291,13 @@ def _run_check_command(candidate: str | None, reference: str | None, *, model_pa
             raise SymvibTypeError("give either a reference or --model with --quantity, not both")
         if quantity is None:
             raise SymvibTypeError(f"--model needs --quantity, one of {', '.join(QUANTITIES)}")
-        model, initial = _load_model(model_path)
+        model = _model(str(model_path))
+        keep = _written(candidate, model)
+        initial = model.initial_conditions(keep=keep)
         x0 = x0 if x0 is not None else initial[0]
         v0 = v0 if v0 is not None else initial[1]
-        verdict = check(candidate, model, quantity=quantity, x0=x0, v0=v0, case=case,
-                        timeout=timeout)
+        verdict = check(candidate, model.free_body(keep=keep), quantity=quantity, x0=x0,
+                        v0=v0, case=case, timeout=timeout)
     else:
         if reference is None:
             raise SymvibTypeError("give a reference, or --model with --quantity")
@@ -314,15 +321,22 @@ def _read_steps(path) -> list[str]:
             if line.strip() and not line.lstrip().startswith(("#", "%"))]
 
 
-def _load_model(path):
-    """The model and its file's initial conditions: a ``.toml`` file or a standard name."""
-    text = str(path)
-    if text.endswith(".toml"):
-        model = load_model(path)
-        values = model.values if model.substitute else {}
-        initial = tuple(None if v is None else v.subs(values) for v in (model.x0, model.v0))
-        return model, initial
-    return get_model(text), (None, None)
+def _written(candidate: str, model: ModelFile) -> set[str]:
+    """The parameters with numeric values that the candidate writes as symbols.
+
+    A model file's numbers are substituted into the reference, except for these:
+    ``sqrt(k_t/J)`` is compared with the symbolic ωn of a file that gives J and
+    k_t values, ``5`` with the number, ``sqrt(k_t/2)`` with the reference in k_t.
+    """
+    valued = {symbol.name for symbol in model.substituted()}
+    if not valued:
+        return set()
+    try:
+        expr, _ = read_text(candidate, symbols=[p.symbol for p in model.parameters],
+                            coordinate=model.body.x)
+    except SymvibError:          # check() reads it again and says what is wrong with it
+        return set()
+    return {symbol.name for symbol in expr.free_symbols} & valued
 
 
 # --------------------------------------------------------------------------- plot

@@ -47,6 +47,7 @@ import re
 import sys
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
+from functools import partial
 from pathlib import Path
 
 if sys.version_info >= (3, 11):
@@ -156,20 +157,75 @@ class ModelFile:
     x0: sp.Expr | None = None
     v0: sp.Expr | None = None
     substitute: bool = True
-    _initial: tuple = field(default=(None, None), repr=False, compare=False)
+    _assemble: Callable[[Mapping], FreeBody] | None = field(default=None, repr=False,
+                                                             compare=False)
 
     @property
     def values(self) -> dict[sp.Symbol, sp.Expr]:
         """The numeric values the file gives, ``{symbol: value}``."""
         return {p.symbol: p.value for p in self.parameters if p.value is not None}
 
-    def free_body(self, *, substitute: bool | None = None) -> FreeBody:
-        """Return the free body, with the numeric values substituted or not.
+    def substituted(self, *, substitute: bool | None = None, keep=()) -> dict:
+        """Return the values that are substituted: ``{symbol: value}``.
 
-        ``substitute`` defaults to the file's [derive] option.
+        Parameters
+        ----------
+        substitute : bool, optional
+            Substitute the numeric values (default: the file's [derive] option);
+            if false, nothing is substituted.
+        keep : iterable of str or Symbol
+            Parameters kept as symbols even so (by name).
+
+        Examples
+        --------
+        >>> model = load_model(example_path("harmonic"))
+        >>> model.substituted(keep=["k", "m"])
+        {c: 32, F_0: 34, omega: 5}
+        >>> model.substituted(substitute=False)
+        {}
         """
         substitute = self.substitute if substitute is None else substitute
-        return self.numeric_body if substitute else self.body
+        kept = {name if isinstance(name, str) else getattr(name, "name", None) for name in keep}
+        return {symbol: value for symbol, value in self.values.items()
+                if substitute and symbol.name not in kept}
+
+    def free_body(self, *, substitute: bool | None = None, keep=()) -> FreeBody:
+        """Return the free body, with the numeric values substituted or not.
+
+        Parameters
+        ----------
+        substitute : bool, optional
+            Substitute the numeric values (default: the file's [derive] option).
+        keep : iterable of str or Symbol
+            Parameters left as symbols while the others take their values: the
+            body a symbolic answer written in those parameters is compared with.
+
+        Examples
+        --------
+        >>> model = load_model(example_path("harmonic"))
+        >>> model.free_body().equation_of_motion()
+        Eq(4*Derivative(x(t), (t, 2)), -400*x(t) + 34*sin(5*t) - 32*Derivative(x(t), t))
+        >>> model.free_body(keep=["k", "m"]).equation_of_motion()
+        Eq(m*Derivative(x(t), (t, 2)), -k*x(t) + 34*sin(5*t) - 32*Derivative(x(t), t))
+        """
+        values = self.substituted(substitute=substitute, keep=keep)
+        if len(values) == len(self.values) and values:
+            return self.numeric_body
+        if not values or self._assemble is None:
+            return self.body
+        return self._assemble(values)
+
+    def initial_conditions(self, *, substitute: bool | None = None, keep=()) -> tuple:
+        """Return ``(x0, v0)`` from [initial] (None where not given), with the values as for
+        :meth:`free_body`.
+
+        Examples
+        --------
+        >>> load_model(example_path("harmonic")).initial_conditions()
+        (0, 0)
+        """
+        values = self.substituted(substitute=substitute, keep=keep)
+        return tuple(None if v is None else v.xreplace(values) for v in (self.x0, self.v0))
 
     def derive(self, *, substitute: bool | None = None, x0=None, v0=None) -> Derivation:
         """Return :func:`symvib.derive` of the model, step by step.
@@ -194,7 +250,7 @@ class ModelFile:
         [1/10]
         """
         substitute = self.substitute if substitute is None else substitute
-        initial = self._initial if substitute else (self.x0, self.v0)
+        initial = self.initial_conditions(substitute=substitute)
         conditions = {name: value for name, value in
                       (("x0", initial[0] if x0 is None else x0),
                        ("v0", initial[1] if v0 is None else v0)) if value is not None}
@@ -544,11 +600,11 @@ class _Reader:
         x0, v0 = self.initial(data.get("initial", {}))
         substitute = self.derive_options(data.get("derive", {}))
 
-        body = self.assemble(mass, elements, attached, {})
-        numeric = self.assemble(mass, elements, attached, values) if values else body
-        initial = tuple(None if v is None else v.xreplace(values) for v in (x0, v0))
+        assemble = partial(self.assemble, mass, elements, attached)
+        body = assemble({})
+        numeric = assemble(values) if values else body
         return ModelFile(title, figure, self.source, body, numeric, parameters, x0, v0,
-                         substitute, initial)
+                         substitute, assemble)
 
     def symbols(self, data) -> tuple[Parameter, ...]:
         if not isinstance(data, dict):

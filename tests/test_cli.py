@@ -6,8 +6,10 @@ import subprocess
 import sys
 
 import pytest
+import sympy as sp
 
 from symvib import models
+from symvib.cli import main
 from symvib.derivation import derive
 from symvib.modelfile import example_path
 from symvib.srepr import from_srepr
@@ -152,6 +154,106 @@ def test_models_lists_the_shipped_examples():
     assert rows[1][1:3] == ["Fig.", "3"]
     assert "Viscously damped spring-mass system" in done.stdout.splitlines()[1]
     assert [row[-1] for row in rows] == [str(example_path(row[0])) for row in rows]
+
+
+def _in_process(capsys, *args):
+    """``symvib ARGS`` through :func:`symvib.cli.main`: (status, stdout, stderr)."""
+    status = main(list(args))
+    out, err = capsys.readouterr()
+    return status, out, err
+
+
+def test_every_listed_model_works_in_every_subcommand(capsys):
+    """Each name `symvib models` lists is a name `symvib derive` and `symvib check --model`
+    take (once, `harmonic` was listed but refused by check): one registry."""
+    status, out, err = _in_process(capsys, "models")
+    names = [line.split()[0] for line in out.splitlines()]
+    assert status == 0 and err == "" and names == list(models.MODELS)
+    for name in names:
+        entry = models.get_model(name)
+        status, out, err = _in_process(capsys, "derive", name)
+        assert (status, err) == (0, ""), name
+        assert out.startswith(f"{entry.title} ({entry.figure})\n\n")
+        omega_n = sp.sstr(entry.build().sdof().natural_frequency)           # Eq. 7
+        for candidate, verdict in ((omega_n, 0), (f"2*({omega_n})", 1)):
+            status, out, err = _in_process(capsys, "check", candidate, "--model", name,
+                                           "--quantity", "natural_frequency")
+            assert (status, err) == (verdict, ""), (name, candidate, out, err)
+
+
+TORSION = """
+[model]
+title = "Disc on a shaft"
+coordinate = "theta"
+mass = "J"
+
+[symbols]
+J = { value = 2, unit = "kg m^2" }
+k_t = { value = 50, unit = "N m/rad" }
+
+[[forces]]
+kind = "force"
+expr = "-k_t*theta"
+
+[initial]
+x0 = "1/100"
+v0 = 0
+"""
+
+
+@pytest.mark.parametrize("candidate, quantity, status", [
+    ("sqrt(k_t/J)", "natural_frequency", 0),       # the symbolic answer, in the declared names
+    (r"\sqrt{\frac{k_t}{J}}", "natural_frequency", 0),
+    ("5", "natural_frequency", 0),                 # the number
+    ("sqrt(k_t/2)", "natural_frequency", 0),       # half and half
+    ("sqrt(J/k_t)", "natural_frequency", 1),
+    ("sqrt(2*k_t/J)", "natural_frequency", 1),
+    ("k_t/10", "natural_frequency", 1),            # right at the file's numbers, wrong in k_t
+    ("6", "natural_frequency", 1),
+    ("2*pi*sqrt(J/k_t)", "period", 0),             # Eq. 11
+    ("1/100*cos(sqrt(k_t/J)*t)", "free_response", 0),     # Eq. 10, x0 from the file
+    ("1/100*cos(5*t)", "free_response", 0),
+    ("1/100*cos(sqrt(k_t/J)*t) + sin(t)", "free_response", 1),
+])
+def test_check_with_a_numeric_model_file_takes_symbolic_answers(candidate, quantity, status,
+                                                              tmp_path, capsys):
+    """Issue 14: with a file whose symbols have values, an answer written in the declared
+    symbols is compared with the reference in those symbols (the file's values for the
+    rest), not refused because "the reference does not contain J, k_t"."""
+    path = write(tmp_path, TORSION)
+    got, out, err = _in_process(capsys, "check", candidate, "--model", path,
+                                "--quantity", quantity)
+    assert (got, err) == (status, ""), out
+    assert "which the reference does not" not in out
+
+
+@pytest.mark.parametrize("candidate, status", [
+    ("F_0/sqrt((k - m*omega^2)^2 + (c*omega)^2)", 0),      # Eq. 31, symbolic
+    ("F_0/sqrt((400 - 4*omega^2)^2 + (32*omega)^2)", 0),
+    ("0.1", 0),
+    ("1/10", 0),
+    ("F_0/sqrt((k - m*omega^2)^2)", 1),
+    ("0.2", 1),
+])
+def test_check_the_harmonic_example_symbolically_and_with_numbers(candidate, status, capsys):
+    """Eq. 31 for the shipped harmonic example (X = 1/10 m): the formula or the number."""
+    got, out, err = _in_process(capsys, "check", candidate, "--model", "harmonic",
+                                "--quantity", "steady_state_amplitude")
+    assert (got, err) == (status, ""), out
+
+
+@pytest.mark.parametrize("args, message", [
+    (("derive", "harmonik"), "symvib: error: no model file or shipped example named "
+     "'harmonik'; the examples are undamped, damped, forced, harmonic, unbalance "
+     "(see symvib models)\n"),
+    (("check", "1", "--model", "harmonik", "--quantity", "period"),
+     "symvib: error: no model file or shipped example named 'harmonik'; the examples are "
+     "undamped, damped, forced, harmonic, unbalance (see symvib models)\n"),
+    (("check", "1", "--model", "no/such.toml", "--quantity", "period"),
+     "symvib: error: cannot read the model file 'no/such.toml': No such file or directory\n"),
+])
+def test_an_unknown_model_name_is_one_line_exit_2(args, message, capsys):
+    assert _in_process(capsys, *args) == (2, "", message)
 
 
 @pytest.mark.parametrize("args, expected", [

@@ -5,7 +5,7 @@ import json
 import pytest
 import sympy as sp
 
-from symvib import SDOF, DampingCase, models, omega_n, t, zeta
+from symvib import SDOF, DampingCase, models, omega_n, spring, t, zeta
 from symvib.derivation import Derivation, Step, derive
 from symvib.errors import SymvibTypeError
 from symvib.srepr import from_srepr
@@ -115,7 +115,7 @@ def test_each_step_is_verified_before_it_is_recorded(monkeypatch):
     from symvib.body import FreeBody
     from symvib.errors import VerificationError
 
-    wrong = FreeBody(m, x, [models.spring(2 * k, x)])
+    wrong = FreeBody(m, x, [spring(2 * k, x)])
     monkeypatch.setattr(FreeBody, "about_equilibrium", lambda self: wrong)
     with pytest.raises(VerificationError, match="Measured from static equilibrium"):
         derive(models.undamped())

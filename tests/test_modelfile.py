@@ -16,7 +16,7 @@ from symvib.parsing import parse
 from symvib.srepr import from_srepr
 
 x = coordinate("x")
-m, c, k, g, F0, w, Y, e, M = sp.symbols("m c k g F_0 omega Y e M", positive=True)
+m, c, k, g, F0, w, Y, e, M, Delta = sp.symbols("m c k g F_0 omega Y e M Delta", positive=True)
 cn = sp.Symbol("c", nonnegative=True)          # c in HEAD
 
 HEAD = """
@@ -36,15 +36,22 @@ def model(text: str, source: str = "m.toml") -> ModelFile:
 
 # --------------------------------------------------------------------------- shipped examples
 
-@pytest.mark.parametrize("name", list(models.MODELS))
-def test_each_example_file_builds_the_seed_model(name):
-    """Figs. 2, 3, 7, 10: the shipped file builds the FreeBody of symvib.models, exactly."""
-    entry = models.get_model(name)
+@pytest.mark.parametrize("name, expected", [
+    ("undamped", FreeBody(m, x, [weight(m, g), spring(k, x, offset=Delta)])),
+    ("damped", FreeBody(m, x, [weight(m, g), spring(k, x, offset=Delta), damper(c, x)])),
+    ("forced", FreeBody(m, x, [spring(k, x), damper(c, x), harmonic_force(F0, w)])),
+    ("unbalance", FreeBody(M - m, x, [spring(k, x), damper(c, x)],
+                           attached=[(m, x + e * sp.sin(w * t))])),
+])
+def test_each_symbolic_example_file_builds_the_seed_model(name, expected):
+    """Figs. 2, 3, 7, 10 (Eqs. 5, 16, 29, 37): the shipped file builds the lecture note's
+    FreeBody exactly, with no numbers; symvib.models reads the same file."""
     loaded = load_model(example_path(name))
-    assert loaded.body == entry.build()
-    assert loaded.body.equation_of_motion() == entry.build().equation_of_motion()
-    assert (loaded.title, loaded.figure) == (entry.title, entry.figure)
+    assert loaded.body == expected == models.get_model(name).build()
+    assert (loaded.title, loaded.figure) == (models.get_model(name).title,
+                                             models.get_model(name).figure)
     assert loaded.numeric_body == loaded.body and loaded.values == {}
+    assert loaded.free_body(keep=["m"]) is loaded.body
 
 
 def test_harmonic_example_is_a_numeric_spring_mass_damper():
@@ -191,6 +198,27 @@ def test_substitute_false_keeps_the_symbols():
     assert loaded.derive()[1].relation == sp.Eq(m * x.diff(t, 2), -k * x)
     assert loaded.derive(substitute=True)[1].relation == sp.Eq(2 * x.diff(t, 2), -k * x)
     assert r"\section*{Parameters} (kept as symbols)" in loaded.to_document()
+
+
+def test_keep_leaves_the_named_parameters_symbolic_and_substitutes_the_rest():
+    """free_body(keep=...): the body a symbolic answer in those parameters is compared with;
+    the initial conditions take the same values."""
+    text = (HEAD.replace('m = "positive"', 'm = { value = 2 }')
+            .replace('k = "positive"', 'k = { value = 50 }') + SPRING
+            + '[initial]\nx0 = "k/1000"\nv0 = "m"\n')
+    loaded = model(text)
+    kp = sp.Symbol("k", positive=True)
+    assert loaded.substituted() == {m: 2, kp: 50}
+    assert loaded.substituted(keep=["k"]) == loaded.substituted(keep=[kp]) == {m: 2}
+    assert loaded.substituted(substitute=False, keep=["k"]) == {}
+    assert loaded.free_body() is loaded.numeric_body
+    assert loaded.free_body(keep=["m", "k"]) is loaded.body
+    assert loaded.free_body(keep=["k"]) == FreeBody(2, x, [spring(kp, x)])
+    assert loaded.free_body(keep=["m"]) == FreeBody(m, x, [spring(50, x)])
+    assert loaded.free_body(keep=["zz", "m"]) == FreeBody(m, x, [spring(50, x)])
+    assert loaded.initial_conditions() == (sp.Rational(1, 20), 2)
+    assert loaded.initial_conditions(keep=["k"]) == (kp / 1000, 2)
+    assert loaded.initial_conditions(substitute=False) == (kp / 1000, m)
 
 
 def test_the_document_lists_the_parameters_and_the_title():

@@ -1,28 +1,45 @@
-"""The seed's standard systems (Figs. 2, 3, 7, 10): each builds a FreeBody whose
-linear model is the seed's equation (Eqs. 6, 16, 29, 37)."""
+"""The lecture note's standard systems (Figs. 2, 3, 7, 10): one registry, the shipped model
+files; each builds the FreeBody whose linear model is the lecture note's equation
+(Eqs. 6, 16, 29, 37)."""
 
 import pytest
 import sympy as sp
 
-from symvib import SDOF, FreeBody, ModelError, SymvibTypeError, coordinate, t
+from symvib import (SDOF, FreeBody, ModelError, SymvibTypeError, coordinate, damper,
+                    harmonic_force, models, spring, t, weight)
+from symvib.forces import g as forces_g
+from symvib.modelfile import examples, load_model
 from symvib.models import MODELS, StandardModel, get_model
+from symvib.symbols import STANDARD_GRAVITY, g
 
 x = coordinate("x")
-m, c, k, g, Delta, F0, w, M, e = sp.symbols("m c k g Delta F_0 omega M e", positive=True)
+m, c, k, Delta, F0, w, M, e = sp.symbols("m c k Delta F_0 omega M e", positive=True)
 xdd, xd = x.diff(t, 2), x.diff(t)
 
-# name, figure, the seed's equation of motion  m x'' + c x' + k x = F(t)  as (lhs, rhs)
+# name, figure, the lecture note's equation of motion  m x'' + c x' + k x = F(t)  as (lhs, rhs)
 SEED = [
     ("undamped", "Fig. 2", m * xdd + k * x, 0),                                  # Eq. 6
     ("damped", "Fig. 3", m * xdd + c * xd + k * x, 0),                           # Eq. 16
     ("forced", "Fig. 7", m * xdd + c * xd + k * x, F0 * sp.sin(w * t)),          # Eq. 29
+    ("harmonic", "Fig. 7", 4 * xdd + 32 * xd + 400 * x, 34 * sp.sin(5 * t)),     # Eq. 29
     ("unbalance", "Fig. 10", M * xdd + c * xd + k * x, m * e * w**2 * sp.sin(w * t)),  # Eq. 37
 ]
 
+#: The bodies as symvib.models built them in Python before the files became the source.
+BODIES = {
+    "undamped": FreeBody(m, x, [weight(m, g), spring(k, x, offset=Delta)]),
+    "damped": FreeBody(m, x, [weight(m, g), spring(k, x, offset=Delta), damper(c, x)]),
+    "forced": FreeBody(m, x, [spring(k, x), damper(c, x), harmonic_force(F0, w)]),
+    "harmonic": FreeBody(4, x, [spring(400, x), damper(32, x), harmonic_force(34, 5)]),
+    "unbalance": FreeBody(M - m, x, [spring(k, x), damper(c, x)],
+                          attached=[(m, x + e * sp.sin(w * t))]),
+}
 
-def test_models_are_the_seeds_four_systems():
-    """Figs. 2, 3, 7, 10: the table holds exactly the seed's standard systems."""
-    assert sorted(MODELS) == sorted(name for name, *_ in SEED)
+
+def test_models_are_the_shipped_model_files_in_figure_order():
+    """Figs. 2, 3, 7, 10: one registry -- MODELS is the shipped examples, name for name."""
+    assert list(MODELS) == [name for name, *_ in SEED] == list(examples())
+    assert {name: entry.path for name, entry in MODELS.items()} == examples()
     assert {name: entry.figure for name, entry in MODELS.items()} == \
         {name: figure for name, figure, *_ in SEED}
 
@@ -30,10 +47,11 @@ def test_models_are_the_seeds_four_systems():
 @pytest.mark.parametrize("name, figure, lhs, rhs", SEED)
 def test_eqs_6_16_29_37_model_sdof_is_the_seeds_equation(name, figure, lhs, rhs):
     """Fig. 2: m ẍ + kx = 0 (Eq. 6); Fig. 3: m ẍ + cẋ + kx = 0 (Eq. 16);
-    Fig. 7: Eq. 29; Fig. 10: Eq. 37 — exactly, after sdof()."""
+    Fig. 7: Eq. 29 (symbolic, and with numbers); Fig. 10: Eq. 37 — exactly, after sdof()."""
     entry = MODELS[name]
     assert isinstance(entry, StandardModel)
-    assert entry.name == name and entry.figure == figure and entry.title
+    assert entry.name == name and entry.figure == figure
+    assert entry.title == load_model(entry.path).title
     body = entry.build()
     assert isinstance(body, FreeBody)
     model = body.sdof()
@@ -42,12 +60,29 @@ def test_eqs_6_16_29_37_model_sdof_is_the_seeds_equation(name, figure, lhs, rhs)
     assert model.coordinate == x
 
 
+@pytest.mark.parametrize("name", list(BODIES))
+def test_each_function_returns_the_body_it_always_returned(name):
+    """models.damped() etc. read from the files are the FreeBodies of the Python registry."""
+    assert getattr(models, name)() == BODIES[name] == get_model(name).build()
+    assert getattr(models, name)().equation_of_motion() == BODIES[name].equation_of_motion()
+
+
+def test_harmonic_is_forced_with_the_files_numbers():
+    """Eqs. 29-31: the harmonic model is Fig. 7 with m, c, k, F0, ω = 4, 32, 400, 34, 5."""
+    entry = get_model("harmonic")
+    assert entry.free_body(substitute=False) == models.forced()
+    assert entry.free_body(keep=["k", "m"]) == FreeBody(
+        m, x, [spring(k, x), damper(32, x), harmonic_force(34, 5)])
+    assert models.harmonic().sdof().steady_state().amplitude == sp.Rational(1, 10)   # Eq. 31
+
+
 @pytest.mark.parametrize(
     "name, expected",
     [
         ("undamped", SDOF(m, 0, k)),
         ("damped", SDOF(m, c, k)),
         ("forced", SDOF(m, c, k, F0 * sp.sin(w * t))),
+        ("harmonic", SDOF(4, 32, 400, 34 * sp.sin(5 * t))),
         ("unbalance", SDOF(M, c, k, m * e * w**2 * sp.sin(w * t))),
     ],
 )
@@ -78,6 +113,26 @@ def test_eq37_unbalance_model_masses():
     assert body.total_mass == M
 
 
+def test_the_module_symbols_are_the_ones_the_files_declare():
+    """models.m, c, k, g, Delta, F0, M, e, omega, x are the symbols of the model files."""
+    declared = {p.symbol for entry in MODELS.values() for p in entry.model_file.parameters}
+    ours = {models.m, models.c, models.k, models.g, models.Delta, models.F0, models.M,
+            models.e, models.omega}
+    assert ours == declared
+    assert models.x == x == models.damped().x
+
+
+def test_one_g():
+    """Eq. 5: one g, the positive symbol of symvib.symbols, in the forces, models and files;
+    its standard value 9.80665 m/s² is recorded exactly."""
+    assert g == sp.Symbol("g", positive=True)
+    assert forces_g is g and models.g is g
+    assert weight(m).expr == m * g
+    assert STANDARD_GRAVITY == sp.Rational(980665, 100000)
+    assert {p.symbol for p in get_model("damped").model_file.parameters if p.symbol.name == "g"} \
+        == {g}
+
+
 def test_models_build_fresh_equal_bodies():
     """Figs. 2, 3, 7, 10: a build is a pure function: equal bodies every time."""
     for entry in MODELS.values():
@@ -94,10 +149,11 @@ def test_get_model_returns_the_table_entry():
     "name, error, match",
     [
         ("nope", ModelError,
-         r"no standard model named 'nope'; choose one of \['damped', 'forced', 'unbalance', "
-         r"'undamped'\]"),
-        ("Damped", ModelError, r"no standard model named 'Damped'"),
-        ("", ModelError, r"no standard model named ''"),
+         r"^no standard model named 'nope'; the standard models are undamped, damped, forced, "
+         r"harmonic, unbalance \(see symvib models\)$"),
+        ("Damped", ModelError, r"^no standard model named 'Damped' \(did you mean 'damped'\?\)"),
+        ("harmonik", ModelError, r"named 'harmonik' \(did you mean 'harmonic'\?\)"),
+        ("", ModelError, r"^no standard model named ''; "),
         (3, SymvibTypeError, r"a model name must be a string, got int 3"),
         (["damped"], SymvibTypeError, r"a model name must be a string, got list \['damped'\]"),
         (None, SymvibTypeError, r"a model name must be a string, got NoneType None"),
