@@ -1,7 +1,7 @@
 """The ``symvib`` command: a thin front end over the library.
 
 ``symvib derive [MODEL.toml | NAME]`` prints the derivation of a model file or
-of a shipped example (the seed's damped spring-mass system of Fig. 3 by
+of a shipped example (the lecture note's damped spring-mass system of Fig. 3 by
 default), as text, LaTeX, Markdown or JSON, or compiles it to a PDF;
 ``symvib models`` lists the shipped examples. Errors on bad input print one
 line on stderr and exit with status 2, never a traceback.
@@ -176,8 +176,9 @@ def _write(text: str, output: str | None) -> None:
 def _add_models(commands) -> None:
     m = commands.add_parser(
         "models", help="list the shipped example models",
-        description="List the shipped example model files: name, figure of the seed note, "
-                    "title and path. Pass a name to 'symvib derive'.")
+        description="List the shipped example model files: name, figure of the lecture note, "
+                    "title and path. Pass a name to 'symvib derive' or 'symvib check "
+                    "--model'.")
     m.set_defaults(run=_models)
 
 

@@ -738,7 +738,7 @@ def _with_values(exc: Exception, values: Mapping) -> str:
 # --------------------------------------------------------------------------- shipped examples
 
 def examples() -> dict[str, Path]:
-    """Return the shipped example files, ``{name: path}``, in the seed's figure order.
+    """Return the shipped example files, ``{name: path}``, in the lecture note's figure order.
 
     Examples
     --------

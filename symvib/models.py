@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import difflib
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import sympy as sp
@@ -50,7 +50,7 @@ M, e = sp.symbols("M e", positive=True)
 x = coordinate("x")
 
 
-@lru_cache(maxsize=None)
+@cache
 def _read(path: Path) -> ModelFile:
     """The model file at ``path``, read once (a ModelFile is immutable)."""
     return load_model(path)
