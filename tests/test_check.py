@@ -809,7 +809,7 @@ def test_command_with_a_steps_file(tmp_path):
     ((None, None), {"steps_path": "/no/such/steps.txt"}, SymvibTypeError,
      "cannot read the steps file"),
     (("x", None), {"model_path": "sprung", "quantity": "period"}, SymvibError,
-     "no standard model named 'sprung'"),
+     "no model file or shipped example named 'sprung'"),
     (("x", None), {"model_path": "/no/such.toml", "quantity": "period"}, SymvibError,
      "cannot read the model file"),
     (("x +", "x"), {}, ParseError, "cannot read"),
