@@ -47,6 +47,7 @@ import re
 import sys
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
+from functools import partial
 from pathlib import Path
 
 if sys.version_info >= (3, 11):
@@ -156,20 +157,75 @@ class ModelFile:
     x0: sp.Expr | None = None
     v0: sp.Expr | None = None
     substitute: bool = True
-    _initial: tuple = field(default=(None, None), repr=False, compare=False)
+    _assemble: Callable[[Mapping], FreeBody] | None = field(default=None, repr=False,
+                                                             compare=False)
 
     @property
     def values(self) -> dict[sp.Symbol, sp.Expr]:
         """The numeric values the file gives, ``{symbol: value}``."""
         return {p.symbol: p.value for p in self.parameters if p.value is not None}
 
-    def free_body(self, *, substitute: bool | None = None) -> FreeBody:
-        """Return the free body, with the numeric values substituted or not.
+    def substituted(self, *, substitute: bool | None = None, keep=()) -> dict:
+        """Return the values that are substituted: ``{symbol: value}``.
 
-        ``substitute`` defaults to the file's [derive] option.
+        Parameters
+        ----------
+        substitute : bool, optional
+            Substitute the numeric values (default: the file's [derive] option);
+            if false, nothing is substituted.
+        keep : iterable of str or Symbol
+            Parameters kept as symbols even so (by name).
+
+        Examples
+        --------
+        >>> model = load_model(example_path("harmonic"))
+        >>> model.substituted(keep=["k", "m"])
+        {c: 32, F_0: 34, omega: 5}
+        >>> model.substituted(substitute=False)
+        {}
         """
         substitute = self.substitute if substitute is None else substitute
-        return self.numeric_body if substitute else self.body
+        kept = {name if isinstance(name, str) else getattr(name, "name", None) for name in keep}
+        return {symbol: value for symbol, value in self.values.items()
+                if substitute and symbol.name not in kept}
+
+    def free_body(self, *, substitute: bool | None = None, keep=()) -> FreeBody:
+        """Return the free body, with the numeric values substituted or not.
+
+        Parameters
+        ----------
+        substitute : bool, optional
+            Substitute the numeric values (default: the file's [derive] option).
+        keep : iterable of str or Symbol
+            Parameters left as symbols while the others take their values: the
+            body a symbolic answer written in those parameters is compared with.
+
+        Examples
+        --------
+        >>> model = load_model(example_path("harmonic"))
+        >>> model.free_body().equation_of_motion()
+        Eq(4*Derivative(x(t), (t, 2)), -400*x(t) + 34*sin(5*t) - 32*Derivative(x(t), t))
+        >>> model.free_body(keep=["k", "m"]).equation_of_motion()
+        Eq(m*Derivative(x(t), (t, 2)), -k*x(t) + 34*sin(5*t) - 32*Derivative(x(t), t))
+        """
+        values = self.substituted(substitute=substitute, keep=keep)
+        if len(values) == len(self.values) and values:
+            return self.numeric_body
+        if not values or self._assemble is None:
+            return self.body
+        return self._assemble(values)
+
+    def initial_conditions(self, *, substitute: bool | None = None, keep=()) -> tuple:
+        """Return ``(x0, v0)`` from [initial] (None where not given), with the values as for
+        :meth:`free_body`.
+
+        Examples
+        --------
+        >>> load_model(example_path("harmonic")).initial_conditions()
+        (0, 0)
+        """
+        values = self.substituted(substitute=substitute, keep=keep)
+        return tuple(None if v is None else v.xreplace(values) for v in (self.x0, self.v0))
 
     def derive(self, *, substitute: bool | None = None, x0=None, v0=None) -> Derivation:
         """Return :func:`symvib.derive` of the model, step by step.
@@ -194,7 +250,7 @@ class ModelFile:
         [1/10]
         """
         substitute = self.substitute if substitute is None else substitute
-        initial = self._initial if substitute else (self.x0, self.v0)
+        initial = self.initial_conditions(substitute=substitute)
         conditions = {name: value for name, value in
                       (("x0", initial[0] if x0 is None else x0),
                        ("v0", initial[1] if v0 is None else v0)) if value is not None}
@@ -448,10 +504,13 @@ class _Reader:
         if isinstance(value, dict):
             self.fail(f"[{key}]", f"write each entry as [[{key}]] (an array of tables), "
                                   f"not as one table [{key}]")
-        if not isinstance(value, list) or not all(isinstance(v, dict) for v in value):
+        if not isinstance(value, list):
             self.fail(key, f"expected an array of tables [[{key}]], got {_kind_of(value)}")
         if len(value) > limit:
             self.fail(f"[[{key}]]", f"{len(value)} entries; at most {limit} are accepted")
+        for index, entry in enumerate(value, 1):
+            if not isinstance(entry, dict):
+                self.fail(f"[[{key}]] #{index}", f"expected a table, got {_kind_of(entry)}")
         return value
 
     # expressions
@@ -541,11 +600,11 @@ class _Reader:
         x0, v0 = self.initial(data.get("initial", {}))
         substitute = self.derive_options(data.get("derive", {}))
 
-        body = self.assemble(mass, elements, attached, {})
-        numeric = self.assemble(mass, elements, attached, values) if values else body
-        initial = tuple(None if v is None else v.xreplace(values) for v in (x0, v0))
+        assemble = partial(self.assemble, mass, elements, attached)
+        body = assemble({})
+        numeric = assemble(values) if values else body
         return ModelFile(title, figure, self.source, body, numeric, parameters, x0, v0,
-                         substitute, initial)
+                         substitute, assemble)
 
     def symbols(self, data) -> tuple[Parameter, ...]:
         if not isinstance(data, dict):
@@ -557,12 +616,23 @@ class _Reader:
             where = f"[symbols] {name}"
             self.check_name(name, where)
             if isinstance(spec, str):
-                spec = {"assume": spec}
+                spec, said = {"assume": spec}, where
+            elif isinstance(spec, dict):
+                said = f"{where} assume"
+            else:
+                self.fail(where, "expected an assumption such as \"positive\" or a table such "
+                                 "as { assume = \"positive\", value = 2 }, got "
+                                 f"{_kind_of(spec)}")
             self.keys(spec, where, (), _SYMBOL_KEYS, what="a symbol")
             assumption = spec.get("assume", "positive")
+            if not isinstance(assumption, str):
+                self.fail(said, f"expected one of {', '.join(ASSUMPTIONS)} (a string), got "
+                                f"{_kind_of(assumption)}")
             if assumption not in ASSUMPTIONS:
-                self.fail(where, f"unknown assumption {assumption!r}; choose one of "
-                                 f"{', '.join(ASSUMPTIONS)}")
+                close = difflib.get_close_matches(assumption, ASSUMPTIONS, n=1)
+                hint = f" (did you mean {close[0]!r}?)" if close else ""
+                self.fail(said, f"unknown assumption {assumption!r}{hint}; choose one of "
+                                f"{', '.join(ASSUMPTIONS)}")
             symbol = sp.Symbol(name, **ASSUMPTIONS[assumption])
             value = self.number(spec["value"], f"{where} value") if "value" in spec else None
             if value is not None:
@@ -597,11 +667,13 @@ class _Reader:
         if "kind" not in raw:
             self.fail(where, f"missing the required key 'kind' (one of {', '.join(KINDS)})")
         kind = raw["kind"]
-        if not isinstance(kind, str) or kind not in KINDS:
-            close = difflib.get_close_matches(kind, KINDS, n=1) if isinstance(kind, str) else []
+        if not isinstance(kind, str):
+            self.fail(f"{where} kind", f"expected one of {', '.join(KINDS)} (a string), got "
+                                       f"{_kind_of(kind)}")
+        if kind not in KINDS:
+            close = difflib.get_close_matches(kind, KINDS, n=1)
             hint = f" (did you mean {close[0]!r}?)" if close else ""
-            shown = repr(kind) if isinstance(kind, str) else _kind_of(kind)
-            self.fail(where, f"unknown kind {shown}{hint}; the kinds are {', '.join(KINDS)}")
+            self.fail(where, f"unknown kind {kind!r}{hint}; the kinds are {', '.join(KINDS)}")
         spec = KINDS[kind]
         where = f"{where} ({kind})"
         optional = (*spec.optional, "label") if spec.labelled else spec.optional
@@ -666,7 +738,7 @@ def _with_values(exc: Exception, values: Mapping) -> str:
 # --------------------------------------------------------------------------- shipped examples
 
 def examples() -> dict[str, Path]:
-    """Return the shipped example files, ``{name: path}``, in the seed's figure order.
+    """Return the shipped example files, ``{name: path}``, in the lecture note's figure order.
 
     Examples
     --------
