@@ -26,8 +26,33 @@ __all__ = [
 ]
 
 
+def _restore(cls: type, args: tuple) -> SymvibError:
+    """The error ``cls`` with ``args``, built without running its ``__init__`` (for pickle)."""
+    return cls.__new__(cls, *args)
+
+
 class SymvibError(Exception):
-    """Base of every error symvib raises on bad input."""
+    """Base of every error symvib raises on bad input.
+
+    Errors pickle whole: the class, the message and the attributes a subclass
+    sets (``term``, ``discriminant``, ...) come back as they were, so an error
+    raised in the checker's worker process reaches the caller unchanged.
+
+    Examples
+    --------
+    >>> import pickle
+    >>> error = pickle.loads(pickle.dumps(NonlinearModelError("x**3")))
+    >>> type(error).__name__, error.term
+    ('NonlinearModelError', 'x**3')
+    """
+
+    def __reduce__(self):
+        # the default, ``cls(*args)``, would call a subclass's __init__ with the
+        # message where it expects its own arguments (NonlinearModelError(term))
+        state = dict(self.__dict__)
+        if isinstance(self, ImportError):       # name and path are not in __dict__
+            state.update(name=self.name, path=self.path)
+        return _restore, (type(self), self.args), state or None
 
 
 class SymvibTypeError(SymvibError, TypeError):
