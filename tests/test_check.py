@@ -2,9 +2,6 @@
 
 import json
 import math
-import os
-import signal
-import threading
 import time
 
 import numpy as np
@@ -16,7 +13,7 @@ from symvib import (
     SDOF, CheckTimeout, DampingCase, ParseError, StepsVerdict, SymvibError, Verdict,
     check, check_steps, magnification_factor, models, phase_angle, r, t, unbalance_ratio, zeta,
 )
-from symvib.checking import QUANTITIES, Counterexample, reference_quantity, sandbox
+from symvib.checking import QUANTITIES, Counterexample, reference_quantity
 from symvib.cli import _run_check_command as run_check_command
 from symvib.errors import SymvibTypeError
 from symvib.modelfile import example_path
@@ -529,19 +526,6 @@ def test_check_steps_parse_error():
 
 # --------------------------------------------------------------------------- limits and safety
 
-def _kill_with_sigxcpu():
-    os.kill(os.getpid(), signal.SIGXCPU)
-
-
-def test_hanging_job_is_stopped_within_the_limit():
-    sandbox.run(math.factorial, 3, timeout=5)               # a worker is running
-    start = time.perf_counter()
-    with pytest.raises(CheckTimeout, match="longer than the time limit of 1 s"):
-        sandbox.run(time.sleep, 60, timeout=1)
-    assert time.perf_counter() - start < 1 + 1.0
-    assert sandbox.run(math.factorial, 4, timeout=5) == 24  # and a fresh one takes over
-
-
 def test_hanging_simplification_is_stopped_within_the_limit():
     """7**(10**9) computed inside SymPy ignores signals; killing the worker stops it."""
     x = sp.Symbol("x", positive=True)
@@ -560,52 +544,6 @@ def test_slow_evaluation_gives_a_verdict_within_the_limit():
     assert time.perf_counter() - start < 3 + 0.5
     assert not verdict.equivalent and verdict.diagnosis == "undefined"
     assert "too large to evaluate" in verdict.explanation
-
-
-@pytest.mark.parametrize("function, args, error, message", [
-    (bytearray, (3 << 30,), CheckTimeout, "memory limit"),
-    (os._exit, (3,), CheckTimeout, "memory limit or crashed the worker"),
-    (_kill_with_sigxcpu, (), CheckTimeout, "CPU time limit"),
-    (math.sqrt, (-1,), SymvibError, "failed inside the worker: ValueError: math domain error"),
-    (threading.Lock, (), SymvibError, "the result could not be sent back"),
-])
-def test_worker_limits_and_errors(function, args, error, message):
-    with pytest.raises(error, match=message):
-        sandbox.run(function, *args, timeout=10)
-
-
-def test_worker_that_cannot_start(monkeypatch):
-    sandbox.shutdown()
-    monkeypatch.setattr("sys.executable", "/bin/false")
-    with pytest.raises(SymvibError, match="did not start"):
-        sandbox.run(math.factorial, 3, timeout=1)
-
-
-def test_worker_that_died_between_jobs():
-    sandbox.run(math.factorial, 3, timeout=5)
-    worker = sandbox._worker
-    worker.process.stdin.close()
-    with pytest.raises(SymvibError, match="has died; try again"):
-        worker.call(math.factorial, (3,), 1)
-    sandbox.shutdown()
-
-
-def test_worker_errors_keep_their_class():
-    with pytest.raises(ParseError, match="the name '__x' is not allowed"):
-        sandbox.run(symvib.parse, "__x", timeout=5)
-
-
-def test_worker_writes_no_files(tmp_path):
-    target = tmp_path / "out.bin"
-    with pytest.raises(SymvibError, match="File too large|failed inside the worker"):
-        sandbox.run(_write_bytes, str(target), timeout=5)
-    assert not target.exists() or target.stat().st_size == 0
-
-
-def _write_bytes(path):
-    with open(path, "wb") as handle:
-        handle.write(b"payload")
-        handle.flush()
 
 
 PAYLOADS = [

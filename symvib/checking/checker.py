@@ -47,8 +47,10 @@ are exact. An exact match is tried first: ``2.0 x`` is ``2 x``.
 ``tolerance=0.01`` replaces the rule by a relative tolerance of 1 %.
 
 *Limits.* Each check runs under ``timeout`` seconds (default
-:data:`DEFAULT_TIMEOUT`) in a worker process, started on first use (about
-0.4 s) and reused (a trivial check then costs about a millisecond), with 1 GiB
+:data:`DEFAULT_TIMEOUT`) of the caller's wall time, waiting for a free worker
+included, in one of ``os.cpu_count()`` worker processes, started on first use
+(about 0.4 s, not counted) and reused (a trivial check then costs about a
+millisecond), isolated from the working directory, with 1 GiB
 of memory beyond its start-up size, a CPU limit and no file writes; when the
 time is up it is killed, even inside SymPy's C code, and
 :class:`~symvib.errors.CheckTimeout` is raised. Within the worker, exact
