@@ -344,10 +344,10 @@ def displacement_transmissibility(r, zeta) -> sp.Expr:
     --------
     >>> from symvib import r, zeta
     >>> displacement_transmissibility(r, zeta)
-    sqrt(4*r**2*zeta**2 + 1)/sqrt(4*r**2*zeta**2 + (1 - r**2)**2)
+    sqrt(4*r**2*zeta**2 + 1)/sqrt(4*r**2*zeta**2 + (1 - r)**2*(r + 1)**2)
     """
     r, zeta = _off_resonance(r, zeta, "transmissibility")
-    return sp.sqrt(1 + (2 * zeta * r) ** 2) / sp.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
+    return sp.sqrt(1 + (2 * zeta * r) ** 2) / _denominator(r, zeta)
 
 
 def force_transmissibility(r, zeta) -> sp.Expr:
@@ -377,18 +377,19 @@ def transmissibility_phase(r, zeta) -> sp.Expr:
     Notes
     -----
     X/Y = (1 + 2iζr)/(1 - r² + 2iζr), whose argument is minus
-    atan2(2ζr³, 1 - r² + (2ζr)²); atan2 keeps the lag in [0, π].
+    atan2(2ζr³, 1 - r² + (2ζr)²); atan2 keeps the lag in [0, π]. 1 - r² is
+    written (1 - r)(1 + r), as under every curve here.
 
     Examples
     --------
     >>> from symvib import r, zeta
     >>> transmissibility_phase(r, zeta)
-    atan2(2*r**3*zeta, 4*r**2*zeta**2 - r**2 + 1)
+    atan2(2*r**3*zeta, 4*r**2*zeta**2 + (1 - r)*(r + 1))
     >>> transmissibility_phase(2, 0)
     pi
     """
     r, zeta = _off_resonance(r, zeta, "phase")
-    return sp.atan2(2 * zeta * r**3, 1 - r**2 + (2 * zeta * r) ** 2)
+    return sp.atan2(2 * zeta * r**3, _detuning(r) + (2 * zeta * r) ** 2)
 
 
 def relative_motion_ratio(r, zeta) -> sp.Expr:

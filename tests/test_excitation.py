@@ -165,16 +165,17 @@ def test_transmissibility_crosses_one_at_root_2(zeta):
 
 
 def test_transmissibility_symbolic_forms():
-    """The (r, ζ) curves, exactly as written."""
+    """The (r, ζ) curves, exactly as written: every one with (1 - r)(1 + r) for 1 - r²."""
     assert displacement_transmissibility(r, z) == sp.sqrt(1 + 4 * z**2 * r**2) / sp.sqrt(
-        (1 - r**2) ** 2 + 4 * z**2 * r**2)
+        (1 - r) ** 2 * (1 + r) ** 2 + 4 * z**2 * r**2)
     assert force_transmissibility(r, z) == displacement_transmissibility(r, z)
     # Z/Y is Eq. 40's curve and its lag Eq. 36's, written with (1 - r)(1 + r) for 1 - r²
     assert relative_motion_ratio(r, z) == r**2 / sp.sqrt((1 - r) ** 2 * (1 + r) ** 2
                                                          + 4 * z**2 * r**2)
     assert relative_motion_phase(r, z) == sp.atan2(2 * z * r, (1 - r) * (1 + r))
     assert sp.expand((1 - r) ** 2 * (1 + r) ** 2 - (1 - r**2) ** 2) == 0
-    assert transmissibility_phase(r, z) == sp.atan2(2 * z * r**3, 1 - r**2 + 4 * z**2 * r**2)
+    assert transmissibility_phase(r, z) == sp.atan2(2 * z * r**3,
+                                                    (1 - r) * (1 + r) + 4 * z**2 * r**2)
 
 
 def test_phases_stay_in_zero_to_pi_and_pass_ninety_degrees():
