@@ -433,6 +433,20 @@ def relative_motion_phase(r, zeta) -> sp.Expr:
 
 
 
+def _evaluation_forms(r, zeta) -> tuple:
+    """The curves in (r, ζ) an evaluator computes by a kernel of :mod:`symvib.special`.
+
+    Pairs (kernel name, the curve's expression), products before the lone
+    1/sqrt(...) they contain: :func:`symvib.numeric.evaluator` replaces each
+    occurrence by its kernel, which neither overflows nor underflows.
+    """
+    return (("unbalance", unbalance_ratio(r, zeta)),
+            ("transmissibility", displacement_transmissibility(r, zeta)),
+            ("magnification", magnification_factor(r, zeta)),
+            ("phase", phase_angle(r, zeta)),
+            ("transmissibility_phase", transmissibility_phase(r, zeta)))
+
+
 # --- the peak of the transmissibility ---------------------------------------------
 
 

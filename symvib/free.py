@@ -88,16 +88,14 @@ def _characteristic(model, x0, v0, case: DampingCase, form: str) -> sp.Expr:
 def _dsolve(model, x0, v0, case: DampingCase) -> sp.Expr:
     """The response through ``sympy.dsolve``.
 
-    A model given by numbers is solved as it stands. A symbolic one is solved in
-    the case's own positive parameters (decay rate σ, frequency ω), so that
-    dsolve sees the root structure of the case, then mapped back.
+    Solved in the case's own positive parameters (decay rate σ, frequency ω),
+    so that dsolve sees the root structure of the case, then mapped back to
+    the model's m, c, k, symbols or numbers. (Given the numbers themselves,
+    dsolve takes minutes on exact coefficients such as c = 10**-400 or
+    5.678e300; in σ and ω it takes a second whatever their size.)
     """
     x = model.coordinate
     ics = {x.subs(t, 0): x0, x.diff(t).subs(t, 0): v0}
-    exact = case_model(model, case)
-    if not (exact.mass.free_symbols | exact.damping.free_symbols | exact.stiffness.free_symbols):
-        ode = exact.mass * x.diff(t, 2) + exact.damping * x.diff(t) + exact.stiffness * x
-        return sp.dsolve(ode, x, ics=ics).rhs
     sig, w = sp.Dummy("sigma", positive=True), sp.Dummy("omega", positive=True)
     m, c, k = model.mass, model.damping, model.stiffness
     if case is DampingCase.UNDAMPED:

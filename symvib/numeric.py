@@ -56,6 +56,33 @@ numpy's warning; NaN-producing operations and overflow still warn.
 as parameters with defaults, so its numbers meet the stable form at call time
 instead of selecting, when substituted, the textbook formula of one case.
 
+Range
+-----
+The ``numpy`` and ``math`` evaluators refuse, with :class:`~symvib.errors.EvaluatorError`,
+an argument that is not finite, or negative where its symbol is declared
+non-negative or positive (a positive symbol's 0 is taken where the expression
+is finite there, as c = 0 in a response built for c > 0; ωn = 0 in
+v0 sin(ωn t)/ωn is refused), and a call in which a Python float overflows or
+divides by zero (``1e300**2``, ``1/0.0``). Within that:
+
+* the curves of :mod:`symvib.curves` in symbols r, ζ >= 0 (Eqs. 35, 36, 40,
+  the transmissibility, its phase, Z/Y) are computed by kernels of
+  :mod:`symvib.special` that square neither ζr nor r: finite and accurate to a
+  few ulps for *every* finite r, ζ >= 0 (checked against mpmath from 1e-300
+  to 1.7e308), +inf only at r = 1, ζ = 0 and where the true value exceeds the
+  largest double (r = 1, ζ < 2.8e-309);
+* the free response (damped_cos, damped_sinc) holds for 0 <= σ <= 1e307 and
+  ωn = 0 or 1e-150 <= ωn <= 1e307 (σ = c/(2m) = ζωn and ωn = sqrt(k/m) as the
+  expression computes them), so for every ζ >= 0 with ζωn <= 1e307, and
+  finite t. Outside it, or where a value is not finite (e^{-σt} overflowing
+  for t < 0, ωd t or v0 + σ x0 beyond the largest double), its kernels raise
+  EvaluatorError, never return NaN;
+* a division by an exact zero at a true pole (the undamped resonance) gives ±inf.
+
+The ``mpmath``, ``jax`` and ``cupy`` backends are passed through without these
+checks; ``numexpr``, ``jax`` and ``cupy`` use the overflow-free roots of the
+free-response kernels, but not the curve kernels (nor does ``numba``).
+
 Floating point still bounds what any evaluator can do: a phase ωd t is rounded
 to the double nearest it, so far out in time (ωn t ~ 1e6) the error grows as
 ε ωn t; and the dimensional amplitude F0/sqrt((k - mω²)² + (cω)²) inherits
@@ -84,6 +111,7 @@ import inspect
 import itertools
 import keyword
 import linecache
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -92,8 +120,8 @@ from sympy.printing.lambdarepr import NumExprPrinter
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.pycode import PythonCodePrinter
 
-from . import special
-from .errors import EvaluatorError, SymvibTypeError
+from . import curves, special
+from .errors import EvaluatorError, SymvibError, SymvibTypeError
 from .forced import stable_response, steady_state
 from .free import stable_free_response
 from .special import damped_cos, damped_sinc
@@ -327,8 +355,38 @@ def _global_names(source: str) -> set[str]:
             and isinstance(n.ctx, ast.Load)} - local
 
 
+def _stable_curves(expr: sp.Expr) -> sp.Expr:
+    """Each curve of :mod:`symvib.curves` in ``expr`` (r, ζ symbols >= 0) as its kernel's call.
+
+    The curves square ζr and r² (overflow above 1e154) and take the root of a
+    sum of squares (1/sqrt(0) at r = 1, ζ = 1e-300, where the amplitude is
+    5e299); their kernels in :mod:`symvib.special` do neither. A curve is found
+    by building it from the pairs of the expression's non-negative symbols
+    (r first: a symbol whose 1 - r occurs), so only exact curves are replaced.
+    """
+    symbols = sorted((s_ for s_ in expr.free_symbols if s_.is_nonnegative), key=str)
+    if len(symbols) < 2 or not expr.has(sp.atan2, sp.Pow):
+        return expr
+    nodes = set(sp.preorder_traversal(expr))
+    for ratio in (s_ for s_ in symbols if 1 - s_ in nodes):
+        for damping in (s_ for s_ in symbols if s_ != ratio):
+            for kind, form in curves._evaluation_forms(ratio, damping):
+                kernel = special.curve_kernel(sp.Symbol(kind), ratio, damping)
+                if not form.is_Mul:
+                    expr = expr.xreplace({form: kernel})
+                    continue
+                factors = set(form.args)
+                expr = expr.replace(
+                    lambda e, f=factors: e.is_Mul and f <= set(e.args),
+                    lambda e, f=factors, k=kernel: sp.Mul(
+                        *[a for a in e.args if a not in f], k))
+    return expr
+
+
 def _lambdify(symbols, names, expr, backend: str, cse, namespace=None):
     """``sympy.lambdify`` with safe parameter names; returns (function, source)."""
+    if backend in ("numpy", "math"):
+        expr = _stable_curves(expr)
     renamed = [sp.Symbol(n) for n in names]
     body = expr.xreplace(dict(zip(symbols, renamed)))
     if cse is True:
@@ -410,6 +468,7 @@ class Evaluator:
     _function: object = field(default=None, repr=False, compare=False)
     _cse: object = field(default=True, repr=False, compare=False)
     _shapes: dict = field(default_factory=dict, repr=False, compare=False)
+    _domains: tuple = field(default=(), repr=False, compare=False)
 
     @property
     def __signature__(self) -> inspect.Signature:
@@ -460,11 +519,36 @@ class Evaluator:
                     "use modules='numpy' for arrays"
                 )
             values = [float(v) if np.isrealobj(v) else complex(v) for v in values]
-        with np.errstate(divide="ignore"):        # x/0 only at true poles: ±inf, silently
-            result = np.asarray(self._function(*values))
+        boundary = [name for value, name, domain in zip(values, self.parameters, self._domains)
+                    if _check_domain(value, name, domain)]
+        try:
+            if boundary:                          # judged below by the result
+                with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+                    result = np.asarray(self._function(*values))
+            else:
+                with np.errstate(divide="ignore"):    # x/0 only at true poles: ±inf, silently
+                    result = np.asarray(self._function(*values))
+        except SymvibError:
+            raise
+        except (ArithmeticError, ValueError) as error:   # Python floats: 1e300**2, 1/0.0, ...
+            raise self._failure(boundary, f"{type(error).__name__}: {error}") from None
+        if boundary and not np.isfinite(result).all():
+            raise self._failure(boundary, "the value is not finite")
         if result.shape != shape:
             result = np.broadcast_to(result, shape).copy()
         return result[()] if result.ndim == 0 else result
+
+    def _failure(self, boundary: list, reason: str) -> EvaluatorError:
+        if boundary:
+            return EvaluatorError(
+                f"{self.name}() has no value at {' and '.join(f'{n} = 0' for n in boundary)} "
+                f"({reason}): its symbol is declared positive and the expression is not "
+                "finite there; give values > 0"
+            )
+        return EvaluatorError(
+            f"{self.name}() cannot be evaluated in double precision at these values ({reason}): "
+            "an intermediate value leaves the range of a double; see 'Range' in symvib.numeric"
+        )
 
     def _shape(self, shapes: tuple) -> tuple:
         """The broadcast shape of the arguments (remembered per combination of shapes)."""
@@ -491,6 +575,43 @@ class Evaluator:
 
     def _repr_latex_(self) -> str:
         return f"$\\displaystyle {self.latex}$"
+
+
+def _domain(symbol: sp.Symbol) -> str:
+    """What the values of an argument must be: its symbol's sign, and finite."""
+    if symbol.is_positive:
+        return "positive"
+    if symbol.is_nonnegative:
+        return "nonnegative"
+    return "finite"
+
+
+def _check_domain(value, name: str, domain: str) -> bool:
+    """Refuse a value that is not finite, or negative where its symbol is declared >= 0 or > 0.
+
+    Returns whether a positive symbol's value is 0: the boundary of its domain,
+    where the caller accepts the result only if it is finite (c = 0 in a
+    response built for c > 0 is its limit; ωn = 0 in v0 sin(ωn t)/ωn is not).
+    """
+    if type(value) is float:
+        if math.isfinite(value) and (domain == "finite" or value >= 0):
+            return domain == "positive" and value == 0
+        bad = value
+    else:
+        array = np.asarray(value)
+        inside = np.isfinite(array)
+        if domain != "finite" and array.dtype.kind != "c":
+            inside &= array >= 0
+        if inside.all():
+            return domain == "positive" and array.dtype.kind != "c" and not array.all()
+        bad = array[~inside].flat[0] if array.ndim else array[()]
+    if not math.isfinite(abs(complex(bad))):
+        raise EvaluatorError(f"{name} must be finite, got {bad!r}")
+    word = "positive" if domain == "positive" else "non-negative"
+    raise EvaluatorError(
+        f"{name} must be >= 0 (its symbol is declared {word}, and the expression holds only "
+        f"there), got {float(bad)!r}"
+    )
 
 
 def _as_array(value, name: str):
@@ -545,7 +666,10 @@ def evaluator(expr, args, *, name: str | None = None, modules: str = "numpy",
     ------
     EvaluatorError
         For free symbols of ``expr`` missing from ``args``, an argument named
-        twice, or (when called) arguments that do not broadcast together.
+        twice, or (when called) arguments that do not broadcast together,
+        values outside the range stated in the module docstring ("Range": not
+        finite, negative for a symbol declared >= 0, ...), or a call whose
+        double-precision arithmetic overflows.
     SymvibTypeError
         For an ``expr`` or ``args`` of the wrong type, an unknown backend, or
         (when called) a wrong number of arguments or non-numeric values.
@@ -601,7 +725,7 @@ def _build(body, symbols, names, function_name, backend, cse, defaults) -> Evalu
                 ) from None
         function, source = _lambdify(symbols, names, body, backend, cse)
     return Evaluator(body, tuple(symbols), tuple(names), function_name, backend, source,
-                     dict(defaults), function, cse)
+                     dict(defaults), function, cse, _domains=tuple(map(_domain, symbols)))
 
 
 # --- LaTeX through latexify-py -----------------------------------------------------
@@ -743,7 +867,8 @@ def _generic(model):
             while label in taken:
                 label += "_"
             taken.add(label)
-            symbol = sp.Dummy(label, positive=True)
+            symbol = (sp.Dummy(label, nonnegative=True) if field_name == "damping"
+                      else sp.Dummy(label, positive=True))     # c may be swept down to 0
             changes[field_name] = symbol
             defaults[symbol] = float(value)
     return model.replace(**changes), defaults

@@ -34,9 +34,7 @@ import sympy as sp
 from sympy.core.logic import fuzzy_and
 
 
-__all__ = ["damped_cos", "damped_sinc", "Evaluator", "evaluator", "model_evaluator"]
-
-
+from .errors import EvaluatorError
 
 __all__ = ["damped_cos", "damped_sinc"]
 
@@ -213,13 +211,55 @@ class damped_sinc(_DampedFunction):
 
 # --- kernels -------------------------------------------------------------------
 #
-# ζ ≤ 1 (d = σ² - ω² ≤ 0): trigonometric; ζ > 1: the slow root s1 = -ω²/(σ + β)
-# and the difference of the exponentials through expm1. Physical σ ≥ 0.
+# ζ ≤ 1 (σ ≤ ωn): trigonometric; ζ > 1: the slow root s1 = -ωn²/(σ + β) and the
+# difference of the exponentials through expm1. σ² - ωn² is never formed (it
+# overflows for σ or ωn above 1.3e154): its side is σ ≤ ωn, and its roots
+# sqrt(ωn - σ) sqrt(ωn + σ), β = sqrt(σ - ωn) sqrt(σ + ωn). An exponent or a
+# phase that overflows is harmless (e^{-∞} = 0) or makes the result non-finite,
+# which the kernels refuse. The range is FREE_RANGE.
+
+#: The largest σ = ζωn and ωn the free-response kernels take (σ + ωn stays finite).
+LARGEST_RATE = 1e307
+#: The smallest nonzero ωn they take (below, σ - ωn may be subnormal near ζ = 1).
+SMALLEST_FREQUENCY = 1e-150
+FREE_RANGE = (f"0 <= sigma <= {LARGEST_RATE:g} and omega_n = 0 or "
+              f"{SMALLEST_FREQUENCY:g} <= omega_n <= {LARGEST_RATE:g}, with a finite result")
 
 
-def _np_trig(kind, s, nd, t):
-    """``kind`` for d ≤ 0 (``nd`` = -d ≥ 0), numpy."""
-    wd = np.sqrt(nd)
+def _refuse(kernel: str, problem: str):
+    raise EvaluatorError(
+        f"{kernel}: {problem}; symvib's free-response kernels hold for {FREE_RANGE} "
+        "(sigma = c/(2m) = zeta*omega_n, omega_n = sqrt(k/m), in double precision)"
+    )
+
+
+def _np_rates(kernel, sigma, omega):
+    """σ, ωn as float arrays, refused outside the kernels' range."""
+    s = np.asarray(sigma, dtype=float)
+    w = np.asarray(omega, dtype=float)
+    inside = ((s >= 0) & (s <= LARGEST_RATE) & ((w == 0) | (w >= SMALLEST_FREQUENCY))
+              & (w <= LARGEST_RATE))
+    if not inside.all():
+        index = tuple(np.argwhere(~inside)[0]) if inside.ndim else ()
+        s_, w_ = (float(np.broadcast_to(a, inside.shape)[index]) for a in (s, w))
+        _refuse(kernel, f"sigma = {s_!r}, omega_n = {w_!r} is outside their range")
+    return s, w
+
+
+def _np_finite(kernel, out, *arguments):
+    """``out``, refused where it is not finite (an overflowing e^{-σt} for t < 0, ...)."""
+    if np.all(np.isfinite(out)):
+        return out
+    shape = np.shape(out)
+    index = tuple(np.argwhere(~np.isfinite(out))[0]) if shape else ()
+    values = ", ".join(f"{name} = {float(np.broadcast_to(v, shape)[index])!r}"
+                       for name, v in zip(("sigma", "omega_n", "t"), arguments))
+    _refuse(kernel, f"the value at {values} is not finite in double precision")
+
+
+def _np_trig(kind, s, w, t):
+    """``kind`` for σ ≤ ωn, numpy."""
+    wd = np.sqrt(w - s) * np.sqrt(w + s)
     decay = np.exp(-s * t)
     if kind == "cos":
         return decay * np.cos(wd * t)
@@ -230,35 +270,34 @@ def _np_trig(kind, s, nd, t):
     return decay * np.where(oscillating, np.sin(wd * t) / safe, t)
 
 
-def _np_hyperbolic(kind, s, w, d, t):
-    """``kind`` for d > 0, numpy: no cancellation in s1, none in e^{s1 t} - e^{s2 t}."""
-    beta = np.sqrt(d)
-    total = s + beta                               # > 0: σ ≥ 0 and β > 0
-    slow = -(w * w) / total                        # s1 = -σ + β, without cancellation
+def _np_hyperbolic(kind, s, w, t):
+    """``kind`` for σ > ωn, numpy: no cancellation in s1, none in e^{s1 t} - e^{s2 t}."""
+    beta = np.sqrt(s - w) * np.sqrt(s + w)
+    total = s + beta                               # > 0: σ > ωn ≥ 0
+    slow = -w * (w / total)                        # s1 = -σ + β, without cancellation
     if kind == "cos":
         return 0.5 * (np.exp(slow * t) + np.exp(-total * t))
-    return -np.exp(slow * t) * np.expm1(-2.0 * beta * t) / (2.0 * beta)
+    return -np.exp(slow * t) * (np.expm1(-2.0 * beta * t) / beta) * 0.5
 
 
 def _np_kernel(kind, sigma, omega, t):
-    s = np.asarray(sigma, dtype=float)
-    w = np.asarray(omega, dtype=float)
+    kernel = f"damped_{kind}"
+    s, w = _np_rates(kernel, sigma, omega)
     t = np.asarray(t, dtype=float)
-    d = (s - w) * (s + w)
-    under = d <= 0
-    if under.ndim == 0 or under.all():
+    under = s <= w
+    with np.errstate(over="ignore", invalid="ignore"):
         if under.all():
-            return _np_trig(kind, s, -d, t)
-        return _np_hyperbolic(kind, s, w, d, t)
-    if not under.any():
-        return _np_hyperbolic(kind, s, w, d, t)
-    shape = np.broadcast_shapes(s.shape, w.shape, t.shape)
-    s_, w_, d_, t_, under_ = (np.broadcast_to(a, shape) for a in (s, w, d, t, under))
-    over_ = ~under_
-    out = np.empty(shape)
-    out[under_] = _np_trig(kind, s_[under_], -d_[under_], t_[under_])
-    out[over_] = _np_hyperbolic(kind, s_[over_], w_[over_], d_[over_], t_[over_])
-    return out
+            out = _np_trig(kind, s, w, t)
+        elif not under.any():
+            out = _np_hyperbolic(kind, s, w, t)
+        else:
+            shape = np.broadcast_shapes(s.shape, w.shape, t.shape)
+            s_, w_, t_, under_ = (np.broadcast_to(a, shape) for a in (s, w, t, under))
+            over_ = ~under_
+            out = np.empty(shape)
+            out[under_] = _np_trig(kind, s_[under_], w_[under_], t_[under_])
+            out[over_] = _np_hyperbolic(kind, s_[over_], w_[over_], t_[over_])
+    return _np_finite(kernel, out, s, w, t)
 
 
 def damped_cos_numpy(sigma, omega, t):
@@ -277,26 +316,25 @@ def damped_pair_numpy(sigma, omega, t, a, b):
     Above critical damping as e^{s1 t} (a (2 + E)/2 - b E/(2β)), E = expm1(-2βt) in
     [-1, 0]: both terms of one sign for a free response, so nothing cancels.
     """
-    s = np.asarray(sigma, dtype=float)
-    w = np.asarray(omega, dtype=float)
-    d = (s - w) * (s + w)
-    if d.ndim == 0:
-        return _pair(s, w, d, np.asarray(t, dtype=float), a, b, bool(d <= 0))
-    under = d <= 0
-    if under.all() or not under.any():
-        return _pair(s, w, d, np.asarray(t, dtype=float), a, b, bool(under.all()))
-    shape = np.broadcast_shapes(s.shape, np.shape(t), np.shape(a), np.shape(b))
-    s_, w_, d_, t_, a_, b_, under_ = (np.broadcast_to(x, shape)
-                                      for x in (s, w, d, t, a, b, under))
-    out = np.empty(shape)
-    for mask, side in ((under_, True), (~under_, False)):
-        out[mask] = _pair(s_[mask], w_[mask], d_[mask], t_[mask], a_[mask], b_[mask], side)
-    return out
+    s, w = _np_rates("damped_pair", sigma, omega)
+    t = np.asarray(t, dtype=float)
+    under = s <= w
+    with np.errstate(over="ignore", invalid="ignore"):
+        if under.ndim == 0 or under.all() or not under.any():
+            out = _pair(s, w, t, a, b, bool(under.all()))
+        else:
+            shape = np.broadcast_shapes(s.shape, w.shape, t.shape, np.shape(a), np.shape(b))
+            s_, w_, t_, a_, b_, under_ = (np.broadcast_to(x, shape)
+                                          for x in (s, w, t, a, b, under))
+            out = np.empty(shape)
+            for mask, side in ((under_, True), (~under_, False)):
+                out[mask] = _pair(s_[mask], w_[mask], t_[mask], a_[mask], b_[mask], side)
+    return _np_finite("damped_pair", out, s, w, t)
 
 
-def _pair(s, w, d, t, a, b, trigonometric: bool):
+def _pair(s, w, t, a, b, trigonometric: bool):
     if trigonometric:
-        wd = np.sqrt(-d)
+        wd = np.sqrt(w - s) * np.sqrt(w + s)
         if wd.ndim == 0:
             wave = np.sin(wd * t) * (b / wd) if wd > 0 else t * b
         else:
@@ -304,32 +342,53 @@ def _pair(s, w, d, t, a, b, trigonometric: bool):
             wave = np.where(oscillating, np.sin(wd * t) * (b / np.where(oscillating, wd, 1.0)),
                             t * b)
         return np.exp(-s * t) * (a * np.cos(wd * t) + wave)
-    beta = np.sqrt(d)
-    slow = -(w * w) / (s + beta)
+    beta = np.sqrt(s - w) * np.sqrt(s + w)
+    slow = -w * (w / (s + beta))
     e = np.expm1(-2.0 * beta * t)
-    return np.exp(slow * t) * (a * (1.0 + 0.5 * e) - e * (b / (2.0 * beta)))
+    return np.exp(slow * t) * (a * (1.0 + 0.5 * e) - e * (0.5 * (b / beta)))
+
+
+_OUT_OF_RANGE = ("damped_cos_math / damped_sinc_math: sigma, omega_n or t outside the "
+                 f"kernels' range, or a value not finite in double precision; they hold for "
+                 f"{FREE_RANGE}")
 
 
 def damped_cos_math(sigma, omega, t):
     """Scalar kernel of :class:`damped_cos` (``math``; numba compiles it as it is)."""
-    d = (sigma - omega) * (sigma + omega)
-    if d <= 0.0:
-        return math.exp(-sigma * t) * math.cos(math.sqrt(-d) * t)
-    beta = math.sqrt(d)
+    if not (0.0 <= sigma <= LARGEST_RATE
+            and (omega == 0.0 or SMALLEST_FREQUENCY <= omega <= LARGEST_RATE)):
+        raise EvaluatorError(_OUT_OF_RANGE)
+    if sigma <= omega:
+        phase = math.sqrt(omega - sigma) * math.sqrt(omega + sigma) * t
+        decay = -sigma * t
+        if not (math.isfinite(phase) and decay < 709.0):
+            raise EvaluatorError(_OUT_OF_RANGE)
+        return math.exp(decay) * math.cos(phase)
+    beta = math.sqrt(sigma - omega) * math.sqrt(sigma + omega)
     total = sigma + beta
-    return 0.5 * (math.exp(-(omega * omega) / total * t) + math.exp(-total * t))
+    slow, fast = -omega * (omega / total) * t, -total * t
+    if not (slow < 709.0 and fast < 709.0):
+        raise EvaluatorError(_OUT_OF_RANGE)
+    return 0.5 * (math.exp(slow) + math.exp(fast))
 
 
 def damped_sinc_math(sigma, omega, t):
     """Scalar kernel of :class:`damped_sinc` (``math``; numba compiles it as it is)."""
-    d = (sigma - omega) * (sigma + omega)
-    if d <= 0.0:
-        wd = math.sqrt(-d)
-        wave = math.sin(wd * t) / wd if wd > 0.0 else t
-        return math.exp(-sigma * t) * wave
-    beta = math.sqrt(d)
-    slow = -(omega * omega) / (sigma + beta)
-    return -math.exp(slow * t) * math.expm1(-2.0 * beta * t) / (2.0 * beta)
+    if not (0.0 <= sigma <= LARGEST_RATE
+            and (omega == 0.0 or SMALLEST_FREQUENCY <= omega <= LARGEST_RATE)):
+        raise EvaluatorError(_OUT_OF_RANGE)
+    if sigma <= omega:
+        wd = math.sqrt(omega - sigma) * math.sqrt(omega + sigma)
+        phase, decay = wd * t, -sigma * t
+        if not (math.isfinite(phase) and decay < 709.0):
+            raise EvaluatorError(_OUT_OF_RANGE)
+        wave = math.sin(phase) / wd if wd > 0.0 else t
+        return math.exp(decay) * wave
+    beta = math.sqrt(sigma - omega) * math.sqrt(sigma + omega)
+    slow, spread = -omega * (omega / (sigma + beta)) * t, -2.0 * beta * t
+    if not (slow < 709.0 and spread < 709.0):
+        raise EvaluatorError(_OUT_OF_RANGE)
+    return -math.exp(slow) * (math.expm1(spread) / beta) * 0.5
 
 
 def damped_cos_mpmath(sigma, omega, t):
@@ -355,14 +414,126 @@ def damped_sinc_mpmath(sigma, omega, t):
     return -mpmath.exp(slow * t) * mpmath.expm1(-2 * beta * t) / (2 * beta)
 
 
+# --- kernels of the curves in r and ζ (symvib.curves) --------------------------
+#
+# Every curve is a modulus or an argument of P = 1 - r² + 2iζr (times 1 + 2iζr or
+# r²). Written as P = 2 q² (a + ib) with q = max(r, 1),
+#
+#     a = ((1 - r)/q)((1 + r)/q)/2 in [-1/2, 1/2],   b = ζ min(r, 1/r),
+#
+# no intermediate overflows for any finite r, ζ >= 0 (the textbook form squares
+# ζr and r²), 1 - r is exact near r = 1 (the one detuning), and |a + ib| is
+# hypot(a, b), which neither overflows nor underflows (at r = 1, ζ = 1e-300 the
+# amplitude is 5e299, not 1/sqrt(0)). With g = 1/(2q²) and m = r/q:
+#
+#     1/|P| = g/h,   r²/|P| = m² (1/2)/h,   |1 + 2iζr|/|P| = hypot(g, b)/h,   h = hypot(a, b)
+#     arg P = atan2(b, a),   arg(P/(1 + 2iζr)) = atan2(b m²/2, a g + b²)
+#
+# (the last, whose b² could overflow, over max(b, 1) below r = 1 and over
+# max(ζ, 1)/r above, where g may underflow: there atan2(ζ/2, (a/2 + ζ²)/r)).
+
+CURVES = ("magnification", "unbalance", "transmissibility", "phase", "transmissibility_phase")
+
+
+def curve_numpy(kind: str, r, zeta):
+    """numpy kernel of the curve ``kind`` (one of ``CURVES``) at r, ζ >= 0, broadcasting.
+
+    Accurate to a few ulps and finite wherever the true value is a finite
+    double, for every finite r, ζ >= 0; +inf at the undamped resonance.
+    """
+    r = np.asarray(r, dtype=float)
+    zeta = np.asarray(zeta, dtype=float)
+    high = r > 1
+    q = np.where(high, r, 1.0)
+    a = ((1 - r) / q) * ((1 + r) / q) * 0.5
+    b = np.where(high, zeta / q, zeta * np.where(high, 1.0, r))
+    if kind == "phase":
+        return np.arctan2(b, a)
+    g = (0.5 / q) / q
+    m = np.where(high, 1.0, r)
+    if kind == "transmissibility_phase":
+        return _np_lag(r, zeta, a, b, m, high)
+    h = np.hypot(a, b)
+    with np.errstate(divide="ignore"):                # h = 0 only at r = 1, ζ = 0: +inf
+        if kind == "magnification":
+            return g / h
+        if kind == "unbalance":
+            return (0.5 / h) * m * m
+        return np.hypot(g, b) / h
+
+
+def _np_lag(r, zeta, a, b, m, high):
+    """arg(P/(1 + 2iζr)): over max(b, 1) below r = 1, over r max(ζ, 1)/r² above."""
+    scale = np.maximum(b, 1.0)
+    below = np.arctan2((b / scale) * (0.5 * m * m), a * 0.5 / scale + b * (b / scale))
+    if not high.any():
+        return below
+    scale = np.maximum(zeta, 1.0)
+    safe = np.where(high, r, 1.0)
+    above = np.arctan2((zeta / scale) * 0.5, (a * 0.5 / scale + zeta * (zeta / scale)) / safe)
+    return np.where(high, above, below)
+
+
+def curve_math(kind: str, r: float, zeta: float) -> float:
+    """Scalar kernel of the curve ``kind`` (``math``), as :func:`curve_numpy`."""
+    if r > 1.0:
+        q = r
+        a = ((1.0 - r) / r) * ((1.0 + r) / r) * 0.5
+        b = zeta / r
+        g, m = (0.5 / r) / r, 1.0
+    else:
+        a, b, g, m = (1.0 - r) * (1.0 + r) * 0.5, zeta * r, 0.5, r
+    if kind == "phase":
+        return math.atan2(b, a)
+    if kind == "transmissibility_phase":
+        if r > 1.0:
+            scale = max(zeta, 1.0)
+            return math.atan2((zeta / scale) * 0.5, (a * 0.5 / scale + zeta * (zeta / scale)) / r)
+        scale = max(b, 1.0)
+        return math.atan2((b / scale) * (0.5 * r * r), a * 0.5 / scale + b * (b / scale))
+    h = math.hypot(a, b)
+    if h == 0.0:                                      # r = 1, ζ = 0: the undamped resonance
+        return math.inf
+    if kind == "magnification":
+        return g / h
+    if kind == "unbalance":
+        return (0.5 / h) * m * m
+    return math.hypot(g, b) / h
+
+
+class curve_kernel(sp.Function):
+    """A curve of :mod:`symvib.curves` at (r, ζ), as an evaluator computes it: by its kernel.
+
+    ``curve_kernel(kind, r, zeta)``, ``kind`` a Symbol named as in ``CURVES``.
+    Only :mod:`symvib.numeric` builds it, in place of the curve's expression,
+    just before printing; it is never part of a result symvib returns.
+    """
+
+    nargs = 3
+
+    def _call(self, printer, backend: str) -> str:
+        kind, r, zeta = self.args
+        name = printer._module_format(f"symvib.special.curve_{backend}")
+        return f"{name}({kind.name!r}, {printer._print(r)}, {printer._print(zeta)})"
+
+    def _numpycode(self, printer):
+        return self._call(printer, "numpy")
+
+    def _pythoncode(self, printer):
+        return self._call(printer, "math")
+
+
 def _xp_kernel(xp, kind, s, w, t):
-    """Array-module kernel without in-place updates (JAX, CuPy): both sides, then where."""
-    d = (s - w) * (s + w)
-    under = d <= 0
-    wd = xp.sqrt(xp.where(under, -d, 0.0))
-    beta = xp.sqrt(xp.where(under, 0.0, d))
+    """Array-module kernel without in-place updates (JAX, CuPy): both sides, then where.
+
+    As the numpy kernel: the side is σ <= ωn and the roots are products of
+    square roots (σ² - ωn² is never formed); no range check (traced arrays).
+    """
+    under = s <= w
+    wd = xp.sqrt(xp.where(under, w - s, 0.0)) * xp.sqrt(xp.where(under, w + s, 0.0))
+    beta = xp.sqrt(xp.where(under, 0.0, s - w)) * xp.sqrt(xp.where(under, 0.0, s + w))
     total = xp.where(under, 1.0, s + beta)
-    slow = xp.where(under, 0.0, -(w * w) / total)
+    slow = xp.where(under, 0.0, -w * (w / total))
     decay = xp.exp(-s * t)
     if kind == "cos":
         return xp.where(under, decay * xp.cos(wd * t),
@@ -370,7 +541,7 @@ def _xp_kernel(xp, kind, s, w, t):
     safe_wd = xp.where(wd > 0, wd, 1.0)
     safe_beta = xp.where(under, 1.0, beta)
     trig = decay * xp.where(wd > 0, xp.sin(wd * t) / safe_wd, t)
-    hyperbolic = -xp.exp(slow * t) * xp.expm1(-2.0 * safe_beta * t) / (2.0 * safe_beta)
+    hyperbolic = -xp.exp(slow * t) * (xp.expm1(-2.0 * safe_beta * t) / safe_beta) * 0.5
     return xp.where(under, trig, hyperbolic)
 
 
@@ -402,12 +573,11 @@ def damped_sinc_cupy(sigma, omega, t):
 
 def _numexpr_source(kind: str, s: str, w: str, t: str) -> str:
     """numexpr's text of the kernel: both sides with safe arguments, joined by where."""
-    d = f"(({s} - {w})*({s} + {w}))"
-    under = f"({d} <= 0)"
-    wd = f"sqrt(where({under}, -{d}, 0))"
-    beta = f"sqrt(where({under}, 0, {d}))"
+    under = f"({s} <= {w})"
+    wd = f"(sqrt(where({under}, {w} - {s}, 0))*sqrt(where({under}, {w} + {s}, 0)))"
+    beta = f"(sqrt(where({under}, 0, {s} - {w}))*sqrt(where({under}, 0, {s} + {w})))"
     total = f"where({under}, 1, {s} + {beta})"
-    slow = f"where({under}, 0, -({w})**2/{total})"
+    slow = f"where({under}, 0, -{w}*({w}/{total}))"
     decay = f"exp(-{s}*{t})"
     if kind == "cos":
         return (f"where({under}, {decay}*cos({wd}*{t}), "
@@ -415,7 +585,7 @@ def _numexpr_source(kind: str, s: str, w: str, t: str) -> str:
     safe_wd = f"where({wd} > 0, {wd}, 1)"
     safe_beta = f"where({under}, 1, {beta})"
     trig = f"{decay}*where({wd} > 0, sin({wd}*{t})/{safe_wd}, {t})"
-    hyperbolic = f"-exp({slow}*{t})*expm1(-2*{safe_beta}*{t})/(2*{safe_beta})"
+    hyperbolic = f"-exp({slow}*{t})*(expm1(-2*{safe_beta}*{t})/{safe_beta})*0.5"
     return f"where({under}, {trig}, {hyperbolic})"
 
 
@@ -427,12 +597,13 @@ def _where_form(kind: str, s: sp.Expr, w: sp.Expr, t: sp.Expr) -> sp.Expr:
     """
     from sympy.codegen.cfunctions import expm1
 
-    d = (s - w) * (s + w)
-    under, over = d <= 0, d > 0
-    wd = sp.sqrt(sp.Piecewise((-d, under), (0, True)))
-    beta = sp.sqrt(sp.Piecewise((d, over), (0, True)))
+    under, over = s <= w, s > w
+    wd = sp.sqrt(sp.Piecewise((w - s, under), (0, True))) * sp.sqrt(
+        sp.Piecewise((w + s, under), (0, True)))
+    beta = sp.sqrt(sp.Piecewise((s - w, over), (0, True))) * sp.sqrt(
+        sp.Piecewise((s + w, over), (0, True)))
     total = sp.Piecewise((s + beta, over), (1, True))
-    slow = -w**2 / total
+    slow = -w * (w / total)
     decay = sp.exp(-s * t)
     if kind == "cos":
         return sp.Piecewise((decay * sp.cos(wd * t), under),
@@ -442,7 +613,7 @@ def _where_form(kind: str, s: sp.Expr, w: sp.Expr, t: sp.Expr) -> sp.Expr:
                         (t, True))
     safe_beta = sp.Piecewise((beta, over), (1, True))
     return sp.Piecewise((decay * wave, under),
-                        (-sp.exp(slow * t) * expm1(-2 * safe_beta * t) / (2 * safe_beta), True))
+                        (-sp.exp(slow * t) * (expm1(-2 * safe_beta * t) / safe_beta) / 2, True))
 
 
 _KERNELS = {
