@@ -605,12 +605,13 @@ def _check_domain(value, name: str, domain: str) -> bool:
         if inside.all():
             return domain == "positive" and array.dtype.kind != "c" and not array.all()
         bad = array[~inside].flat[0] if array.ndim else array[()]
-    if not math.isfinite(abs(complex(bad))):
+    bad = complex(bad) if np.iscomplexobj(bad) else float(bad)
+    if not math.isfinite(abs(bad)):
         raise EvaluatorError(f"{name} must be finite, got {bad!r}")
     word = "positive" if domain == "positive" else "non-negative"
     raise EvaluatorError(
         f"{name} must be >= 0 (its symbol is declared {word}, and the expression holds only "
-        f"there), got {float(bad)!r}"
+        f"there), got {bad!r}"
     )
 
 

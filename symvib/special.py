@@ -441,25 +441,25 @@ def curve_numpy(kind: str, r, zeta):
     Accurate to a few ulps and finite wherever the true value is a finite
     double, for every finite r, ζ >= 0; +inf at the undamped resonance.
     """
+    if np.ndim(r) == 0 and np.ndim(zeta) == 0:
+        return curve_math(kind, float(r), float(zeta))
     r = np.asarray(r, dtype=float)
     zeta = np.asarray(zeta, dtype=float)
-    high = r > 1
-    q = np.where(high, r, 1.0)
+    q = np.maximum(r, 1.0)
+    m = np.minimum(r, 1.0)                            # r below r = 1, 1 above
     a = ((1 - r) / q) * ((1 + r) / q) * 0.5
-    b = np.where(high, zeta / q, zeta * np.where(high, 1.0, r))
+    b = zeta * (m / q)                                # ζr below, ζ/r above
     if kind == "phase":
         return np.arctan2(b, a)
-    g = (0.5 / q) / q
-    m = np.where(high, 1.0, r)
     if kind == "transmissibility_phase":
-        return _np_lag(r, zeta, a, b, m, high)
+        return _np_lag(r, zeta, a, b, m, r > 1)
     h = np.hypot(a, b)
     with np.errstate(divide="ignore"):                # h = 0 only at r = 1, ζ = 0: +inf
         if kind == "magnification":
-            return g / h
+            return (0.5 / q) / q / h
         if kind == "unbalance":
-            return (0.5 / h) * m * m
-        return np.hypot(g, b) / h
+            return (m * m * 0.5) / h
+        return np.hypot((0.5 / q) / q, b) / h
 
 
 def _np_lag(r, zeta, a, b, m, high):
