@@ -91,8 +91,8 @@ def _dsolve(model, x0, v0, case: DampingCase) -> sp.Expr:
     Solved in the case's own positive parameters (decay rate σ, frequency ω),
     so that dsolve sees the root structure of the case, then mapped back to
     the model's m, c, k, symbols or numbers. (Given the numbers themselves,
-    dsolve takes minutes on exact coefficients such as c = 10**-400 or
-    5.678e300; in σ and ω it takes a second whatever their size.)
+    dsolve ran over 15 s on exact coefficients such as c = 10**-400 or
+    5.678e300; in σ and ω it takes about a second whatever their size.)
     """
     x = model.coordinate
     ics = {x.subs(t, 0): x0, x.diff(t).subs(t, 0): v0}

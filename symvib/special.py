@@ -153,7 +153,8 @@ class damped_cos(_DampedFunction):
     An entire function of σ² - ω²: e^{-σt} cosh(t sqrt(σ² - ω²)). At t = 0 it
     is 1; with numbers for σ and ω it evaluates to the elementary form of its
     side of critical damping (σ = ω). Printed for lambdify as a call of a
-    kernel that is accurate and finite for every σ, ω >= 0.
+    kernel that is accurate and finite over ``FREE_RANGE`` (every ζ >= 0 with
+    σ = ζω <= 1e307) and raises EvaluatorError outside it.
 
     Examples
     --------
