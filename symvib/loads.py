@@ -36,6 +36,7 @@ __all__ = [
     "impulse",
     "Decomposition",
     "decompose",
+    "known_sign",
     "FourierSeries",
     "fourier_series",
 ]
@@ -243,8 +244,15 @@ def delayed(f, t0) -> sp.Expr:
 # --- decomposition into shifted pieces -------------------------------------------------
 
 
-def _sign_known(expr: sp.Expr, what: str):
-    """True if expr > 0, False if expr < 0, None if zero; raise if undecided."""
+def known_sign(expr: sp.Expr, what: str):
+    """True if expr > 0, False if expr < 0, None if it is zero; raise if undecided.
+
+    Raises
+    ------
+    ModelError
+        Naming ``what`` the sign is of, when neither the numbers nor the
+        assumptions decide it.
+    """
     for candidate in (expr, sp.simplify(expr)):
         if candidate.is_zero:
             return None
@@ -253,7 +261,7 @@ def _sign_known(expr: sp.Expr, what: str):
         if candidate.is_negative:
             return False
     raise ModelError(
-        f"cannot order the load's break points: the sign of {expr} ({what}) is not known; "
+        f"cannot decide the sign of {expr} ({what}) from the values or assumptions given; "
         "give numbers or declare the symbols positive=True"
     )
 
@@ -287,7 +295,7 @@ def _piecewise_indicator(cond) -> sp.Expr:
         diff = cond.lhs - cond.rhs                       # the relation is diff < 0, ... , diff > 0
         alpha, beta = _linear(diff, "Piecewise condition")
         above = isinstance(cond, (sp.StrictGreaterThan, sp.GreaterThan))   # diff > 0
-        positive = _sign_known(alpha, "the slope of a Piecewise condition")
+        positive = known_sign(alpha, "the slope of a Piecewise condition")
         rising = above == bool(positive)                  # holds for t past the break
         step = _on(-beta / alpha)
         return step if rising else 1 - step
@@ -353,20 +361,20 @@ class Decomposition:
         """The load, a function of t, between break ``index`` and the next."""
         start = self.breaks[index]
         return sp.Add(*(g.subs(self.tau, t - a) for a, g in self.steps
-                        if _sign_known(start - a, "break order") is not False))
+                        if known_sign(start - a, "break order") is not False))
 
 
 def _sorted_distinct(times) -> list:
     result: list = []
     for time in times:
-        if any(_sign_known(time - known, "break order") is None for known in result):
+        if any(known_sign(time - known, "break order") is None for known in result):
             continue
         result.append(time)
     # insertion sort by decided comparisons (few breaks)
     ordered: list = []
     for time in result:
         index = 0
-        while index < len(ordered) and _sign_known(time - ordered[index], "break order"):
+        while index < len(ordered) and known_sign(time - ordered[index], "break order"):
             index += 1
         ordered.insert(index, time)
     return ordered
@@ -375,7 +383,7 @@ def _sorted_distinct(times) -> list:
 def _switch(factor):
     """A Heaviside factor as (start a, rising): H(t - a) if rising, 1 - H(t - a) if not."""
     alpha, beta = _linear(factor.args[0], "Heaviside argument")
-    rising = _sign_known(alpha, "the slope of a Heaviside argument")
+    rising = known_sign(alpha, "the slope of a Heaviside argument")
     return -beta / alpha, rising
 
 
@@ -436,7 +444,7 @@ def decompose(forcing) -> Decomposition:
 def _value_inside(forcing: sp.Expr, inside: sp.Expr) -> sp.Expr:
     """The forcing off its jumps and impulses: each switch at its value at t = ``inside``."""
     def level(h):
-        above = _sign_known(h.args[0].subs(t, inside), "a switch against an interval")
+        above = known_sign(h.args[0].subs(t, inside), "a switch against an interval")
         return sp.Integer(1 if above else 0)
     return forcing.replace(sp.DiracDelta, lambda *args: sp.Integer(0)).replace(
         lambda e: isinstance(e, sp.Heaviside), level)
@@ -474,15 +482,15 @@ def _add_term(term, steps: dict, impulses: dict) -> None:
     if deltas:
         alpha, beta = _linear(deltas[0].args[0], "DiracDelta argument")
         b = -beta / alpha
-        if _sign_known(b, "an impulse time") is False:
+        if known_sign(b, "an impulse time") is False:
             return                                     # before t = 0: in the initial state
         weight = rest.subs(t, b) / abs(alpha)
         for c, on in products:
-            if all(_sign_known(b - a, "an impulse against a switch") is not False for a in on):
+            if all(known_sign(b - a, "an impulse against a switch") is not False for a in on):
                 impulses[b] = impulses.get(b, 0) + c * weight
         return
     for c, on in products:
-        starts = [a if _sign_known(a, "a switch time") else sp.Integer(0) for a in on]
+        starts = [a if known_sign(a, "a switch time") else sp.Integer(0) for a in on]
         start = _sorted_distinct(starts)[-1] if starts else sp.Integer(0)
         steps[start] = steps.get(start, 0) + c * rest
 
@@ -615,7 +623,7 @@ def fourier_series(f, period, terms: int) -> FourierSeries:
     d = decompose(f)
     if d.impulses:
         raise UnsupportedForcingError("a periodic train of impulses has no convergent Fourier series")
-    edges = [b for b in d.breaks if _sign_known(T - b, "a break against the period")] + [T]
+    edges = [b for b in d.breaks if known_sign(T - b, "a break against the period")] + [T]
     pieces = [(edges[i], edges[i + 1], d.on_interval(i)) for i in range(len(edges) - 1)]
     exact = True
 

@@ -43,7 +43,7 @@ from ._sympify import sympify_strict
 from ._verify import is_identically_zero, require_zero
 from .damping import DampingCase, as_case, damping_case
 from .errors import ModelError, SymvibTypeError, UnsupportedForcingError
-from .loads import Decomposition, decompose
+from .loads import Decomposition, decompose, known_sign
 from .numeric import evaluator
 from .symbols import t
 
@@ -167,15 +167,7 @@ class _Poles:
 
 def _upper(root: sp.Expr) -> bool | None:
     """True above the real axis, None on it, False below (decided)."""
-    imaginary = sp.im(root)
-    for candidate in (imaginary, sp.simplify(imaginary)):
-        if candidate.is_zero:
-            return None
-        if candidate.is_positive:
-            return True
-        if candidate.is_negative:
-            return False
-    raise ModelError(f"cannot tell whether the pole {root} is real or complex")
+    return known_sign(sp.im(root), f"the imaginary part of the pole {root}")
 
 
 def _inverse(terms: list) -> sp.Expr:
