@@ -376,13 +376,16 @@ def _case(model, case) -> DampingCase:
 
 
 def _initial(value, name: str) -> sp.Expr:
+    """The initial value, or the real symbol x_0 / v_0 if omitted (as free and forced do)."""
+    if value is None:
+        return sp.Symbol({"x0": "x_0", "v0": "v_0"}[name], real=True)
     value = sympify_strict(value, what=name)
     if value.has(t):
         raise ModelError(f"{name} must be a constant (the value at t = 0), got {value}")
     return value
 
 
-def response(model, x0=0, v0=0, *, case=None) -> sp.Equality:
+def response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
     """Return the exact total response x(t), t >= 0, to pulses, ramps, delays and impulses.
 
     Parameters
@@ -393,8 +396,9 @@ def response(model, x0=0, v0=0, *, case=None) -> sp.Equality:
         :mod:`symvib.loads` or any sum of pieces t^n e^{at} (sin or cos)(bt)
         switched by ``Heaviside`` (or a ``Piecewise`` in t), plus impulses
         ``DiracDelta(t - b)``.
-    x0, v0 : expression
-        x(0) and x'(0-), before any impulse at t = 0 (from rest by default).
+    x0, v0 : expression, optional
+        x(0) and x'(0-), before any impulse at t = 0; the symbols ``x_0``,
+        ``v_0`` if omitted, as in :func:`symvib.forced.response`.
     case : DampingCase or str, optional
         The damping case; decided from the model if omitted.
 
@@ -426,9 +430,9 @@ def response(model, x0=0, v0=0, *, case=None) -> sp.Equality:
     >>> import sympy as sp
     >>> from symvib import SDOF
     >>> from symvib.loads import impulse, rectangular_pulse
-    >>> response(SDOF(1, 0, 4, rectangular_pulse(8, 1)))
+    >>> response(SDOF(1, 0, 4, rectangular_pulse(8, 1)), 0, 0)
     Eq(x(t), (2*cos(2*t - 2) - 2)*Heaviside(t - 1, 1) - 2*cos(2*t) + 2)
-    >>> response(SDOF(1, 2, 1, impulse(3)))
+    >>> response(SDOF(1, 2, 1, impulse(3)), 0, 0)
     Eq(x(t), 3*t*exp(-t))
     """
     decided = _case(model, case)
@@ -906,4 +910,4 @@ def shock_spectrum(pulse, zeta, ratios) -> tuple:
             residual = _residual_maximum(np.array(float(x1m)), np.array(float(v1m)),
                                          np.array(float(near)), float(zeta))
             peaks[i] = max(best, float(residual))
-    return ratios, peaks * w**2 / model.peak_force
+    return ratios.copy(), peaks * w**2 / model.peak_force
