@@ -36,6 +36,7 @@ __all__ = [
     "impulse",
     "Decomposition",
     "decompose",
+    "is_switched",
     "known_sign",
     "FourierSeries",
     "fourier_series",
@@ -315,6 +316,23 @@ def _from_piecewise(expr: sp.Expr) -> sp.Expr:
             before = before * (1 - holds)
         return total
     return expr.replace(lambda e: isinstance(e, sp.Piecewise) and e.has(t), convert)
+
+
+def is_switched(forcing) -> bool:
+    """Whether ``forcing`` holds a switch, an impulse or a ``Piecewise`` in t.
+
+    Such a load is solved by :func:`symvib.transient.response` (the Laplace
+    route), not by the harmonic steady state of :mod:`symvib.forced`.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> is_switched(rectangular_pulse(1, 2)), is_switched(impulse(3)), is_switched(sp.sin(t))
+    (True, True, False)
+    """
+    forcing = sympify_strict(forcing, what="forcing")
+    return forcing.has(sp.Heaviside, sp.DiracDelta) or any(
+        p.has(t) for p in forcing.atoms(sp.Piecewise))
 
 
 def _causal(f: sp.Expr) -> bool:

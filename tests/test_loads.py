@@ -14,6 +14,7 @@ from symvib.errors import ModelError, SymvibTypeError, UnsupportedForcingError
 from symvib.loads import (
     decompose,
     delayed,
+    is_switched,
     fourier_series,
     half_sine_pulse,
     impulse,
@@ -88,6 +89,15 @@ def test_the_blast_load_is_f0_times_one_minus_t_over_t1():
 def test_bad_parameters_are_named(build, match):
     with pytest.raises(ModelError, match=match):
         build()
+
+
+@pytest.mark.parametrize("forcing, switched", [
+    (rectangular_pulse(1, 2), True), (impulse(1, 3), True), (ramp(2, 1), True),
+    (sp.Piecewise((1, t < 1), (0, True)), True), (sp.Piecewise((1, F0 > 1), (0, True)), False),
+    (sp.sin(3 * t) + 2, False), (0, False),
+])
+def test_is_switched_tells_pulses_from_harmonic_forcing(forcing, switched):
+    assert is_switched(forcing) is switched
 
 
 def test_known_sign_raises_for_an_undecided_sign():

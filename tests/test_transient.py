@@ -3,6 +3,7 @@ forms, against solve_ivp integrated piecewise across the breaks (rtol 1e-11), ag
 step and impulse responses of symvib.excitation; its peaks; and the shock spectrum."""
 
 import math
+from types import SimpleNamespace
 
 import mpmath
 import numpy as np
@@ -12,7 +13,7 @@ from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq, minimize_scalar
 
-from symvib import SDOF, DampingCase, evaluator, t
+from symvib import SDOF, DampingCase, coordinate, evaluator, t
 from symvib.errors import (
     IndeterminateCaseError,
     ModelError,
@@ -32,6 +33,7 @@ from symvib.transient import first_peak, overshoot, response, settling_time, sho
 
 m, c, k, F0, t1 = sp.symbols("m c k F_0 t_1", positive=True)
 wn = sp.sqrt(k / m)
+x_of_t = coordinate("x")
 
 
 def integrate(model, x0, v0, until, rtol=1e-11):
@@ -205,6 +207,20 @@ def test_an_undecided_resonance_is_refused():
 def test_unsupported_loads_are_named(forcing, error, match):
     with pytest.raises(error, match=match):
         response(SDOF(1, 1, 1, forcing))
+
+
+def test_a_stiffness_that_may_be_zero_is_refused_when_overdamped():
+    soft = sp.Symbol("kappa", nonnegative=True)
+    with pytest.raises(ModelError, match="cannot tell whether the stiffness kappa is zero"):
+        response(SDOF(1, 3, soft, impulse(1)), 0, 0, case="overdamped")
+
+
+def test_a_forcing_on_the_coordinate_is_refused():
+    """Any object with SDOF's attributes is accepted; its forcing must not hold x(t)."""
+    model = SimpleNamespace(mass=sp.Integer(1), damping=sp.Integer(1), stiffness=sp.Integer(1),
+                            coordinate=x_of_t, forcing=x_of_t, critical_damping=sp.Integer(2))
+    with pytest.raises(ModelError, match="forcing must be a function of t only"):
+        response(model, 0, 0)
 
 
 def test_initial_conditions_must_be_constants():
