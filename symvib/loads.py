@@ -17,6 +17,7 @@ takes term by term (:mod:`symvib.transient`).
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import mpmath
@@ -28,18 +29,18 @@ from .errors import ModelError, SymvibTypeError, UnsupportedForcingError
 from .symbols import t
 
 __all__ = [
-    "rectangular_pulse",
-    "half_sine_pulse",
-    "triangular_pulse",
-    "ramp",
-    "delayed",
-    "impulse",
     "Decomposition",
+    "FourierSeries",
     "decompose",
+    "delayed",
+    "fourier_series",
+    "half_sine_pulse",
+    "impulse",
     "is_switched",
     "known_sign",
-    "FourierSeries",
-    "fourier_series",
+    "ramp",
+    "rectangular_pulse",
+    "triangular_pulse",
 ]
 
 
@@ -89,7 +90,7 @@ def _on(a) -> sp.Expr:
 def _segments(pieces) -> sp.Expr:
     """Σ fᵢ(t) [H(t - aᵢ) - H(t - aᵢ₊₁)] over ``[(a0, f0), (a1, f1), ..., (an, None)]``."""
     total = sp.Integer(0)
-    for (start, expr), (end, _) in zip(pieces, pieces[1:]):
+    for (start, expr), (end, _) in itertools.pairwise(pieces):
         if expr is not None and sp.simplify(end - start) != 0:
             total += expr * (_on(start) - _on(end))
     return total

@@ -42,12 +42,12 @@ import sympy as sp
 from ._sympify import sympify_strict
 from ._verify import is_identically_zero, require_zero
 from .damping import DampingCase, as_case, damping_case
-from .errors import ModelError, SymvibTypeError, UnsupportedForcingError
+from .errors import IndeterminateCaseError, ModelError, UnsupportedForcingError
 from .loads import Decomposition, decompose, known_sign
 from .numeric import evaluator
 from .symbols import t
 
-__all__ = ["response", "Peak", "first_peak", "overshoot", "settling_time", "shock_spectrum"]
+__all__ = ["Peak", "first_peak", "overshoot", "response", "settling_time", "shock_spectrum"]
 
 _s = sp.Dummy("s")
 
@@ -68,7 +68,7 @@ class _System:
 
 def _system(m, c, k, case: DampingCase) -> _System:
     """The case's roots in positive dummies (σ, ωd, ωn, p, q), or in numbers for a numeric model."""
-    positive = lambda name: sp.Dummy(name, positive=True)       # noqa: E731
+    positive = lambda name: sp.Dummy(name, positive=True)
     if case is DampingCase.UNDAMPED and k.is_zero:
         system = _System(m, sp.Integer(0), sp.Integer(0), {sp.Integer(0): 2}, {})
     elif case is DampingCase.UNDAMPED:
@@ -368,7 +368,7 @@ def _case(model, case) -> DampingCase:
     case = as_case(case)
     try:
         actual = damping_case(model)
-    except Exception:                         # undecided: the caller chose
+    except IndeterminateCaseError:            # undecided: the caller chose
         return case
     if actual is not case:
         raise ModelError(f"case={case.value!r} was asked for, but the model is {actual.value}")
@@ -817,7 +817,7 @@ def _mp_forced_maximum(piece, w: float, lo: float, hi: float, count: int) -> flo
     """As :func:`_forced_maximum` for one ωn, in mpmath at 40 digits (near resonance)."""
     with mpmath.workdps(40):
         W = mpmath.mpf(w)
-        f = lambda u: abs(piece[4](u, W))                      # noqa: E731
+        f = lambda u: abs(piece[4](u, W))
         grid = [mpmath.mpf(lo) + (hi - lo) * mpmath.mpf(i) / (count - 1) for i in range(count)]
         values = [f(u) for u in grid]
         i = max(range(count), key=lambda j: values[j])

@@ -14,10 +14,10 @@ from symvib.errors import ModelError, SymvibTypeError, UnsupportedForcingError
 from symvib.loads import (
     decompose,
     delayed,
-    is_switched,
     fourier_series,
     half_sine_pulse,
     impulse,
+    is_switched,
     known_sign,
     ramp,
     rectangular_pulse,
@@ -202,7 +202,7 @@ def test_series_error_is_parseval_against_quadrature(f, period, terms):
     assert float(series.rms_error) == pytest.approx(math.sqrt(direct), rel=1e-9)
     for n in range(1, terms + 1):
         w = 2 * math.pi * n / T
-        an = 2 / T * quad(lambda u: function(u) * math.cos(w * u), 0, T, points=points,
+        an = 2 / T * quad(lambda u, w=w: function(u) * math.cos(w * u), 0, T, points=points,
                           epsabs=1e-13, limit=200)[0]
         assert float(series.a[n - 1]) == pytest.approx(an, abs=1e-12)
 

@@ -2,6 +2,7 @@
 forms, against solve_ivp integrated piecewise across the breaks (rtol 1e-11), against the
 step and impulse responses of symvib.excitation; its peaks; and the shock spectrum."""
 
+import itertools
 import math
 from types import SimpleNamespace
 
@@ -29,7 +30,13 @@ from symvib.loads import (
     rectangular_pulse,
     triangular_pulse,
 )
-from symvib.transient import first_peak, overshoot, response, settling_time, shock_spectrum
+from symvib.transient import (
+    first_peak,
+    overshoot,
+    response,
+    settling_time,
+    shock_spectrum,
+)
 
 m, c, k, F0, t1 = sp.symbols("m c k F_0 t_1", positive=True)
 wn = sp.sqrt(k / m)
@@ -44,10 +51,11 @@ def integrate(model, x0, v0, until, rtol=1e-11):
     kicks = {float(b): float(i) for b, i in d.impulses}
     state = np.array([float(x0), float(v0)])
     segments = []
-    for index, (lo, hi) in enumerate(zip(edges, edges[1:])):
+    for index, (lo, hi) in enumerate(itertools.pairwise(edges)):
         piece = sp.lambdify(t, d.on_interval(index), "math")      # the load off its jumps
         state[1] += kicks.get(lo, 0.0) / mass
-        sol = solve_ivp(lambda u, y: [y[1], (piece(u) - damping * y[1] - stiffness * y[0]) / mass],
+        sol = solve_ivp(lambda u, y, piece=piece: [y[1], (piece(u) - damping * y[1]
+                                                           - stiffness * y[0]) / mass],
                         (lo, hi), state, rtol=rtol, atol=1e-14, dense_output=True, method="DOP853",
                         max_step=(hi - lo) / 100)         # the interpolant as good as the steps
         segments.append((lo, hi, sol.sol))
@@ -316,7 +324,7 @@ def half_sine_spectrum(T):
 
 
 def test_half_sine_pulse_spectrum_undamped():
-    ratios, peaks = shock_spectrum(half_sine_pulse(1, 1), 0, RATIOS)
+    _, peaks = shock_spectrum(half_sine_pulse(1, 1), 0, RATIOS)
     expected = [half_sine_spectrum(T) for T in RATIOS]
     assert_allclose(peaks, expected, rtol=0, atol=1e-9)
     assert peaks[RATIOS == 0.5][0] == pytest.approx(math.pi / 2, abs=1e-12)
@@ -346,7 +354,7 @@ def test_damped_spectra_against_solve_ivp(pulse, zeta):
             grid = np.linspace(lo, hi, 2001)
             i = int(np.argmax(np.abs(sol(grid)[0])))
             a, b = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
-            refined = minimize_scalar(lambda u: -abs(sol(u)[0]), bounds=(a, b),
+            refined = minimize_scalar(lambda u, sol=sol: -abs(sol(u)[0]), bounds=(a, b),
                                       method="bounded", options={"xatol": 1e-12})
             best = max(best, -refined.fun, float(np.abs(sol(grid)[0][i])))
         assert got == pytest.approx(best * w**2 / peak_force, rel=1e-9)
