@@ -12,9 +12,13 @@ already parsed, their names matched -- and returns an :class:`Outcome`:
    symbols (ζ, ωn, ωd, r, c_c) are written in m, c, k when the other side uses
    those;
 3. *exact*: simplification of the difference under those assumptions, within a
-   share of the time limit (:func:`symvib.checking.budget.budget`);
-4. *numeric*: otherwise, values at random points of the physical domain,
-   evaluated to 40 digits (:mod:`symvib.checking.domain`);
+   share of the time limit (:func:`symvib.checking.budget.budget`). A
+   difference that simplifies to a nonzero number is final -- never rounded
+   away -- unless the student typed decimals or a tolerance is given;
+4. *numeric*: otherwise, values at random points of the physical domain:
+   compared exactly where both sides are rational numbers there (polynomials,
+   rational functions), else evaluated to 40 digits plus the digits of the
+   largest numbers written (:func:`symvib.checking.domain.working_digits`);
 5. *diagnosis*: when they differ, the mistake a student most likely made
    (:mod:`symvib.checking.diagnose`).
 """
@@ -31,7 +35,8 @@ from .diagnose import diagnose, explain
 from .domain import (
     DIGITS, DISPLAY, EXACT, UNDEFINED, Context, Job, Outcome, Sides, Tolerance,
     align_definitions, as_sympy, definitions_text, differs, domain_text, draw_sample, evaluate,
-    is_monomial, join, nested_context, number_text, physical, point_pairs, point_text, show,
+    exact_at, exact_bound, is_monomial, join, nested_context, number_text, physical, point_pairs,
+    point_text, show, to_mpf, working_digits,
 )
 from .budget import OutOfTime, budget
 from .._verify import is_identically_zero
@@ -52,27 +57,35 @@ def _rewrites(d: sp.Expr):
         yield d.rewrite(sp.atan)
 
 
-def _exact(a: sp.Expr, b: sp.Expr, seconds: float):
-    """True if the difference simplifies to 0, False if to a nonzero number, else None."""
+def _nonzero_number(d: sp.Expr) -> bool:
+    return d.is_number and d.is_zero is False and d.is_finite and not d.has(*UNDEFINED)
+
+
+def _exact(a: sp.Expr, b: sp.Expr, seconds: float) -> tuple[bool | None, sp.Expr | None]:
+    """``(True, 0)`` if the difference simplifies to 0, ``(False, d)`` if to a nonzero number d.
+
+    ``(None, None)`` when simplification does not decide within ``seconds``.
+    """
     d = a - b
     if d == 0:
-        return True
+        return True, sp.Integer(0)
+    if _nonzero_number(d):               # 10^40 + 1 - 10^40: SymPy's arithmetic is exact
+        return False, d
     try:
         with budget(seconds):
             if is_identically_zero(d, numeric=False):
-                return True
+                return True, sp.Integer(0)
             for form in _rewrites(d):
                 if form == 0 or sp.simplify(form) == 0:
-                    return True
+                    return True, sp.Integer(0)
             simplified = sp.simplify(d)
-            if simplified.is_number and simplified.is_zero is False and \
-                    simplified.is_finite and not simplified.has(*UNDEFINED):
-                return False
+            if _nonzero_number(simplified):
+                return False, simplified
     except OutOfTime:
-        return None
+        return None, None
     except Exception:           # SymPy failing on an odd input: not a decision
-        return None
-    return None
+        return None, None
+    return None, None
 
 
 # --------------------------------------------------------------------------- expressions
@@ -92,32 +105,35 @@ def _compare_values(a: sp.Expr, b: sp.Expr, ctx: Context, *, label=None,
 def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) -> Outcome:
     exact_a = a.xreplace(ctx.decimal_values)
     sides = Sides(exact_a, b, ctx.freeze(a), ctx.freeze(b), used, label)
-    decided = _exact(exact_a, b, ctx.share(0.2))
-    if decided is False and _has_decimals(a, ctx):
+    decided, offset = _exact(exact_a, b, ctx.share(0.2))
+    if decided is False and (_has_decimals(a, ctx) or ctx.job.tolerance):
         decided = None                  # a nonzero difference may be the typed rounding
     if decided is True:
         return Outcome(True, "exact", join(context, "Your answer simplifies to the "
                                             f"reference{with_defs}."))
-    sample = draw_sample(sides.b_frozen, ctx, sides.a_frozen.free_symbols)
+    digits = working_digits(sides.a_frozen, sides.b_frozen, ctx=ctx)
+    sample = draw_sample(sides.b_frozen, ctx, sides.a_frozen.free_symbols, digits=digits)
     if not sample.points:
         return Outcome(False, "exact" if decided is False else "undecided",
                        "The reference is undefined at every point tried, so the answer could "
                        "not be compared numerically." if decided is None else
-                       join(context, "Your answer and the reference differ by a constant."),
-                       "undefined" if decided is None else "offset")
-    tolerance = Tolerance(sides.a_frozen, ctx)
+                       join(context, _offset_text(offset)), "undefined" if decided is None
+                       else "offset")
+    tolerance = Tolerance(sides.a_frozen, ctx, digits)
     values, differing = [], []
-    for index, (point, vb) in enumerate(zip(sample.points, sample.reference)):
-        if differing and ctx.remaining() < 0.3 * ctx.job.timeout:
-            del sample.points[index:], sample.reference[index:]     # enough to answer
-            break
-        full = {**point, **ctx.decimal_values}
-        va = evaluate(sides.a_frozen, full)
-        allowed = tolerance.allowed(point, va if va is not None else vb, vb, sample.scale)
-        if differs(va, vb, allowed) and not _confirmed_equal(sides, full, tolerance, va, vb,
-                                                              sample.scale):
-            differing.append(index)
-        values.append((va, allowed))
+    with mpmath.workdps(digits + 10):
+        for index, (point, vb) in enumerate(zip(sample.points, sample.reference)):
+            if differing and ctx.remaining() < 0.3 * ctx.job.timeout:
+                del sample.points[index:], sample.reference[index:]     # enough to answer
+                break
+            full = {**point, **ctx.decimal_values}
+            va = evaluate(sides.a_frozen, full, digits)
+            allowed = tolerance.allowed(point, va if va is not None else vb, vb, sample.scale)
+            if _differ_at(sides, point, full, tolerance, va, vb, allowed, sample.scale, digits):
+                differing.append(index)
+            values.append((va, allowed))
+    if decided is False:
+        return _offset_outcome(offset, sample, values, differing, context, digits)
     if not differing:
         how = "numeric sampling"
         if tolerance.approximate:
@@ -133,34 +149,62 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
     first = differing[0]
     point = sample.points[first]
     va = values[first][0]
-    findings = diagnose(sides, sample, values, differing, ctx, time_response) \
-        if ctx.remaining() > 0.1 else []
-    explanation = explain(findings, point, va, sample.reference[first], context, label)
+    with mpmath.workdps(digits + 10):
+        findings = diagnose(sides, sample, values, differing, ctx, time_response) \
+            if ctx.remaining() > 0.1 else []
+        explanation = explain(findings, point, va, sample.reference[first], context, label)
     if tolerance.approximate and not tolerance.user and not findings:
         explanation = explanation[:-1] + ": more than the rounding of the decimals you typed " \
             "allows."
     return Outcome(False, "exact" if decided is False else "numeric sampling", explanation,
                    findings[0].tag if findings else None, point_pairs(point),
-                   as_sympy(va), as_sympy(sample.reference[first]))
+                   as_sympy(va, digits), as_sympy(sample.reference[first], digits))
+
+
+def _differ_at(sides, point, full, tolerance, va, vb, allowed, scale, digits) -> bool:
+    """Whether the two sides differ at the point: exactly where both are rational there."""
+    exact_a, exact_b = exact_at(sides.a_frozen, full), exact_at(sides.b_frozen, point)
+    if exact_a is not None and exact_b is not None:
+        if not tolerance.approximate:
+            return exact_a != exact_b
+        return abs(to_mpf(exact_a - exact_b)) > allowed
+    return differs(va, vb, allowed) and not _confirmed_equal(sides, full, tolerance, va, vb,
+                                                             scale, digits)
+
+
+def _offset_text(offset) -> str:
+    return f"Your answer differs from the reference by the constant {show(offset)}."
+
+
+def _offset_outcome(offset, sample, values, differing, context, digits) -> Outcome:
+    """Not equivalent: the difference is the exact nonzero number ``offset``."""
+    first = differing[0] if differing else 0
+    point, va, vb = sample.points[first], values[first][0], sample.reference[first]
+    with mpmath.workdps(digits + 10):
+        explanation = explain([], point, va, vb, "", None)
+    example = explanation[explanation.index(":") + 2:-1] if ":" in explanation else ""
+    return Outcome(False, "exact", join(context, _offset_text(offset)[:-1]
+                                        + (f" (for example, {example})." if example else ".")),
+                   "offset", point_pairs(point), as_sympy(va, digits), as_sympy(vb, digits))
 
 
 def _has_decimals(a, ctx) -> bool:
     return any(a.has(p) for p in ctx.decimal_values) or bool(ctx.job.unplaced)
 
 
-def _confirmed_equal(sides, full, tolerance, va, vb, scale) -> bool:
+def _confirmed_equal(sides, full, tolerance, va, vb, scale, digits=DIGITS) -> bool:
     """Whether a small difference vanishes at twice the precision (round-off, not a mistake)."""
     if va is None or vb is None or tolerance.approximate:
         return False
-    with mpmath.workdps(DIGITS + 10):
+    with mpmath.workdps(digits + 10):
         if abs(va - vb) > mpmath.mpf(10) ** -8 * max(abs(va), abs(vb), scale):
             return False
-    high_a = evaluate(sides.a_frozen, full, 2 * DIGITS)
-    high_b = evaluate(sides.b_frozen, full, 2 * DIGITS)
+    high_a = evaluate(sides.a_frozen, full, 2 * digits)
+    high_b = evaluate(sides.b_frozen, full, 2 * digits)
     if high_a is None or high_b is None:
         return False
-    with mpmath.workdps(2 * DIGITS + 10):
-        return abs(high_a - high_b) <= mpmath.mpf(10) ** -(2 * DIGITS - 12) * max(
+    with mpmath.workdps(2 * digits + 10):
+        return abs(high_a - high_b) <= exact_bound(2 * digits) * max(
             abs(high_a), abs(high_b), scale)
 
 

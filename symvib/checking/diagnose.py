@@ -17,8 +17,9 @@ import mpmath
 import sympy as sp
 
 from .domain import (
-    DIAGNOSIS_POINTS, DIGITS, EXACT, Context, Points, Sides, brief, defined_label, differs,
-    evaluate, is_monomial, is_real, join, number_text, point_text, show, textbook, to_mpf,
+    DIAGNOSIS_POINTS, DIGITS, Context, Points, Sides, brief, defined_label, differs,
+    evaluate, exact_bound, is_monomial, is_real, join, number_text, numbers_text, point_text,
+    show, textbook, to_mpf,
 )
 from .budget import OutOfTime, budget
 from ..symbols import t as time_symbol
@@ -51,10 +52,11 @@ class _Probe:
         self.allowed = [values[i][1] for i in self.indices]
         self.reference = [sample.reference[i] for i in self.indices]
         self.scale = sample.scale
+        self.digits = sample.digits
 
     def values(self, expr):
         frozen = self.ctx.freeze(expr)
-        return [evaluate(frozen, p) for p in self.points]
+        return [evaluate(frozen, p, self.digits) for p in self.points]
 
     def matches(self, expr) -> bool:
         if self.ctx.remaining() <= 0:
@@ -506,6 +508,7 @@ def _offset(sides, probe, *_):
         spread = max(abs(d - difference[0]) for d in difference)
         if spread <= max(probe.allowed) * 10 and abs(difference[0]) > max(probe.allowed):
             shown = _nice(difference[0])
+            shown = None if shown == 0 else shown           # 10^-40 is no zero
             return Finding("offset", "Your answer differs from the reference by the constant "
                             f"{show(shown) if shown is not None else number_text(difference[0])}.")
     return None
@@ -592,13 +595,13 @@ def _numerically_zero(expr, probe, constant=False) -> bool:
     frozen = probe.ctx.freeze(expr)
     terms = sp.Add.make_args(frozen)
     for point in probe.points:
-        value = evaluate(frozen, point)
+        value = evaluate(frozen, point, probe.digits)
         if value is None:
             return False
-        sizes = [evaluate(t, point) for t in terms]
+        sizes = [evaluate(t, point, probe.digits) for t in terms]
         size = max([abs(s) for s in sizes if s is not None] + [probe.scale])
-        with mpmath.workdps(DIGITS + 10):
-            slack = EXACT if not probe.tolerant else mpmath.mpf(10) ** -4
+        with mpmath.workdps(probe.digits + 10):
+            slack = exact_bound(probe.digits) if not probe.tolerant else mpmath.mpf(10) ** -4
             if abs(value) > slack * size:
                 return False
     return True
@@ -627,8 +630,9 @@ def _extra_symbols(sides, ctx):
 
 
 def explain(findings, point, va, vb, context, label) -> str:
+    shown_a, shown_b = numbers_text(va, vb)
     where = (f"at {point_text(point)}: " if point else "") + \
-        f"your answer is {number_text(va)}, the reference {number_text(vb)}"
+        f"your answer is {shown_a}, the reference {shown_b}"
     if not findings:
         return join(context, f"Your answer differs from the reference{defined_label(label)}: "
                      f"{where}.")

@@ -9,13 +9,17 @@ how two results differ), which run in the worker process of
 * textbook symbols (ζ, ωn, ωd, r, c_c) are written in m, c, k when only one
   side uses them (:func:`align_definitions`);
 * :class:`Sampler` draws exact rational points of the physical domain;
-  :func:`evaluate` computes a value to 40 digits, each within half a second;
+  :func:`exact_at` gives the exact value where it is a rational number;
+  :func:`evaluate` computes a value to 40 digits -- more when the numbers
+  written are large or small (:func:`working_digits`) --, each within half a
+  second;
 * :class:`Tolerance` says how far a value may be from the reference's.
 """
 
 from __future__ import annotations
 
 import contextvars
+import math
 import random
 import re
 import time
@@ -31,15 +35,21 @@ from ..symbols import t as time_symbol
 __all__ = [
     "Job", "Outcome", "Context", "Sides", "Points", "Sampler", "Tolerance", "DIGITS", "EXACT",
     "UNDEFINED", "DIAGNOSIS_POINTS", "DISPLAY", "physical", "substitute", "textbook",
-    "align_definitions", "draw_sample", "evaluate", "differs", "is_real", "to_mpf", "show",
-    "brief", "number_text", "point_text", "point_pairs", "as_sympy", "definitions_text",
+    "align_definitions", "draw_sample", "evaluate", "exact_at", "working_digits", "exact_bound",
+    "differs", "is_real", "to_mpf", "show", "brief", "number_text", "numbers_text",
+    "point_text", "point_pairs", "as_sympy", "definitions_text",
     "domain_text", "defined_label", "is_monomial", "join", "nested_context",
 ]
 
-#: Digits of every numeric evaluation.
+#: Digits of a numeric evaluation when the numbers written are of ordinary size.
 DIGITS = 40
-#: Relative difference below which two exact values are equal (12 digits of margin).
-EXACT = mpmath.mpf(10) ** -(DIGITS - 12)
+#: Digits of margin left for round-off: values computed to d digits are equal within 10^-(d-12).
+_MARGIN = 12
+#: Relative difference below which two exact values are equal at DIGITS (12 digits of margin).
+EXACT = mpmath.mpf(10) ** -(DIGITS - _MARGIN)
+#: The most digits an evaluation is given (numbers written with more digits are compared
+#: exactly or not at all).
+_MAX_DIGITS = 2000
 #: Points compared, and how many random draws may be spent finding them.
 _POINTS = 12
 _DRAWS = 10 * _POINTS
@@ -174,6 +184,26 @@ def number_text(value, digits: int = 4) -> str:
         return mpmath.nstr(value, digits)
     real = value.real if isinstance(value, mpmath.mpc) else value
     return mpmath.nstr(real, digits, strip_zeros=True)
+
+
+def numbers_text(va, vb, digits: int = 4) -> tuple[str, str]:
+    """Two values with as many digits as it takes to tell them apart (4 at least).
+
+    Examples
+    --------
+    >>> numbers_text(mpmath.mpf(10)**40 + 1, mpmath.mpf(10)**40)
+    ('1.0e+40', '1.0e+40')
+    >>> with mpmath.workdps(60):
+    ...     numbers_text(mpmath.mpf(10)**40 + 1, mpmath.mpf(10)**40)
+    ('10000000000000000000000000000000000000001.0', '10000000000000000000000000000000000000000.0')
+    """
+    shown = number_text(va, digits), number_text(vb, digits)
+    limit = max(digits, mpmath.mp.dps)
+    while shown[0] == shown[1] and digits < limit and va is not None and vb is not None \
+            and va != vb:
+        digits = min(limit, 2 * digits)
+        shown = number_text(va, digits), number_text(vb, digits)
+    return shown
 
 
 def point_text(point: dict) -> str:
@@ -386,10 +416,85 @@ class Sampler:
         return point
 
 
-def to_mpf(value: sp.Expr) -> mpmath.mpf:
+def _number_digits(number: sp.Rational) -> float:
+    """Decimal digits of the larger of |p| and q: the places that tell ``p/q`` from its neighbours."""
+    return max(abs(number.p), number.q).bit_length() * 0.30103
+
+
+def _size(expr: sp.Basic, symbol: float) -> float:
+    """Decimal digits below which a relative difference may hide in ``expr`` (generously).
+
+    A term can reach 10^size at the sample points, or carry a number written
+    with ``size`` digits (10^15, 1/10^30): 10^40 + 1 and 10^40 agree to 40
+    digits, (x - 10^15)^2 + 1 and (x - 10^15)^2 to 30. Numbers count their
+    digits, a symbol ``symbol`` digits (the size of its values); sums take the
+    largest part, products add their parts' sizes, a power multiplies its
+    base's by the exponent, a function doubles its arguments' (the second
+    order of its series: cos(x/10^30) and 1 differ by 10^-60 x²/2). Higher
+    orders are not counted: exp(x/10^30) and 1 + x/10^30 + x²/(2·10^60) agree
+    to 90 digits, beyond this estimate.
+    """
+    if expr.is_Rational:
+        return _number_digits(expr)
+    if expr.is_Float:
+        return _number_digits(sp.Rational(expr))
+    if not expr.args:
+        return symbol if expr.free_symbols else 1.0
+    if expr.is_Pow:
+        base = _size(expr.base, symbol)
+        power = expr.exp
+        if power.is_Rational:
+            return min(_MAX_DIGITS, max(1, abs(power)) * base + _number_digits(power))
+        return min(_MAX_DIGITS, base * (1 + _size(power, symbol)))
+    parts = [_size(arg, symbol) for arg in expr.args if isinstance(arg, sp.Basic)]
+    if not parts:
+        return 1.0
+    if expr.is_Add:
+        return max(parts) + math.log10(len(parts))
+    if expr.is_Mul:
+        return min(_MAX_DIGITS, sum(parts))
+    return min(_MAX_DIGITS, 2 * sum(parts))     # cos(x/10^30) - 1 is of order 10^-60
+
+
+#: Digits of a size that 40-digit values resolve with room to spare (a relative 10^-20).
+_RESOLVED = DIGITS - 20
+
+
+def working_digits(*exprs: sp.Basic, ctx: Context | None = None) -> int:
+    """Digits to evaluate ``exprs`` to: 40, or 20 more than the digits a difference may hide in.
+
+    40 digits cannot tell 10^40 from 10^40 + 1: the digits of the numbers
+    written (:func:`_size`) raise the precision, up to 2000 digits. Symbols count
+    the digits of their largest sample value (6, or the domain's bounds).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x", positive=True)
+    >>> working_digits(x**2 + 3*x + 1), working_digits(x + 10**40), working_digits(x**100)
+    (40, 61, 100)
+    """
+    largest = 6.0
+    if ctx is not None:
+        for lo, hi in ctx.domain.values():
+            for bound in (lo, hi):
+                if bound != 0:
+                    largest = max(largest, abs(float(bound)), 1 / abs(float(bound)))
+    symbol = math.log10(largest)
+    size = max((_size(e, symbol) for e in exprs), default=0.0)
+    return int(min(_MAX_DIGITS, DIGITS + max(0, math.ceil(size) - _RESOLVED)))
+
+
+def exact_bound(digits: int = DIGITS) -> mpmath.mpf:
+    """The relative difference below which two values computed to ``digits`` digits are equal."""
+    with mpmath.workdps(digits + 10):
+        return mpmath.mpf(10) ** -(digits - _MARGIN)
+
+
+def to_mpf(value: sp.Expr, digits: int = DIGITS) -> mpmath.mpf:
     if value.is_Rational:
         return mpmath.mpf(value.p) / value.q
-    number = value if value.is_Float else sp.N(value, DIGITS + 5)
+    number = value if value.is_Float else sp.N(value, digits + 5)
     if number.is_Rational:
         return mpmath.mpf(number.p) / number.q
     return mpmath.mpf(number._mpf_)
@@ -397,6 +502,31 @@ def to_mpf(value: sp.Expr) -> mpmath.mpf:
 
 #: Seconds one evaluation may take; a slower point (exp(exp(exp(...)))) counts as undefined.
 _EVALUATION_SECONDS = 0.5
+
+
+def exact_at(expr: sp.Basic, point: dict):
+    """``expr`` at ``point`` when SymPy's exact arithmetic makes it a rational number, else None.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x", positive=True)
+    >>> exact_at(x**2 + 10**40, {x: sp.Rational(1, 2)})
+    40000000000000000000000000000000000000001/4
+    >>> exact_at(sp.exp(x), {x: sp.Rational(1, 2)}) is None
+    True
+    """
+    try:
+        with budget(_EVALUATION_SECONDS):
+            value = expr.xreplace(point)
+    except OutOfTime:
+        if expired():
+            raise
+        return None
+    except (ArithmeticError, TypeError, ValueError, AttributeError, RecursionError,
+            NotImplementedError):
+        return None
+    return value if isinstance(value, sp.Basic) and value.is_Rational else None
 
 
 def evaluate(expr: sp.Basic, point: dict, digits: int = DIGITS):
@@ -411,7 +541,7 @@ def evaluate(expr: sp.Basic, point: dict, digits: int = DIGITS):
                 return None
             re_part, im_part = number.as_real_imag()
             with mpmath.workdps(digits + 10):
-                return mpmath.mpc(to_mpf(re_part), to_mpf(im_part))
+                return mpmath.mpc(to_mpf(re_part, digits), to_mpf(im_part, digits))
     except OutOfTime:
         if expired():                  # the enclosing budget ran out, not this evaluation
             raise
@@ -427,51 +557,53 @@ def is_real(value) -> bool:
 
 @dataclass
 class Points:
-    """The sample: points where the reference is defined, and its values there."""
+    """The sample: points where the reference is defined, its values there, their digits."""
 
     points: list
     reference: list
     scale: mpmath.mpf
     real: bool = True
+    digits: int = DIGITS
 
 
-def draw_sample(b: sp.Expr, ctx: Context, extra_symbols=()) -> Points:
+def draw_sample(b: sp.Expr, ctx: Context, extra_symbols=(), *, digits: int = DIGITS) -> Points:
     symbols = (b.free_symbols | set(extra_symbols)) - set(ctx.decimal_values)
     sampler = Sampler(symbols, ctx)
     real, complex_ = [], []
     constants = dict(ctx.decimal_values)
     if not symbols:
-        value = evaluate(b, constants)
+        value = evaluate(b, constants, digits)
         found = [({}, value)] if value is not None else []
-        return _finish(found, [], ctx)
+        return _finish(found, [], digits)
     for _ in range(_DRAWS):
         if ctx.remaining() < 0.4 * ctx.job.timeout and (real or complex_):
             break
         point = sampler.draw()
-        value = evaluate(b, {**point, **constants})
+        value = evaluate(b, {**point, **constants}, digits)
         if value is None:
             continue
         (real if is_real(value) else complex_).append((point, value))
         if len(real) >= _POINTS:
             break
-    return _finish(real, complex_, ctx)
+    return _finish(real, complex_, digits)
 
 
-def _finish(real, complex_, ctx) -> Points:
+def _finish(real, complex_, digits) -> Points:
     use_complex = len(real) < _POINTS // 2 and len(complex_) > len(real)
     chosen = (real + complex_)[:_POINTS] if use_complex else real
     values = [v for _, v in chosen]
-    with mpmath.workdps(DIGITS + 10):
+    with mpmath.workdps(digits + 10):
         sizes = sorted(abs(v) for v in values if v != 0)
         scale = sizes[len(sizes) // 2] if sizes else mpmath.mpf(1)
-    return Points([p for p, _ in chosen], values, scale, not use_complex)
+    return Points([p for p, _ in chosen], values, scale, not use_complex, digits)
 
 
 class Tolerance:
     """How far the candidate may be from the reference at a point.
 
     Exact candidates: 10^-28 relative to the larger of the two values and the
-    reference's typical size. A decimal the student typed with its last digit
+    reference's typical size, when evaluated to 40 digits (10^-(d-12) for d
+    digits: :func:`working_digits`). A decimal the student typed with its last digit
     in place 10^e stands for any number within h = 10^e / 2 of it; the
     candidate is accepted where it is within the first-order effect of those
     roundings, Σ |∂a/∂v_i| h_i (decimals that did not survive as numbers of
@@ -479,9 +611,10 @@ class Tolerance:
     relative tolerance instead.
     """
 
-    def __init__(self, candidate: sp.Expr, ctx: Context) -> None:
+    def __init__(self, candidate: sp.Expr, ctx: Context, digits: int = DIGITS) -> None:
         job = ctx.job
         self.ctx = ctx
+        self.digits = digits
         self.user = job.tolerance
         self.unplaced = job.unplaced
         present = [(p, h) for p, _, h in job.decimals if candidate.has(p)]
@@ -489,15 +622,15 @@ class Tolerance:
         self.approximate = bool(self.user or self.unplaced or self.slopes)
 
     def allowed(self, point: dict, va, vb, scale):
-        with mpmath.workdps(DIGITS + 10):
+        with mpmath.workdps(self.digits + 10):
             size = max(abs(va), abs(vb), scale)
-            bound = EXACT * size
+            bound = exact_bound(self.digits) * size
             if self.user:
                 return max(bound, mpmath.mpf(self.user) * max(abs(vb), scale))
             full = {**point, **self.ctx.decimal_values}
             rounding = mpmath.mpf(0)
             for slope, half in self.slopes:
-                value = evaluate(slope, full)
+                value = evaluate(slope, full, self.digits)
                 if value is not None:
                     rounding += abs(value) * to_mpf(half)
             if self.unplaced:
@@ -508,7 +641,7 @@ class Tolerance:
 def differs(va, vb, allowed) -> bool:
     if va is None or vb is None:
         return va is not vb
-    with mpmath.workdps(DIGITS + 10):
+    with mpmath.workdps(DIGITS + 10):          # va - vb is rounded, not truncated: exact enough
         return abs(va - vb) > allowed
 
 
@@ -558,13 +691,13 @@ def point_pairs(point: dict) -> tuple:
     return tuple(sorted(((s.name, v) for s, v in point.items()), key=lambda p: p[0]))
 
 
-def as_sympy(value):
+def as_sympy(value, digits: int = DIGITS):
     if value is None:
         return None
-    with mpmath.workdps(DIGITS):
+    with mpmath.workdps(digits):
         if is_real(value):
-            return sp.Float(value.real, DIGITS)
-        return sp.Float(value.real, DIGITS) + sp.I * sp.Float(value.imag, DIGITS)
+            return sp.Float(value.real, digits)
+        return sp.Float(value.real, digits) + sp.I * sp.Float(value.imag, digits)
 
 
 def is_monomial(expr) -> bool:
