@@ -10,6 +10,7 @@ import pytest
 import sympy as sp
 
 from symvib import check, parse, t
+from symvib.checking.candidate import place_decimals
 from symvib.checking.domain import exact_at, working_digits
 
 x, y = sp.symbols("x y", positive=True)
@@ -153,3 +154,79 @@ def test_exact_at_is_rational_or_none():
     assert exact_at(x**2 + BIG, {x: sp.Rational(1, 2)}) == sp.Rational(4 * BIG + 1, 4)
     assert exact_at(sp.exp(x), {x: sp.Rational(1, 2)}) is None
     assert exact_at(sp.sqrt(x), {x: sp.Integer(2)}) is None
+
+
+# ------------------------------------------------------------- typed decimals (issue 14)
+
+OMEGA_D = "exp(-4*t)*(cos(2*sqrt(21)*t) + 2/sqrt(21)*sin(2*sqrt(21)*t))/100"     # ωd = 2√21
+
+
+@pytest.mark.parametrize("candidate, reference, equivalent", [
+    # an integer-valued decimal keeps the precision of its last digit
+    ("70.0", "sqrt(9.81/0.002)", True),                      # 70.04 is in [69.95, 70.05]
+    ("70.1", "sqrt(9.81/0.002)", False),
+    ("1.0", "1.04", True),
+    ("1.0", "1.06", False),
+    ("2.0*k", "2.04*k", True),
+    ("2.0*k", "2.06*k", False),
+    ("x + 1.0e40", "x + 10^40 + 1", True),                   # 1.0e40 stands for ±5e38
+    ("2.0*k + 1", "2*k", False),
+    ("x^2.0 + 2", "x^2 + 2.04", False),                      # 2.0 is the exponent: the 2 is exact
+    # the decimals' allowances are one choice of values at every point
+    ("0.01*exp(-4*t)*(cos(9.17*t) + 0.436*sin(9.17*t))", OMEGA_D, True),      # rounded
+    ("0.01*exp(-4*t)*(cos(9.165*t) + 0.4364*sin(9.165*t))", OMEGA_D, True),
+    ("0.01*exp(-4*t)*(cos(9.16*t) + 0.436*sin(9.16*t))", OMEGA_D, False),     # truncated
+    ("1.41 x + 1.41 y", "sqrt(2)*(x + y)", True),
+    ("1.42 x + 1.41 y", "sqrt(2)*(x + y)", False),
+    ("0.707 sin(t) + 0.707 cos(t)", "sin(t + pi/4)", True),
+    ("0.707 sin(t) + 0.708 cos(t)", "sin(t + pi/4)", False),
+    ("x(t) = 0.05 cos(7.07 t)", "x(t) = cos(5*sqrt(2)*t)/20", True),
+    ("x(t) = 0.05 cos(7.08 t)", "x(t) = cos(5*sqrt(2)*t)/20", False),
+    ("2.72^x", "exp(x)", True),
+])
+def test_typed_decimals_stand_for_their_rounding_and_no_more(candidate, reference, equivalent):
+    verdict = check(candidate, reference)
+    assert verdict.equivalent is equivalent, verdict.explanation
+    if equivalent:
+        assert verdict.method in ("numeric sampling (within rounding)", "exact")
+
+
+def test_a_truncated_digit_is_named():
+    verdict = check("0.01*exp(-4*t)*(cos(9.16*t) + 0.436*sin(9.16*t))", OMEGA_D)
+    assert verdict.diagnosis == "frequency"
+    assert "your sin/cos run at 229/25, the reference's at 2 √(21)" in verdict.explanation
+
+
+def test_a_decimal_typed_twice_has_one_placeholder():
+    t_ = sp.Symbol("t", positive=True)
+    expr = sp.cos(sp.Rational(229, 25) * t_) + sp.Rational(109, 250) * sp.sin(
+        sp.Rational(229, 25) * t_)
+    half = sp.Rational(1, 200)
+    placed_expr, placed, unplaced = place_decimals(
+        expr, [(sp.Rational(229, 25), half), (sp.Rational(109, 250), sp.Rational(1, 2000)),
+               (sp.Rational(229, 25), half)])
+    assert [(value, h) for _, value, h in placed] == [(sp.Rational(229, 25), half),
+                                                     (sp.Rational(109, 250),
+                                                      sp.Rational(1, 2000))]
+    assert unplaced == 0.0
+    holder = placed[0][0]
+    assert placed_expr.count(holder) == 2
+
+
+@pytest.mark.parametrize("expr, value, placed_count, unplaced", [
+    (sp.Integer(70), sp.Integer(70), 1, 0.0),
+    (2 * sp.Symbol("k", positive=True) + 2 * sp.Symbol("m", positive=True), sp.Integer(2), 0,
+     0.025),                                         # two 2s: which one was typed is unknown
+    (sp.Symbol("x", positive=True)**2 + 2, sp.Integer(2), 0, 0.0),     # the exponent 2.0
+])
+def test_integer_valued_decimals_are_placed_only_where_unambiguous(expr, value, placed_count,
+                                                                    unplaced):
+    _, placed, left = place_decimals(expr, [(value, sp.Rational(1, 20))])
+    assert len(placed) == placed_count
+    assert left == pytest.approx(unplaced, rel=1e-12)
+
+
+def test_integer_valued_floats_in_code_stay_exact():
+    """2.0 written in a Python function is the integer 2, not a rounded decimal."""
+    verdict = check(lambda k: 2.0 * k, "2.04*k")
+    assert verdict.equivalent is False

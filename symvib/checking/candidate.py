@@ -95,6 +95,8 @@ def _float_decimals(expr: sp.Basic) -> tuple[sp.Basic, list]:
         text = repr(float(f))
         exact = sp.Rational(text)
         mapping[f] = exact
+        if exact.is_integer:            # 2.0 in code is the exact 2
+            continue
         mantissa, _, exponent = text.lower().partition("e")
         places = len(mantissa.split(".")[1]) if "." in mantissa else 0
         half = sp.Rational(1, 2) * sp.Rational(10) ** (int(exponent or 0) - places)
@@ -107,16 +109,33 @@ def _substitute(expr, mapping):
 
 
 def place_decimals(expr: sp.Basic, decimals: list) -> tuple[sp.Basic, tuple, float]:
-    """Put a placeholder where each typed decimal stands; the rest as a relative rounding."""
-    placed, unplaced = [], 0.0
+    """Put a placeholder where each typed decimal stands; the rest as a relative rounding.
+
+    A decimal typed twice (``cos(9.16 t) + 0.436 sin(9.16 t)``) gets one
+    placeholder for both places. An integer-valued decimal (``70.0``, ``2.0 k``)
+    is a decimal too, with the precision of its last digit: it is placed where
+    it is the only number of its value, else counted as a relative rounding.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> k = sp.Symbol("k", positive=True)
+    >>> expr, placed, unplaced = place_decimals(2 * k, [(sp.Integer(2), sp.Rational(1, 20))])
+    >>> [(value, half) for _, value, half in placed], unplaced
+    ([(2, 1/20)], 0.0)
+    """
+    placed, unplaced, seen = [], 0.0, set()
     for value, half in decimals:
-        if value == 0 or value.is_integer:
+        if value == 0 or (value, half) in seen:
             continue
+        seen.add((value, half))
+        if value.is_integer and _in_exponent(expr, value):
+            continue                    # x^2.0 is x^2, and a 2 elsewhere is no decimal
         holder = sp.Dummy("d", positive=True)
         replaced = _replace_number(expr, value, holder)
-        if replaced == expr:
-            if not _in_exponent(expr, value):      # an exponent 0.5 is taken as exact
-                unplaced = max(unplaced, float(half / value))
+        if replaced == expr or (value.is_integer and replaced.count(holder) != 1):
+            if replaced != expr or not _in_exponent(expr, value):   # an exponent 0.5 is exact
+                unplaced = max(unplaced, float(half / abs(value)))
             continue
         expr = replaced
         placed.append((holder, value, half))

@@ -132,6 +132,9 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
             if _differ_at(sides, point, full, tolerance, va, vb, allowed, sample.scale, digits):
                 differing.append(index)
             values.append((va, allowed))
+        if not differing and tolerance.approximate:
+            worst = tolerance.fits(sample.points, sample.reference, sample.scale)
+            differing = [] if worst is None else [worst]
     if decided is False:
         return _offset_outcome(offset, sample, values, differing, context, digits)
     if not differing:

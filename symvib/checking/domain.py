@@ -26,6 +26,7 @@ import time
 from dataclasses import dataclass, field
 
 import mpmath
+import numpy
 import sympy as sp
 
 from ..latex import display
@@ -417,7 +418,7 @@ class Sampler:
 
 
 def _number_digits(number: sp.Rational) -> float:
-    """Decimal digits of the larger of |p| and q: the places that tell ``p/q`` from its neighbours."""
+    """Decimal digits of the larger of |p| and q: what tells ``p/q`` from its neighbours."""
     return max(abs(number.p), number.q).bit_length() * 0.30103
 
 
@@ -607,8 +608,11 @@ class Tolerance:
     in place 10^e stands for any number within h = 10^e / 2 of it; the
     candidate is accepted where it is within the first-order effect of those
     roundings, Σ |∂a/∂v_i| h_i (decimals that did not survive as numbers of
-    their own count as a relative rounding h/|v|). ``tolerance=`` gives a
-    relative tolerance instead.
+    their own count as a relative rounding h/|v|). The allowances of several
+    decimals must be one choice at every point: :meth:`fits` asks for values
+    v_i + δ_i, |δ_i| <= h_i, that give the reference at all the points, so that a
+    loose 0.01 cannot cover a truncated 9.16. ``tolerance=`` gives a relative
+    tolerance instead.
     """
 
     def __init__(self, candidate: sp.Expr, ctx: Context, digits: int = DIGITS) -> None:
@@ -617,8 +621,9 @@ class Tolerance:
         self.digits = digits
         self.user = job.tolerance
         self.unplaced = job.unplaced
-        present = [(p, h) for p, _, h in job.decimals if candidate.has(p)]
-        self.slopes = [(sp.diff(candidate, p), h) for p, h in present]
+        self.candidate = candidate
+        self.present = [(p, h) for p, _, h in job.decimals if candidate.has(p)]
+        self.slopes = [(sp.diff(candidate, p), h) for p, h in self.present]
         self.approximate = bool(self.user or self.unplaced or self.slopes)
 
     def allowed(self, point: dict, va, vb, scale):
@@ -636,6 +641,88 @@ class Tolerance:
             if self.unplaced:
                 rounding += mpmath.mpf(self.unplaced) * max(abs(va), abs(vb))
             return bound + rounding * (1 + mpmath.mpf(10) ** -9)
+
+
+    def fits(self, points: list, references: list, scale) -> int | None:
+        """The point no single choice of the typed decimals (within their rounding) explains.
+
+        None when one choice gives the reference at every point, to a relative
+        10^-9 (or when the question does not apply: no placed decimals, a
+        relative rounding of merged decimals, a tolerance given, a value
+        undefined). Solved by Gauss-Newton steps on the decimals scaled to
+        [-1, 1], each a least-squares step within the bounds.
+        """
+        if self.user or self.unplaced or not self.present or not points:
+            return None
+        holders = [p for p, _ in self.present]
+        centre = [self.ctx.decimal_values[p] for p in holders]
+        halves = [h for _, h in self.present]
+        try:
+            with budget(max(0.05, min(2.0, self.ctx.remaining() / 4))):
+                rows = [self._row(point, vb, holders, scale) for point, vb in
+                        zip(points, references)]
+                return _fitted(rows, centre, halves, self.digits)
+        except OutOfTime:
+            if expired():
+                raise
+            return None
+        except (ArithmeticError, TypeError, ValueError, ZeroDivisionError):
+            return None
+
+    def _row(self, point, vb, holders, scale):
+        """The candidate and its slopes at ``point`` as mpmath functions of the decimals."""
+        values = [self.candidate.xreplace(point)] + [s.xreplace(point) for s, _ in self.slopes]
+        functions = [sp.lambdify(holders, v, "mpmath") for v in values]
+        with mpmath.workdps(self.digits + 10):
+            size = max(abs(vb), scale)
+        return functions, vb, size
+
+
+#: Relative residual below which one choice of the typed decimals gives the reference.
+_FIT = 1e-9
+
+
+def _fitted(rows, centre, halves, digits) -> int | None:
+    """Index of the worst point when no decimals within [v - h, v + h] fit every row, else None."""
+    n = len(centre)
+    u = numpy.zeros(n)
+    worst = None
+    for _ in range(8):
+        residual, jacobian = [], []
+        with mpmath.workdps(digits + 10):
+            args = [mpmath.mpf(c.p) / c.q + to_mpf(h) * mpmath.mpf(float(x))
+                    for c, h, x in zip(centre, halves, u)]
+            for functions, vb, size in rows:
+                value = mpmath.mpc(functions[0](*args))
+                r = (value - vb) / size
+                slopes = [mpmath.mpc(f(*args)) * to_mpf(h) / size
+                          for f, h in zip(functions[1:], halves)]
+                residual += [float(r.real), float(r.imag)]
+                jacobian += [[float(s.real) for s in slopes], [float(s.imag) for s in slopes]]
+        residual, jacobian = numpy.array(residual), numpy.array(jacobian)
+        errors = numpy.abs(residual[0::2]) + numpy.abs(residual[1::2])
+        worst = int(numpy.argmax(errors))
+        if errors[worst] <= _FIT:
+            return None
+        u = numpy.clip(u + _bounded_step(jacobian, -residual, -1 - u, 1 - u), -1, 1)
+    return worst
+
+
+def _bounded_step(jacobian, target, lower, upper):
+    """A least-squares step within [lower, upper]: variables that leave it are held at the bound."""
+    step = numpy.zeros(jacobian.shape[1])
+    free = numpy.ones(jacobian.shape[1], dtype=bool)
+    for _ in range(jacobian.shape[1] + 1):
+        fixed = ~free
+        rest = target - jacobian[:, fixed] @ step[fixed]
+        if free.any():
+            step[free] = numpy.linalg.lstsq(jacobian[:, free], rest, rcond=None)[0]
+        outside = free & ((step < lower) | (step > upper))
+        if not outside.any():
+            break
+        step = numpy.clip(step, lower, upper)
+        free &= ~outside
+    return numpy.clip(step, lower, upper)
 
 
 def differs(va, vb, allowed) -> bool:
