@@ -230,3 +230,23 @@ def test_integer_valued_floats_in_code_stay_exact():
     """2.0 written in a Python function is the integer 2, not a rounded decimal."""
     verdict = check(lambda k: 2.0 * k, "2.04*k")
     assert verdict.equivalent is False
+
+
+# --------------------------------------------------------------------------- relations
+
+@pytest.mark.parametrize("candidate, reference, equivalent", [
+    ("x^2 - 10^40 = 0", "x^2 - 10^40 - 1 = 0", False),      # the factor is 1 + 10^-40, not 1
+    ("x^2 - 10^40 = 0", "2 x^2 - 2*10^40 = 0", True),
+    ("x^2 - 10^40 = 0", "(x^2 - 10^40) (x^2 + 1) = 0", True),
+    ("y^2 = x^2 + 10^40", "y^2 = x^2 + 10^40 + 1", False),
+])
+def test_relations_with_large_numbers(candidate, reference, equivalent):
+    verdict = check(candidate, reference)
+    assert verdict.equivalent is equivalent, verdict.explanation
+
+
+def test_a_relation_off_by_one_in_10_to_the_40_shows_the_difference():
+    verdict = check("x^2 - 10^40 = 0", "x^2 - 10^40 - 1 = 0")
+    assert verdict.method == "relation (numeric sampling)"
+    assert "its left minus right side is -9999999999999999999999999999999999999993.75, " \
+        "the reference's -9999999999999999999999999999999999999994.75" in verdict.explanation

@@ -33,9 +33,9 @@ import sympy as sp
 
 from .diagnose import diagnose, explain
 from .domain import (
-    DIGITS, DISPLAY, EXACT, UNDEFINED, Context, Job, Outcome, Sides, Tolerance,
+    DIGITS, DISPLAY, UNDEFINED, Context, Job, Outcome, Sides, Tolerance,
     align_definitions, as_sympy, definitions_text, differs, domain_text, draw_sample, evaluate,
-    exact_at, exact_bound, is_monomial, join, nested_context, number_text, physical, point_pairs,
+    exact_at, exact_bound, is_monomial, join, nested_context, numbers_text, physical, point_pairs,
     point_text, show, to_mpf, working_digits,
 )
 from .budget import OutOfTime, budget
@@ -341,40 +341,52 @@ def _solved(f, g, u, ctx) -> Outcome | None:
 
 
 def _proportional(f, g, kind, ctx) -> Outcome:
-    sample = draw_sample(ctx.freeze(g), ctx, ctx.freeze(f).free_symbols)
-    ff = ctx.freeze(f)
-    ratios, first_bad = [], None
-    for point, vg in zip(sample.points, sample.reference):
-        vf = evaluate(ff, {**point, **ctx.decimal_values})
-        if vf is None:
-            first_bad = first_bad or (point, vf, vg)
-            continue
-        with mpmath.workdps(DIGITS + 10):
-            if abs(vg) <= EXACT * sample.scale:
-                if abs(vf) > EXACT * max(abs(vf), sample.scale):
+    ff, gg = ctx.freeze(f), ctx.freeze(g)
+    digits = working_digits(ff, gg, ctx=ctx)
+    sample = draw_sample(gg, ctx, ff.free_symbols, digits=digits)
+    typed = bool(ctx.job.decimals or ctx.job.unplaced)
+    ratios, exact, first_bad = [], [], None
+    with mpmath.workdps(digits + 10):
+        zero, spread = exact_bound(digits), mpmath.mpf(10) ** -(digits - 20)
+        for point, vg in zip(sample.points, sample.reference):
+            full = {**point, **ctx.decimal_values}
+            vf = evaluate(ff, full, digits)
+            if vf is None:
+                first_bad = first_bad or (point, vf, vg)
+                continue
+            if abs(vg) <= zero * sample.scale:
+                if abs(vf) > zero * max(abs(vf), sample.scale):
                     first_bad = first_bad or (point, vf, vg)
                 continue
             ratios.append((point, vf, vg, vf / vg))
-    if ratios and first_bad is None:
-        with mpmath.workdps(DIGITS + 10):
+            ef, eg = (None, None) if typed else (exact_at(ff, full), exact_at(gg, point))
+            exact.append(ef / eg if ef is not None and eg is not None and eg != 0 else None)
+        if ratios and first_bad is None:
             base = ratios[0][3]
-            same = all(abs(q - base) <= mpmath.mpf(10) ** -20 * max(1, abs(base))
-                       for *_, q in ratios)
+            if all(q is not None for q in exact):       # rational at every point: exactly
+                same = all(q == exact[0] for q in exact)
+            else:
+                same = all(abs(q - base) <= spread * max(1, abs(base)) for *_, q in ratios)
             if kind != "=":
                 same = all(q.real > 0 for *_, q in ratios)
             if same and base != 0:
                 return Outcome(True, "relation (numeric sampling)", "At "
                                f"{len(ratios)} random points your relation's two sides differ "
                                "by the reference's times the same nonzero factor.")
-        first_bad = next(((p, vf, vg) for p, vf, vg, q in ratios
-                          if (q.real <= 0 if kind != "=" else abs(q - base) > 1e-20)), None)
+            first_bad = next(((p, vf, vg) for (p, vf, vg, q), e in zip(ratios, exact)
+                              if (q.real <= 0 if kind != "=" else
+                                  (e != exact[0] if e is not None and exact[0] is not None
+                                   else abs(q - base) > spread * max(1, abs(base))))), None)
+            first_bad = first_bad or ratios[-1][:3]
     point, vf, vg = first_bad or (ratios[0][:3] if ratios else ({}, None, None))
+    with mpmath.workdps(digits + 10):
+        shown_f, shown_g = numbers_text(vf, vg)
     return Outcome(False, "relation (numeric sampling)", "Your relation is not "
                    "the reference's rearranged or multiplied by a nonzero factor: "
                    + (f"at {point_text(point)} " if point else "")
-                   + f"its left minus right side is {number_text(vf)}, the reference's "
-                   f"{number_text(vg)}.", "relation", point_pairs(point) if point else None,
-                   as_sympy(vf), as_sympy(vg))
+                   + f"its left minus right side is {shown_f}, the reference's "
+                   f"{shown_g}.", "relation", point_pairs(point) if point else None,
+                   as_sympy(vf, digits), as_sympy(vg, digits))
 
 
 # --------------------------------------------------------------------------- shapes
