@@ -194,7 +194,7 @@ class Context:
 
     def __init__(self, job: Job) -> None:
         self.job = job
-        self.start = time.perf_counter()
+        self.start = time.process_time()     # CPU time, as the stage budgets count it
         self.rng = random.Random(job.seed)
         self.domain = {name: (sp.Rational(lo), sp.Rational(hi)) for name, lo, hi in job.domain}
         self.case = job.case
@@ -202,7 +202,7 @@ class Context:
         self.decimal_values = {p: v for p, v, _ in job.decimals}
 
     def remaining(self) -> float:
-        return self.job.timeout * 0.9 - (time.perf_counter() - self.start)
+        return self.job.timeout * 0.9 - (time.process_time() - self.start)
 
     def share(self, fraction: float) -> float:
         return max(0.05, min(self.remaining(), self.job.timeout * fraction))

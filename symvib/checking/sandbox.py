@@ -32,7 +32,7 @@ and answers are pickles sent over the worker's stdin and stdout; the worker's
 own prints go to stderr. A :class:`~symvib.errors.SymvibError` raised by the job
 arrives as itself (class, message and attributes); any other exception as a
 :class:`~symvib.errors.SymvibError` that names it. Inside the worker,
-:func:`~symvib.checking.budget.budget` bounds a stage of a job with ``SIGALRM``
+:func:`~symvib.checking.budget.budget` bounds a stage of a job in CPU seconds (``ITIMER_PROF``)
 so that a slow simplification gives way to numeric sampling before the hard
 limit is reached.
 """
