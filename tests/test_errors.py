@@ -8,7 +8,7 @@ import pytest
 import sympy as sp
 
 import symvib
-from symvib import DampingCase
+from symvib import DampingCase, IndeterminateSolutionError, NoSolutionError
 from symvib.errors import (
     CheckTimeout, IndeterminateCaseError, NonHarmonicForcingError, NonlinearModelError,
     SymvibError,
@@ -37,6 +37,11 @@ BUILT = {
         c**2 - 4 * k * m, {DampingCase.UNDERDAMPED: c < 2 * sp.sqrt(k * m),
                            DampingCase.UNDAMPED: False}),
     NonHarmonicForcingError: lambda: NonHarmonicForcingError(t**2, t**2 + sp.sin(t)),
+    NoSolutionError: lambda: NoSolutionError(
+        "no admissible solution for k", rejected=((-m / 9, "not positive"),)),
+    IndeterminateSolutionError: lambda: IndeterminateSolutionError(
+        "cannot decide whether the root is positive", solutions=(m,),
+        undecided=((k - m, "is it positive?"),)),
 }
 
 
