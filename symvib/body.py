@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ._sympify import sympify_strict
+from ._validate import constant
 from .errors import ModelError, NoEquilibriumError, SymvibTypeError
 from .forces import Force, Spring, as_force
 from .latex import relation_latex
@@ -19,14 +20,6 @@ from .sdof import SDOF
 from .symbols import is_coordinate, t
 
 __all__ = ["FreeBody"]
-
-
-def _check_mass(mass: sp.Expr, x: sp.Expr, what: str) -> sp.Expr:
-    if mass.is_nonpositive or mass.is_extended_real is False:
-        raise ModelError(f"{what} must be positive, got {mass}")
-    if mass.has(x) or mass.has(t):
-        raise ModelError(f"{what} must be constant, got {mass}, which depends on {x} or t")
-    return mass
 
 
 def _rest_state(expr: sp.Expr, x: sp.Expr, position: sp.Expr) -> sp.Expr:
@@ -92,13 +85,11 @@ class FreeBody:
                 f"symvib.coordinate('x'), got {x!r}"
             )
         if isinstance(mass, (list, tuple)):
-            masses = [sympify_strict(mi, what=f"mass #{i + 1}") for i, mi in enumerate(mass)]
-            if not masses:
+            if not mass:
                 raise ModelError("FreeBody needs at least one mass, got an empty sequence")
-            for i, mi in enumerate(masses):
-                _check_mass(mi, x, f"mass #{i + 1}")
-            mass = sp.Add(*masses)
-        mass = _check_mass(sympify_strict(mass, what="mass"), x, "mass")
+            mass = sp.Add(*(constant(mi, f"mass #{i + 1}", sign="positive")
+                            for i, mi in enumerate(mass)))
+        mass = constant(mass, "mass", sign="positive")
         if isinstance(forces, str):
             raise SymvibTypeError(
                 f"forces must be an iterable of forces, got the string {forces!r}; "
@@ -123,8 +114,7 @@ class FreeBody:
                     f"attached mass #{i + 1} must be a (mass, position) pair such as "
                     f"(m, x + e*sin(omega*t)), got {pair!r}; attached takes a list of pairs"
                 )
-            m_i = _check_mass(sympify_strict(pair[0], what=f"attached mass #{i + 1}"), x,
-                              f"attached mass #{i + 1}")
+            m_i = constant(pair[0], f"attached mass #{i + 1}", sign="positive")
             p_i = sympify_strict(pair[1], what=f"position of attached mass #{i + 1}")
             pairs.append((m_i, p_i))
         object.__setattr__(self, "mass", mass)

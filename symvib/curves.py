@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ._sympify import sympify_strict
+from ._validate import constant
 from .errors import ModelError, ResonanceError
 
 __all__ = [
@@ -42,13 +42,7 @@ __all__ = [
 
 
 def _ratio_and_zeta(r, zeta) -> tuple[sp.Expr, sp.Expr]:
-    r = sympify_strict(r, what="frequency ratio r")
-    zeta = sympify_strict(zeta, what="damping ratio zeta")
-    for name, value in (("frequency ratio r", r), ("damping ratio zeta", zeta)):
-        if value.is_extended_real is False:
-            raise ModelError(f"{name} must be real, got {value}")
-        if value.is_negative:
-            raise ModelError(f"{name} must be non-negative, got {value}")
+    r, zeta = _nonnegative_ratio_and_zeta(r, zeta)
     if zeta.is_zero and (r - 1).is_zero:
         raise ResonanceError(
             "an undamped system (zeta = 0) at resonance (r = 1) has no steady state: the "
@@ -212,9 +206,7 @@ class ResonancePeak:
 
 
 def _peak(zeta, curve: str, falls: str) -> tuple[sp.Expr, sp.Basic]:
-    zeta = sympify_strict(zeta, what="damping ratio zeta")
-    if zeta.is_extended_real is False or zeta.is_negative:
-        raise ModelError(f"damping ratio zeta must be real and non-negative, got {zeta}")
+    zeta = constant(zeta, "damping ratio zeta", sign="nonnegative")
     if zeta.is_zero:
         raise ResonanceError(
             f"an undamped system (zeta = 0) has no finite peak: the {curve} is unbounded at r = 1"
@@ -303,10 +295,7 @@ def unbalance_peak(zeta) -> ResonancePeak:
 
 
 def _nonnegative(value, what: str) -> sp.Expr:
-    expr = sympify_strict(value, what=what)
-    if expr.is_negative or expr.is_extended_real is False:
-        raise ModelError(f"{what} must be a non-negative real number, got {expr}")
-    return expr
+    return constant(value, what, sign="nonnegative")
 
 
 def _nonnegative_ratio_and_zeta(r, zeta) -> tuple:

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ._sympify import sympify_strict
+from ._validate import constant
 from ._verify import require_zero
 from .body import FreeBody
 from .damping import DampingCase, case_conditions, resolve_case
@@ -112,19 +113,12 @@ class BaseExcitation:
                 f"got {x!r}"
             )
         object.__setattr__(self, "coordinate", x)
-        names = (("mass", "mass"), ("damping", "damping"), ("stiffness", "stiffness"),
-                 ("amplitude", "base amplitude Y"), ("frequency", "base frequency omega"))
-        for name, what in names:
-            value = sympify_strict(getattr(self, name), what=what)
-            if value.has(t) or value.has(x):
-                raise ModelError(f"{what} must be a constant, got {value}")
-            if value.is_negative or value.is_extended_real is False:
-                raise ModelError(f"{what} must be a non-negative real number, got {value}")
-            object.__setattr__(self, name, value)
-        for name, what in (("mass", "mass"), ("stiffness", "stiffness"),
-                           ("frequency", "base frequency omega")):
-            if getattr(self, name).is_zero:
-                raise ModelError(f"{what} must be positive, got 0")
+        names = (("mass", "mass", "positive"), ("damping", "damping", "nonnegative"),
+                 ("stiffness", "stiffness", "positive"),
+                 ("amplitude", "base amplitude Y", "nonnegative"),
+                 ("frequency", "base frequency omega", "positive"))
+        for name, what, sign in names:
+            object.__setattr__(self, name, constant(getattr(self, name), what, sign=sign))
 
     def _repr_latex_(self) -> str:
         """The equation of motion m ẍ = -k (x - y) - c (ẋ - ẏ), with y = Y sin ωt."""
@@ -258,15 +252,6 @@ def _verify_response(model, case, expr, forcing, x0, v0, what) -> None:
     require_zero(sp.diff(expr, t).subs(t, 0) - v0, what=f"{label} at x'(0)")
 
 
-def _constant(value, what: str, default: sp.Expr) -> sp.Expr:
-    if value is None:
-        return default
-    value = sympify_strict(value, what=what)
-    if value.has(t):
-        raise ModelError(f"{what} must be a constant, got {value}, which depends on time t")
-    return value
-
-
 def step_response(model, magnitude=None, *, case=None) -> sp.Equality:
     """Return the response to a constant force F0 applied at t = 0 from rest.
 
@@ -297,7 +282,8 @@ def step_response(model, magnitude=None, *, case=None) -> sp.Equality:
     >>> step_response(SDOF(1, 0, 4), 8)
     Eq(x(t), 2 - 2*cos(2*t))
     """
-    f0 = _constant(magnitude, "step magnitude F0", sp.Symbol("F_0", real=True))
+    f0 = sp.Symbol("F_0", real=True) if magnitude is None else constant(magnitude,
+                                                                         "step magnitude F0")
     if model.stiffness.is_zero:
         raise ModelError("the step response needs a positive stiffness k, got k = 0")
     static = f0 / model.stiffness
@@ -340,7 +326,7 @@ def impulse_response(model, impulse=1, *, case=None) -> sp.Equality:
     >>> impulse_response(SDOF(1, 2, 1))
     Eq(x(t), t*exp(-t))
     """
-    impulse = _constant(impulse, "impulse", sp.Integer(1))
+    impulse = sp.Integer(1) if impulse is None else constant(impulse, "impulse")
     v0 = impulse / model.mass
 
     def build(c: DampingCase, stable: bool) -> sp.Expr:
@@ -566,8 +552,7 @@ def duhamel_response(model, forcing=None, x0=0, v0=0, *, case=None,
         raise ModelError(
             f"forcing must be a function of t only, got {forcing}, which depends on {x}"
         )
-    x0 = _constant(x0, "x0", sp.Integer(0))
-    v0 = _constant(v0, "v0", sp.Integer(0))
+    x0, v0 = constant(x0, "x0"), constant(v0, "v0")
 
     if unevaluated:
         def build(c: DampingCase, stable: bool) -> sp.Expr:

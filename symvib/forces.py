@@ -12,7 +12,8 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ._sympify import sympify_strict
-from .errors import ModelError, SymvibTypeError
+from ._validate import constant
+from .errors import SymvibTypeError
 from .symbols import g, is_coordinate, t
 
 __all__ = ["Force", "Spring", "Damper", "as_force", "spring", "damper", "weight", "harmonic_force"]
@@ -53,7 +54,7 @@ class Spring(Force):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        stiffness = _constant(self.stiffness, "spring stiffness k", sign="nonnegative",
+        stiffness = constant(self.stiffness, "spring stiffness k", sign="nonnegative",
                               hint=_AS_EXPRESSION)
         object.__setattr__(self, "stiffness", stiffness)
         object.__setattr__(self, "offset", sympify_strict(self.offset, what="spring offset"))
@@ -67,7 +68,7 @@ class Damper(Force):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        coefficient = _constant(self.coefficient, "damping coefficient c", sign="nonnegative",
+        coefficient = constant(self.coefficient, "damping coefficient c", sign="nonnegative",
                                 hint=_AS_EXPRESSION)
         object.__setattr__(self, "coefficient", coefficient)
 
@@ -87,23 +88,6 @@ def as_force(value, *, index: int = 0) -> Force:
 
 
 _AS_EXPRESSION = "; write a nonlinear or time-varying force as a plain expression"
-
-
-def _constant(value, what: str, *, sign: str = "any", hint: str = "") -> sp.Expr:
-    """``value`` sympified and checked: free of t (hence of x(t)), of the given ``sign``.
-
-    ``sign`` is ``"any"``, ``"nonnegative"`` or ``"positive"``; a value whose sign
-    the assumptions leave open is accepted.
-    """
-    value = sympify_strict(value, what=what)
-    if value.has(t):
-        moving = sorted(map(str, value.atoms(sp.core.function.AppliedUndef)))
-        on = f"the coordinate {', '.join(moving)}" if moving else "t"
-        raise ModelError(f"{what} must be constant, got {value}, which depends on {on}{hint}")
-    wrong = {"any": False, "nonnegative": value.is_negative, "positive": value.is_nonpositive}
-    if wrong[sign]:
-        raise ModelError(f"{what} must be {sign.replace('nonn', 'non-n')}, got {value}")
-    return value
 
 
 def _require_coordinate(x, what: str) -> None:
@@ -144,7 +128,7 @@ def spring(k, x, offset=0) -> Spring:
     -k*(Delta + x(t))
     """
     _require_coordinate(x, "spring")
-    k = _constant(k, "spring stiffness k", sign="nonnegative", hint=_AS_EXPRESSION)
+    k = constant(k, "spring stiffness k", sign="nonnegative", hint=_AS_EXPRESSION)
     offset = sympify_strict(offset, what="spring offset")
     return Spring("spring", -k * (x + offset), stiffness=k, offset=offset)
 
@@ -167,7 +151,7 @@ def damper(c, x) -> Damper:
     -c*Derivative(x(t), t)
     """
     _require_coordinate(x, "damper")
-    c = _constant(c, "damping coefficient c", sign="nonnegative", hint=_AS_EXPRESSION)
+    c = constant(c, "damping coefficient c", sign="nonnegative", hint=_AS_EXPRESSION)
     return Damper("damper", -c * x.diff(t), coefficient=c)
 
 
@@ -185,7 +169,7 @@ def weight(m, g=g) -> Force:
     >>> weight(sp.Symbol("m")).expr
     g*m
     """
-    m = _constant(m, "mass", sign="positive")
+    m = constant(m, "mass", sign="positive")
     return Force("weight", m * sympify_strict(g, what="gravity g"))
 
 
@@ -204,7 +188,7 @@ def harmonic_force(F0, omega, phase=0) -> Force:
     >>> harmonic_force(F0, w).expr
     F_0*sin(omega*t)
     """
-    F0 = _constant(F0, "force amplitude F0")
-    omega = _constant(omega, "forcing frequency omega", sign="positive")
-    phase = _constant(phase, "forcing phase")
+    F0 = constant(F0, "force amplitude F0")
+    omega = constant(omega, "forcing frequency omega", sign="positive")
+    phase = constant(phase, "forcing phase")
     return Force("harmonic force", F0 * sp.sin(omega * t + phase))

@@ -22,9 +22,9 @@ from typing import NamedTuple
 import sympy as sp
 
 from ._sympify import sympify_strict
+from ._validate import constant
 from ._verify import require_zero
 from .errors import ModelError, SymvibTypeError, VerificationError
-from .identification import _nonnegative, _positive
 from .symbols import coordinate as make_coordinate
 from .symbols import is_coordinate, omega_n, t
 
@@ -205,7 +205,7 @@ class CoulombDamped:
             value = sympify_strict(getattr(self, name), what=name)
             if value.has(t) or value.atoms(sp.core.function.AppliedUndef):
                 raise ModelError(f"{name} must be a constant, got {value}")
-            object.__setattr__(self, name, _positive(value, name))
+            object.__setattr__(self, name, constant(value, name, sign="positive", decided=True))
 
     @classmethod
     def from_friction_coefficient(cls, mass, stiffness, coefficient, normal_force,
@@ -219,8 +219,8 @@ class CoulombDamped:
         >>> CoulombDamped.from_friction_coefficient(m, k, mu, m*g).friction_force
         g*m*mu
         """
-        mu = _positive(coefficient, "coefficient of friction mu")
-        normal = _positive(normal_force, "normal_force")
+        mu = constant(coefficient, "coefficient of friction mu", sign="positive", decided=True)
+        normal = constant(normal_force, "normal_force", sign="positive", decided=True)
         return cls(mass, stiffness, mu * normal, **options)
 
     # --- the textbook's quantities ------------------------------------------
@@ -467,7 +467,7 @@ def equivalent_viscous_damping(energy_per_cycle, omega, amplitude) -> sp.Expr:
     >>> equivalent_viscous_damping(sp.pi*beta*k*X**2, w, X)
     beta*k/omega
     """
-    work = _nonnegative(energy_per_cycle, "energy_per_cycle")
-    w = _positive(omega, "omega")
-    X = _positive(amplitude, "amplitude")
+    work = constant(energy_per_cycle, "energy_per_cycle", sign="nonnegative", decided=True)
+    w = constant(omega, "omega", sign="positive", decided=True)
+    X = constant(amplitude, "amplitude", sign="positive", decided=True)
     return work / (sp.pi * w * X**2)

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ._sympify import sympify_strict
+from ._validate import constant
 from ._verify import require_zero
 from .errors import ModelError, SymvibTypeError
 
@@ -28,31 +28,6 @@ __all__ = [
     "quality_factor",
     "quality_factor_from_bandwidth",
 ]
-
-
-def _positive(value, what: str) -> sp.Expr:
-    """``value`` as an exact expression that is known to be positive."""
-    expr = sympify_strict(value, what=what)
-    if expr.is_positive:
-        return expr
-    if expr.is_positive is False:
-        raise ModelError(f"{what} must be positive, got {expr}")
-    raise ModelError(
-        f"{what} must be positive, got {expr}, whose sign the assumptions do not decide; "
-        "declare its symbols positive=True"
-    )
-
-
-def _nonnegative(value, what: str) -> sp.Expr:
-    expr = sympify_strict(value, what=what)
-    if expr.is_nonnegative:
-        return expr
-    if expr.is_nonnegative is False:
-        raise ModelError(f"{what} must be non-negative, got {expr}")
-    raise ModelError(
-        f"{what} must be non-negative, got {expr}, whose sign the assumptions do not decide; "
-        "declare its symbols nonnegative=True or positive=True"
-    )
 
 
 def _require_greater(big: sp.Expr, small: sp.Expr, message: str) -> None:
@@ -154,8 +129,8 @@ def damping_ratio_from_unbalance(resonant_amplitude, high_speed_amplitude, *,
     """
     if not isinstance(exact_peak, bool):
         raise SymvibTypeError(f"exact_peak must be True or False, got {exact_peak!r}")
-    x_res = _positive(resonant_amplitude, "resonant_amplitude")
-    x_high = _positive(high_speed_amplitude, "high_speed_amplitude")
+    x_res = constant(resonant_amplitude, "resonant_amplitude", sign="positive")
+    x_high = constant(high_speed_amplitude, "high_speed_amplitude", sign="positive")
     _require_greater(
         x_res, x_high,
         f"resonant_amplitude ({x_res}) must be greater than high_speed_amplitude ({x_high}): "
@@ -216,8 +191,8 @@ def logarithmic_decrement(first_peak, later_peak, *, cycles: int = 1) -> sp.Expr
         raise SymvibTypeError(f"cycles must be a positive integer, got {cycles!r}")
     if cycles < 1:
         raise ModelError(f"cycles must be a positive integer, got {cycles}")
-    x0 = _positive(first_peak, "first_peak")
-    xn = _positive(later_peak, "later_peak")
+    x0 = constant(first_peak, "first_peak", sign="positive")
+    xn = constant(later_peak, "later_peak", sign="positive")
     if (x0 - xn).is_negative:
         raise ModelError(
             f"later_peak ({xn}) must not exceed first_peak ({x0}): a free response that "
@@ -240,7 +215,7 @@ def damping_ratio_from_decrement(delta) -> sp.Expr:
     >>> damping_ratio_from_decrement(2*sp.pi)
     sqrt(2)/2
     """
-    delta = _nonnegative(delta, "logarithmic decrement delta")
+    delta = constant(delta, "logarithmic decrement delta", sign="nonnegative")
     return delta / sp.sqrt(4 * sp.pi**2 + delta**2)
 
 
@@ -259,7 +234,7 @@ def decrement_from_damping_ratio(zeta) -> sp.Expr:
     >>> decrement_from_damping_ratio(sp.sqrt(2)/2)
     2*pi
     """
-    zeta = _nonnegative(zeta, "damping ratio zeta")
+    zeta = constant(zeta, "damping ratio zeta", sign="nonnegative")
     _require_greater(
         sp.Integer(1), zeta,
         f"damping ratio zeta must be less than 1 for a decrement, got {zeta}: only the "
@@ -294,7 +269,7 @@ def half_power_frequencies(zeta) -> tuple:
     >>> half_power_frequencies(sp.Rational(1, 10))
     (sqrt(49/50 - sqrt(101)/50), sqrt(sqrt(101)/50 + 49/50))
     """
-    zeta = _positive(zeta, "damping ratio zeta")
+    zeta = constant(zeta, "damping ratio zeta", sign="positive")
     _require_greater(
         sp.sqrt(2) / 4, zeta,
         f"damping ratio zeta must be less than sqrt(2)/4 for two half-power points, got {zeta}",
@@ -304,9 +279,9 @@ def half_power_frequencies(zeta) -> tuple:
 
 
 def _band(omega_1, omega_2, natural_frequency):
-    w1 = _positive(omega_1, "omega_1")
-    w2 = _positive(omega_2, "omega_2")
-    wn = _positive(natural_frequency, "natural_frequency")
+    w1 = constant(omega_1, "omega_1", sign="positive")
+    w2 = constant(omega_2, "omega_2", sign="positive")
+    wn = constant(natural_frequency, "natural_frequency", sign="positive")
     _require_greater(w2, w1, f"omega_2 ({w2}) must be greater than omega_1 ({w1})")
     return w1, w2, wn
 
@@ -358,7 +333,7 @@ def quality_factor(zeta) -> sp.Expr:
     >>> quality_factor(0.05)
     10
     """
-    return 1 / (2 * _positive(zeta, "damping ratio zeta"))
+    return 1 / (2 * constant(zeta, "damping ratio zeta", sign="positive"))
 
 
 def quality_factor_from_bandwidth(omega_1, omega_2, natural_frequency) -> sp.Expr:

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ._sympify import sympify_strict
+from ._validate import constant
 from .damping import DampingCase, case_conditions, damping_case
 from .errors import (
     IndeterminateCaseError,
@@ -39,14 +40,8 @@ def natural_frequency_from_deflection(delta, g=g) -> sp.Expr:
     >>> natural_frequency_from_deflection(sp.Symbol("Delta", positive=True))
     sqrt(g)/(2*pi*sqrt(Delta))
     """
-    delta = sympify_strict(delta, what="static deflection")
-    g = sympify_strict(g, what="gravity g")
-    for name, value in (("static deflection", delta), ("gravity g", g)):
-        if value.is_nonpositive or value.is_extended_real is False:
-            raise ModelError(f"{name} must be positive, got {value}")
-        if value.has(t) or any(isinstance(f, sp.core.function.AppliedUndef)
-                               for f in value.atoms(sp.Function)):
-            raise ModelError(f"{name} must be a constant, got {value}")
+    delta = constant(delta, "static deflection", sign="positive")
+    g = constant(g, "gravity g", sign="positive")
     return sp.sqrt(g / delta) / (2 * sp.pi)
 
 
@@ -55,7 +50,13 @@ def _uses_coordinate(expr: sp.Expr, x: sp.Expr) -> bool:
     return expr.has(x) or any(f.func == x.func for f in expr.atoms(sp.core.function.AppliedUndef))
 
 
-def _check_coefficient(value: sp.Expr, name: str, x: sp.Expr, *, positive: bool) -> None:
+def _coefficient(value, name: str, x: sp.Expr, *, sign: str) -> sp.Expr:
+    """``value`` as a coefficient of the model, checked by :func:`symvib._validate.constant`.
+
+    A coefficient on the coordinate or one varying in time is refused first, with
+    the errors of those kinds (the model would not be linear with constant coefficients).
+    """
+    value = sympify_strict(value, what=name)
     if _uses_coordinate(value, x):
         raise NonlinearModelError(value, f"{name} must not depend on {x}, got {value}")
     if value.has(t):
@@ -63,12 +64,7 @@ def _check_coefficient(value: sp.Expr, name: str, x: sp.Expr, *, positive: bool)
             f"{name} must be constant, got {value}, which depends on t (time-varying "
             "coefficients are not a linear constant-coefficient model)"
         )
-    if value.is_extended_real is False:
-        raise ModelError(f"{name} must be real, got {value}")
-    if positive and value.is_nonpositive:
-        raise ModelError(f"{name} must be positive, got {value}")
-    if not positive and value.is_negative:
-        raise ModelError(f"{name} must be non-negative, got {value}")
+    return constant(value, name, sign=sign)
 
 
 @dataclass(frozen=True)
@@ -111,10 +107,9 @@ class SDOF:
                 f"got {x!r}"
             )
         object.__setattr__(self, "coordinate", x)
-        for name, positive in (("mass", True), ("damping", False), ("stiffness", False)):
-            value = sympify_strict(getattr(self, name), what=name)
-            _check_coefficient(value, name, x, positive=positive)
-            object.__setattr__(self, name, value)
+        for name, sign in (("mass", "positive"), ("damping", "nonnegative"),
+                           ("stiffness", "nonnegative")):
+            object.__setattr__(self, name, _coefficient(getattr(self, name), name, x, sign=sign))
         forcing = sympify_strict(self.forcing, what="forcing")
         if _uses_coordinate(forcing, x):
             raise ModelError(

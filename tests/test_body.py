@@ -323,8 +323,8 @@ def test_eq6_steadily_accelerating_attached_mass_is_not_removed():
     [
         (0, ModelError, r"mass must be positive, got 0"),
         (-m, ModelError, r"mass must be positive, got -m"),
-        (sp.I * m, ModelError, r"mass must be positive, got I\*m"),
-        (m * t, ModelError, r"mass must be constant, got m\*t, which depends on x\(t\) or t"),
+        (sp.I * m, ModelError, r"^mass must be real, got I\*m, whose imaginary part m is not zero$"),
+        (m * t, ModelError, r"^mass must be constant, got m\*t, which depends on t$"),
         (m * (1 + x**2), ModelError, r"mass must be constant, got m\*\(x\(t\)\*\*2 \+ 1\)"),
         ("m", SymvibTypeError, r"mass must be a number or a SymPy expression, got the string 'm'"),
         (float("nan"), ModelError, r"mass must be finite, got nan"),

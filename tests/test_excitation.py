@@ -231,10 +231,10 @@ def test_transmissibility_peak_tends_to_the_undamped_resonance():
 
 @pytest.mark.parametrize("call, error, message", [
     (lambda: BaseExcitation(0, 1, 4, 1, 1), ModelError, "mass must be positive, got 0"),
-    (lambda: BaseExcitation(-1, 1, 4, 1, 1), ModelError, "mass must be a non-negative real"),
+    (lambda: BaseExcitation(-1, 1, 4, 1, 1), ModelError, "mass must be positive, got -1"),
     (lambda: BaseExcitation(1, 1, 0, 1, 1), ModelError, "stiffness must be positive, got 0"),
     (lambda: BaseExcitation(1, 1, 4, 1, 0), ModelError, "base frequency omega must be positive"),
-    (lambda: BaseExcitation(1, 1, 4, t, 1), ModelError, "base amplitude Y must be a constant"),
+    (lambda: BaseExcitation(1, 1, 4, t, 1), ModelError, "base amplitude Y must be constant, got t, which depends on t"),
     (lambda: BaseExcitation("m", 1, 4, 1, 1), SymvibTypeError, "got the string 'm'"),
     (lambda: BaseExcitation(1, 1, 4, 1, 1, coordinate=sp.Symbol("x")), SymvibTypeError,
      "coordinate must be an applied function"),
@@ -363,7 +363,7 @@ def test_impulse_response_default_is_the_unit_impulse():
 
 @pytest.mark.parametrize("call, error, message", [
     (lambda: step_response(SDOF(1, 1, 0), 1), ModelError, "needs a positive stiffness"),
-    (lambda: step_response(SDOF(1, 1, 4), t), ModelError, "step magnitude F0 must be a constant"),
+    (lambda: step_response(SDOF(1, 1, 4), t), ModelError, "step magnitude F0 must be constant, got t, which depends on t"),
     (lambda: step_response(SDOF(1, 5, 4), 1, case="underdamped"), ModelError,
      "was asked for, but the model is overdamped"),
     (lambda: impulse_response(SDOF(1, 1, 4), "1"), SymvibTypeError, "got the string '1'"),
@@ -496,7 +496,7 @@ def test_duhamel_unevaluated_keeps_the_free_response():
     (lambda: duhamel_response(SDOF(1, 0, 4), sp.sin(w * t)), ModelError,
      "cannot decide whether the forcing resonates"),
     (lambda: duhamel_response(SDOF(1, 2, 5), x), ModelError, "forcing must be a function of t"),
-    (lambda: duhamel_response(SDOF(1, 2, 5), 1, x0=t), ModelError, "x0 must be a constant"),
+    (lambda: duhamel_response(SDOF(1, 2, 5), 1, x0=t), ModelError, "x0 must be constant, got t, which depends on t"),
     (lambda: duhamel_response(SDOF(1, 2, 5), 1, unevaluated="no"), SymvibTypeError,
      "unevaluated must be True or False"),
     (lambda: duhamel_response(SDOF(1, 2, 5), "sin(t)"), SymvibTypeError, "got the string"),

@@ -341,7 +341,7 @@ def test_peak_of_an_undamped_system_is_unbounded(peak):
     """Eqs. 35, 40 at ζ = 0: unbounded at r = 1."""
     with pytest.raises(ResonanceError, match="no finite peak: the .* is unbounded at r = 1"):
         peak(0)
-    with pytest.raises(ModelError, match="damping ratio zeta must be real and non-negative"):
+    with pytest.raises(ModelError, match=r"^damping ratio zeta must be non-negative, got -1/10$"):
         peak(-Rat(1, 10))
 
 

@@ -201,13 +201,18 @@ def test_decrement_formulas_symbolically():
     (lambda: logarithmic_decrement(2, 1, cycles=1.5), SymvibTypeError, "cycles must be a positive"),
     (lambda: logarithmic_decrement(2, 1, cycles=True), SymvibTypeError, "got True"),
     (lambda: damping_ratio_from_decrement(-1), ModelError, "must be non-negative, got -1"),
-    (lambda: damping_ratio_from_decrement(sp.Symbol("d")), ModelError, "do not decide"),
     (lambda: decrement_from_damping_ratio(1), ModelError, "must be less than 1"),
     (lambda: decrement_from_damping_ratio(-0.1), ModelError, "must be non-negative"),
 ])
 def test_decrement_bad_input_raises(call, error, message):
     with pytest.raises(error, match=message):
         call()
+
+
+def test_decrement_of_undecided_sign_is_accepted():
+    """Eq. 26: a δ whose sign the assumptions leave open gives the formula (one policy)."""
+    d = sp.Symbol("d")
+    assert damping_ratio_from_decrement(d) == d / sp.sqrt(4 * sp.pi**2 + d**2)
 
 
 # --- half-power bandwidth and Q (Eq. 35) -------------------------------------------

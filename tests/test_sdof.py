@@ -783,9 +783,9 @@ def test_eq15_identified_with_unevaluated_derivatives(eq):
 @pytest.mark.parametrize("delta, g, message", [
     (sp.Symbol("Delta", positive=True), -9.81, "gravity g must be positive, got -981/100"),
     (sp.Symbol("Delta", positive=True), 0, "gravity g must be positive, got 0"),
-    (sp.I, 9.81, "static deflection must be positive, got I"),
-    (sp.Symbol("Delta", positive=True) * t, 9.81, "static deflection must be a constant"),
-    (coordinate("x"), 9.81, "static deflection must be a constant"),
+    (sp.I, 9.81, "static deflection must be real, got I"),
+    (sp.Symbol("Delta", positive=True) * t, 9.81, "static deflection must be constant"),
+    (coordinate("x"), 9.81, "static deflection must be constant"),
 ])
 def test_eq13_deflection_form_refuses_unphysical_input(delta, g, message):
     """Eq. 13: fn = sqrt(g/Δ)/(2π) needs constant positive g and Δ."""
