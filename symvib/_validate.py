@@ -35,7 +35,7 @@ from ._sympify import sympify_strict
 from .errors import ModelError, SymvibTypeError
 from .symbols import t
 
-__all__ = ["constant", "real", "is_real", "initial_conditions", "x_0", "v_0"]
+__all__ = ["constant", "initial_conditions", "is_real", "real", "v_0", "x_0"]
 
 #: The initial displacement and velocity when none are given.
 x_0 = sp.Symbol("x_0", real=True)

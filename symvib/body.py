@@ -11,8 +11,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ._sympify import sympify_strict
-from ._validate import constant
+from ._validate import constant, real
 from .errors import ModelError, NoEquilibriumError, SymvibTypeError
 from .forces import Force, Spring, as_force
 from .latex import relation_latex
@@ -115,7 +114,7 @@ class FreeBody:
                     f"(m, x + e*sin(omega*t)), got {pair!r}; attached takes a list of pairs"
                 )
             m_i = constant(pair[0], f"attached mass #{i + 1}", sign="positive")
-            p_i = sympify_strict(pair[1], what=f"position of attached mass #{i + 1}")
+            p_i = real(pair[1], f"position of attached mass #{i + 1}")
             pairs.append((m_i, p_i))
         object.__setattr__(self, "mass", mass)
         object.__setattr__(self, "x", x)

@@ -36,6 +36,7 @@ import sympy as sp
 from sympy.simplify.fu import TR8
 
 from ._sympify import sympify_strict
+from ._validate import constant
 from ._verify import is_identically_zero
 from .damping import DampingCase, as_case, case_conditions, damping_case
 from .errors import (
@@ -91,13 +92,12 @@ def _sinusoid(dep: sp.Expr):
 
 
 def _check_frequency(w: sp.Expr, term: sp.Expr) -> None:
-    if w.is_extended_real is False:
-        raise ModelError(f"the forcing term {term} has the frequency {w}, which is not real")
-    if w.is_negative:
-        raise ModelError(
-            f"the forcing term {term} has the frequency {w}, which is negative; write the "
-            "forcing with a positive frequency omega > 0"
-        )
+    """Refuse a forcing frequency ω that is not a positive constant, or not known to be one.
+
+    :func:`symvib._validate.constant` accepts an undecided sign; the steady
+    state asks more, since its phase φ in [0, π] is the lag only for ω > 0.
+    """
+    constant(w, f"the frequency of the forcing term {term}", sign="positive")
     if not w.is_positive:
         raise ModelError(
             f"cannot tell that the frequency {w} of the forcing term {term} is positive "
@@ -124,8 +124,6 @@ def _split_forcing(forcing: sp.Expr) -> tuple[sp.Expr, tuple[_Harmonic, ...]]:
                 pending += [(part, term) for part in sp.Add.make_args(sp.expand(coeff * linear))]
                 continue
             raise NonHarmonicForcingError(term if origin is None else origin, forcing)
-        if coeff.is_extended_real is False:
-            raise ModelError(f"the forcing must be real, got the term {term}")
         _check_frequency(parsed[0], term)
         found.append((coeff, *parsed))
     harmonics = []

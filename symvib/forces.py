@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ._sympify import sympify_strict
-from ._validate import constant
+from ._validate import constant, real
 from .errors import SymvibTypeError
 from .symbols import g, is_coordinate, t
 
@@ -42,7 +42,7 @@ class Force:
     def __post_init__(self) -> None:
         if not isinstance(self.label, str) or not self.label:
             raise SymvibTypeError(f"a force's label must be a non-empty string, got {self.label!r}")
-        object.__setattr__(self, "expr", sympify_strict(self.expr, what=f"force {self.label!r}"))
+        object.__setattr__(self, "expr", real(self.expr, f"force {self.label!r}"))
 
 
 @dataclass(frozen=True)
@@ -57,7 +57,7 @@ class Spring(Force):
         stiffness = constant(self.stiffness, "spring stiffness k", sign="nonnegative",
                               hint=_AS_EXPRESSION)
         object.__setattr__(self, "stiffness", stiffness)
-        object.__setattr__(self, "offset", sympify_strict(self.offset, what="spring offset"))
+        object.__setattr__(self, "offset", real(self.offset, "spring offset"))
 
 
 @dataclass(frozen=True)
@@ -129,7 +129,7 @@ def spring(k, x, offset=0) -> Spring:
     """
     _require_coordinate(x, "spring")
     k = constant(k, "spring stiffness k", sign="nonnegative", hint=_AS_EXPRESSION)
-    offset = sympify_strict(offset, what="spring offset")
+    offset = real(offset, "spring offset")
     return Spring("spring", -k * (x + offset), stiffness=k, offset=offset)
 
 

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ._sympify import sympify_strict
-from ._validate import constant
+from ._validate import constant, real
 from .damping import DampingCase, case_conditions, damping_case
 from .errors import (
     IndeterminateCaseError,
@@ -117,7 +117,7 @@ class SDOF:
                 f"coordinate {x.func}; "
                 "move that term to the left side of the equation"
             )
-        object.__setattr__(self, "forcing", forcing)
+        object.__setattr__(self, "forcing", real(forcing, "forcing"))
 
     # --- construction ---------------------------------------------------
 

@@ -323,7 +323,7 @@ def test_eq6_steadily_accelerating_attached_mass_is_not_removed():
     [
         (0, ModelError, r"mass must be positive, got 0"),
         (-m, ModelError, r"mass must be positive, got -m"),
-        (sp.I * m, ModelError, r"^mass must be real, got I\*m, whose imaginary part m is not zero$"),
+        (sp.I * m, ModelError, r"^mass must be real, got I\*m$"),
         (m * t, ModelError, r"^mass must be constant, got m\*t, which depends on t$"),
         (m * (1 + x**2), ModelError, r"mass must be constant, got m\*\(x\(t\)\*\*2 \+ 1\)"),
         ("m", SymvibTypeError, r"mass must be a number or a SymPy expression, got the string 'm'"),
@@ -332,6 +332,9 @@ def test_eq6_steadily_accelerating_attached_mass_is_not_removed():
         ([m, -m], ModelError, r"mass #2 must be positive, got -m"),
         ([m, "m"], SymvibTypeError, r"mass #2 must be a number .* got the string 'm'"),
         ([m, m * t], ModelError, r"mass #2 must be constant"),
+        ([m, sp.I], ModelError, r"^mass #2 must be real, got I$"),
+        (sp.Symbol("M") + sp.I * sp.Symbol("M"), ModelError,
+         r"^mass must be real, got M \+ I\*M, whose imaginary part M is not zero$"),
     ],
 )
 def test_eq6_mass_must_be_a_positive_constant(mass, error, match):
@@ -394,6 +397,9 @@ def test_eq6_a_single_force_or_any_iterable_is_accepted(forces, expected):
         ([(m, "x + e")], SymvibTypeError,
          r"position of attached mass #1 must be a number .* the string 'x \+ e'"),
         ([(m, float("inf"))], ModelError, r"position of attached mass #1 must be finite"),
+        ([(m, x + sp.I * sp.Symbol("e") * sp.sin(t))], ModelError,
+         r"^position of attached mass #1 must be real, got I\*e\*sin\(t\) \+ x\(t\), whose "
+         r"imaginary part e\*sin\(t\) is not zero$"),
     ],
 )
 def test_eq37_attached_masses_are_mass_position_pairs(attached, error, match):
@@ -408,3 +414,24 @@ def test_eq6_spring_force_kept_as_a_spring_after_the_shift():
     assert isinstance(force, Spring)
     assert force.stiffness == k
     assert force.offset == 0
+
+
+@pytest.mark.parametrize("force, match", [
+    (sp.I * k * x, r"^force 'F2' must be real, got I\*k\*x\(t\), whose imaginary part k\*x\(t\) is not "
+     r"zero$"),
+    (-sp.Symbol("b") * (1 + sp.I) * x.diff(t) + sp.I * x.diff(t),
+     r"^force 'F2' must be real, got .*, whose imaginary part -\(b - 1\)\*Derivative\(x\(t\), t\) "
+     r"is not zero$"),
+])
+def test_eq6_forces_on_the_body_are_real(force, match):
+    """Eq. 6: ΣF is real: a force SymPy cannot prove real, with I in it, is refused."""
+    with pytest.raises(ModelError, match=match):
+        FreeBody(m, x, [spring(k, x), force])
+
+
+def test_eq6_plain_symbols_are_real_parameters():
+    """Eq. 6: symbols without assumptions are taken as real, as symvib.parse writes them."""
+    M, K, C = sp.symbols("M K C")
+    model = FreeBody(M, x, [spring(K, x), damper(C, x), sp.sqrt(K * M) * sp.sin(t)]).sdof()
+    assert (model.mass, model.damping, model.stiffness, model.forcing) == (
+        M, C, K, sp.sqrt(K * M) * sp.sin(t))

@@ -679,15 +679,17 @@ def test_curves_take_exact_input_only():
     assert magnification_factor(0.5, 0) == Rat(4, 3)
 
 
-@pytest.mark.parametrize("frequency, message", [
-    (sp.Symbol("w", negative=True), "has the frequency w, which is negative"),
-    (sp.Symbol("w", real=True), "cannot tell that the frequency w .* is positive"),
-    (sp.Symbol("w", nonnegative=True), r"omega = 0 is a static load"),
-    (sp.Symbol("w", imaginary=True), "has the frequency w, which is not real"),
+@pytest.mark.parametrize("forcing, message", [
+    (3 * sp.sin(sp.Symbol("w", negative=True) * t),
+     r"^the frequency of the forcing term 3\*sin\(t\*w\) must be positive, got w$"),
+    (3 * sp.sin(sp.Symbol("w", real=True) * t), "cannot tell that the frequency w .* is positive"),
+    (3 * sp.sin(sp.Symbol("w", nonnegative=True) * t), r"omega = 0 is a static load"),
+    (3 * sp.cos(sp.Symbol("w", imaginary=True) * t),       # cos(i a t) = cosh(a t) is real
+     r"^the frequency of the forcing term 3\*cos\(t\*w\) must be real, got w$"),
 ])
-def test_frequency_must_be_positive(frequency, message):
-    """Eq. 29: ω > 0; a negative, zero-able or undecided ω is refused."""
-    model = SDOF(1, 1, 1, 3 * sp.sin(frequency * t))
+def test_frequency_must_be_positive(forcing, message):
+    """Eq. 29: ω > 0; a negative, complex, zero-able or undecided ω is refused."""
+    model = SDOF(1, 1, 1, forcing)
     with pytest.raises(ModelError, match=message):
         model.steady_state()
 
@@ -698,10 +700,17 @@ def test_zero_frequency_is_a_static_load():
     assert model.steady_state().expression == F0 / k
 
 
-def test_complex_forcing_is_refused():
-    """Eq. 29: the force is real."""
-    with pytest.raises(ModelError, match=r"the forcing must be real, got the term I\*sin\(t\)"):
-        SDOF(1, 1, 1, sp.I * sp.sin(t)).steady_state()
+@pytest.mark.parametrize("forcing, message", [
+    (sp.I * sp.sin(t), r"^forcing must be real, got I\*sin\(t\), whose imaginary part sin\(t\) "
+     r"is not zero$"),
+    (sp.sin(sp.I * t), r"^forcing must be real, got I\*sinh\(t\)"),
+    (sp.Symbol("F") * (1 + sp.I) + sp.I, r"^forcing must be real, got F\*\(1 \+ I\) \+ I, whose "
+     r"imaginary part F \+ 1 is not zero$"),
+])
+def test_complex_forcing_is_refused(forcing, message):
+    """Eq. 29: the force is real; SDOF refuses one that is not (the steady state never sees it)."""
+    with pytest.raises(ModelError, match=message):
+        SDOF(1, 1, 1, forcing)
 
 
 def test_several_harmonics_have_no_single_amplitude():

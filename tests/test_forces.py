@@ -73,6 +73,10 @@ def test_eq6_force_is_immutable():
         ("push", float("nan"), ModelError, r"force 'push' must be finite, got nan"),
         ("push", float("inf"), ModelError, r"force 'push' must be finite, got inf"),
         ("push", sp.oo * k, ModelError, r"force 'push' must be finite"),
+        ("push", sp.I * k, ModelError, r"^force 'push' must be real, got I\*k$"),
+        ("push", sp.Symbol("P") * (1 + sp.I) + sp.I, ModelError,
+         r"^force 'push' must be real, got P\*\(1 \+ I\) \+ I, whose imaginary part P \+ 1 is "
+         r"not zero$"),
     ],
 )
 def test_eq6_force_refuses_bad_input(label, expr, error, match):

@@ -36,6 +36,7 @@ y = coordinate("y")
 xd, xdd = x.diff(t), x.diff(t, 2)
 m, c, k, F0, w, g, Delta = sp.symbols("m c k F_0 omega g Delta", positive=True)
 F = sp.Function("F")(t)
+M, K = sp.symbols("M K")                       # no assumptions: taken as real, sign open
 
 #: a string that would end the test run if anything passed it to eval
 HOSTILE = "__import__('sys').exit(3)"
@@ -124,6 +125,12 @@ def test_float_forcing_exact_eq29():
         (dict(mass=sp.I, damping=c, stiffness=k), "mass must be real, got I"),
         (dict(mass=m, damping=1j, stiffness=k), "damping must be real, got I"),
         (dict(mass=m, damping=c, stiffness=k * (1 + sp.I)), "stiffness must be real"),
+        (dict(mass=1, damping=0, stiffness=K + sp.I * K + 1 + sp.I),
+         "stiffness must be real, got K + I*K + 1 + I, whose imaginary part K + 1 is not zero"),
+        (dict(mass=1, damping=0, stiffness=(1 + sp.I) * (K + 1)),
+         "stiffness must be real, got (1 + I)*(K + 1), whose imaginary part K + 1 is not zero"),
+        (dict(mass=M + sp.I * (M - M)**2 - sp.I, damping=0, stiffness=1), "mass must be real"),
+        (dict(mass=1, damping=0, stiffness=1, forcing=sp.I * F), "forcing must be real, got I*F(t)"),
     ],
 )
 def test_unphysical_parameters_raise_eq15(kwargs, match):
@@ -467,7 +474,10 @@ def test_from_equation_coordinate_at_another_time_raises_eq15(other):
     "equation, match",
     [(sp.Eq(m * xdd - c * xd + k * x, 0), "damping must be non-negative, got -c"),
      (sp.Eq(m * xdd + c * xd - k * x, 0), "stiffness must be non-negative, got -k"),
-     (sp.Eq(xdd + sp.I * k * x, 0), "stiffness must be real")],
+     (sp.Eq(xdd + sp.I * k * x, 0), "stiffness must be real"),
+     (sp.Eq(xdd + (K + sp.I * K + 1 + sp.I) * x, 0),
+      "stiffness must be real, got K + I*K + 1 + I, whose imaginary part K + 1 is not zero"),
+     (sp.Eq(M * xdd + sp.I * (M * xd + x) + x, 0), "damping must be real, got I*M")],
 )
 def test_from_equation_unphysical_raises_eq15(equation, match):
     """Identified coefficients are validated like SDOF's own (Eq. 15)."""
@@ -792,3 +802,13 @@ def test_eq13_deflection_form_refuses_unphysical_input(delta, g, message):
     from symvib import natural_frequency_from_deflection
     with pytest.raises(ModelError, match=re.escape(message)):
         natural_frequency_from_deflection(delta, g)
+
+
+@pytest.mark.parametrize("mass, damping, stiffness", [
+    (M, 0, K), (M, 2 * sp.sqrt(K * M), K), (1, 0, sp.expand((K + sp.I) * (K - sp.I))),
+])
+def test_plain_symbols_are_real_parameters_eq15(mass, damping, stiffness):
+    """Eq. 15 with symbols of no assumptions: taken as real (sign open), so accepted as given."""
+    model = SDOF(mass, damping, stiffness)
+    assert (model.mass, model.damping, model.stiffness) == (mass, damping, stiffness)
+    assert SDOF.from_equation(model.equation_of_motion(), x) == model

@@ -46,8 +46,9 @@ def test_constant_accepts(value, sign, expected):
     (sp.sqrt(-k**2 - 1), None, r"^p must be real, got sqrt\(-k\*\*2 - 1\)$"),
     (kp * t, "positive", r"^p must be constant, got k\*t, which depends on t$"),
     (kp * x, None, r"^p must be constant, got k\*x\(t\), which depends on the coordinate x\(t\)$"),
-    (sp.Symbol("t", positive=True), None, r"^p must be constant, got t, which holds a symbol t "
-     r"that is not symvib.t, the time; rename it, or use symvib.t for time$"),
+    (sp.Symbol("t", positive=True), None, (r"^p must be constant, got t, which holds a symbol t "
+                                           r"that is not symvib.t, the time; rename it, or use "
+                                           r"symvib.t for time$")),
     (float("inf"), None, r"^p must be finite, got inf$"),
 ])
 def test_constant_refuses(value, sign, message):
@@ -83,8 +84,8 @@ def test_constant_hint_follows_a_time_varying_value():
 
 @pytest.mark.parametrize("call, message", [
     (lambda: constant("k", "p"), r"^p must be a number or a SymPy expression, got the string 'k'"),
-    (lambda: constant(1, "p", sign="negative"), r"^sign must be one of \[None, 'positive', "
-     r"'nonnegative'\], got 'negative'$"),
+    (lambda: constant(1, "p", sign="negative"),
+     r"^sign must be one of \[None, 'positive', 'nonnegative'\], got 'negative'$"),
 ])
 def test_constant_bad_types_raise(call, message):
     with pytest.raises(SymvibTypeError, match=message):
