@@ -14,7 +14,8 @@ import sympy as sp
 from .errors import IndeterminateCaseError, ModelError, SymvibTypeError
 from .symbols import zeta
 
-__all__ = ["DampingCase", "as_case", "case_conditions", "damping_case", "resolve_case"]
+__all__ = ["DampingCase", "as_case", "case_conditions", "cases_to_build", "damping_case",
+           "resolve_case"]
 
 
 class DampingCase(enum.Enum):
@@ -179,3 +180,46 @@ def resolve_case(model, case) -> DampingCase | None:
     if actual is not case:
         raise ModelError(f"case={case.value!r} was asked for, but the model is {actual.value}")
     return case
+
+
+def cases_to_build(model, case=None) -> list[tuple[DampingCase, sp.Basic]]:
+    """Return the damping cases to build a response of ``model`` in, each with its condition.
+
+    The one place that decides it, for the free, forced, step, impulse and
+    convolution responses and the derivation.
+
+    Parameters
+    ----------
+    model : SDOF
+    case : DampingCase or str, optional
+        The case asked for; checked against the model by :func:`resolve_case`.
+
+    Returns
+    -------
+    list of (DampingCase, condition)
+        ``[(case, True)]`` when ``case`` is given or the model decides one;
+        otherwise every case the model's assumptions allow, each with its
+        condition from :func:`case_conditions` (the branches of an all-case
+        ``Piecewise``).
+
+    Raises
+    ------
+    ModelError
+        If ``case`` contradicts the model's numbers or its symbols' assumptions.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import SDOF
+    >>> cases_to_build(SDOF(1, 3, 1))
+    [(<DampingCase.OVERDAMPED: 'overdamped'>, True)]
+    >>> m, k = sp.symbols("m k", positive=True)
+    >>> [case.value for case, _ in cases_to_build(SDOF(m, sp.Symbol("c"), k))]
+    ['undamped', 'underdamped', 'critically damped', 'overdamped']
+    >>> cases_to_build(SDOF(1, sp.Symbol("c", positive=True), 0))
+    [(<DampingCase.OVERDAMPED: 'overdamped'>, True)]
+    """
+    decided = resolve_case(model, case)
+    if decided is not None:
+        return [(decided, sp.true)]
+    return [(c, cond) for c, cond in case_conditions(model).items() if cond is not sp.false]

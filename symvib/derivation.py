@@ -17,8 +17,8 @@ from ._sympify import sympify_strict
 from ._verify import is_identically_zero, require_zero
 from .body import FreeBody
 from .curves import unbalance_ratio
-from .damping import DampingCase
-from .errors import IndeterminateCaseError, SymvibTypeError, VerificationError
+from .damping import DampingCase, cases_to_build
+from .errors import SymvibTypeError, VerificationError
 from .latex import (
     derivation_document,
     derivation_latex,
@@ -203,11 +203,7 @@ def _model_steps(model: SDOF, x0, v0) -> list[Step]:
                       sp.Eq(sp.Symbol("s_2"), s2, evaluate=False)),
              "quadratic formula", "Eq. 19"),
     ]
-    conditions = model.case_conditions()
-    try:
-        cases = [model.damping_case()]
-    except IndeterminateCaseError:
-        cases = [case for case, cond in conditions.items() if cond is not sp.false]
+    cases = [case for case, _ in cases_to_build(model)]
     equations = {DampingCase.UNDAMPED: "Eq. 10", DampingCase.UNDERDAMPED: "Eq. 26",
                  DampingCase.CRITICALLY_DAMPED: "Eq. 28", DampingCase.OVERDAMPED: "Eq. 27"}
     if len(cases) > 1:

@@ -22,7 +22,7 @@ from ._sympify import sympify_strict
 from ._validate import constant
 from ._verify import require_zero
 from .body import FreeBody
-from .damping import DampingCase, case_conditions, resolve_case
+from .damping import DampingCase, cases_to_build
 from .errors import (
     ModelError,
     ResonanceError,
@@ -227,12 +227,10 @@ def _per_case(model, case, build) -> sp.Expr:
     ``numpy.select``, so each branch must be finite at every ζ; a case given or
     decided keeps the textbook formula.
     """
-    decided = resolve_case(model, case)
-    if decided is not None:
-        return build(decided, False)
-    return sp.Piecewise(*[
-        (build(c, True), cond) for c, cond in case_conditions(model).items() if cond is not sp.false
-    ])
+    cases = cases_to_build(model, case)
+    if cases[0][1] is sp.true:
+        return build(cases[0][0], False)
+    return sp.Piecewise(*[(build(c, True), cond) for c, cond in cases])
 
 
 def _free(model, x0, v0, case: DampingCase, stable: bool) -> sp.Expr:

@@ -38,9 +38,8 @@ from sympy.simplify.fu import TR8
 from ._sympify import sympify_strict
 from ._validate import constant
 from ._verify import is_identically_zero
-from .damping import DampingCase, as_case, case_conditions, damping_case
+from .damping import DampingCase, cases_to_build
 from .errors import (
-    IndeterminateCaseError,
     ModelError,
     NonHarmonicForcingError,
     ResonanceError,
@@ -515,22 +514,6 @@ def nondimensional_steady_state(model, index: int | None = None) -> Nondimension
 # --- total response -----------------------------------------------------------
 
 
-def _cases(model, case) -> list[tuple[DampingCase, sp.Basic]]:
-    """The damping case(s) to build, each with the condition under which it holds."""
-    try:
-        actual = damping_case(model)
-    except IndeterminateCaseError:
-        actual = None
-    if case is not None:
-        case = as_case(case)
-        if actual is not None and actual is not case:
-            raise ModelError(f"case={case.value!r} was asked for, but the model is {actual.value}")
-        return [(case, sp.true)]
-    if actual is not None:
-        return [(actual, sp.true)]
-    return [(c, cond) for c, cond in case_conditions(model).items() if cond is not sp.false]
-
-
 def _particular_options(harmonic: _Harmonic, model) -> list[tuple[sp.Expr, sp.Expr, sp.Basic]]:
     """``[(x_p, force, condition)]`` for one harmonic: regular, secular, or both."""
     F0, psi = harmonic.amplitude, harmonic.phase
@@ -686,7 +669,7 @@ def _total(model, x0, v0, case, *, stable) -> sp.Expr:
     for name, value in (("x0", x0), ("v0", v0)):
         if value.has(t) or value.has(model.coordinate):
             raise ModelError(f"{name} must be a constant, got {value}")
-    cases = _cases(model, case)
+    cases = cases_to_build(model, case)
     if stable is None:
         stable = len(cases) > 1
     branches = []

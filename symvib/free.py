@@ -19,7 +19,7 @@ import sympy as sp
 
 from ._sympify import sympify_strict
 from ._verify import is_identically_zero, require_zero
-from .damping import DampingCase, case_conditions, resolve_case
+from .damping import DampingCase, cases_to_build
 from .errors import ModelError, SymvibTypeError, VerificationError
 from .special import damped_cos, damped_sinc
 from .symbols import t
@@ -151,13 +151,18 @@ def _one_case(model, x0, v0, case, method, form, stable: bool = False) -> sp.Exp
     return expr
 
 
-def _all_cases(model, x0, v0, method, form, stable: bool) -> sp.Piecewise:
-    """The ``Piecewise`` over the cases the model's assumptions allow."""
-    return sp.Piecewise(*[
-        (_one_case(model, x0, v0, c, method, form, stable), cond)
-        for c, cond in case_conditions(model).items()
-        if cond is not sp.false
-    ])
+def _built(model, x0, v0, case, method, form, *, stable_one: bool, stable_all: bool):
+    """The response in the case given or decided, else the ``Piecewise`` over the cases allowed.
+
+    The cases come from :func:`symvib.damping.cases_to_build`. ``stable_one``,
+    ``stable_all``: build the one case, or the branches of the ``Piecewise``,
+    with the stable formula rather than the textbook one.
+    """
+    cases = cases_to_build(model, case)
+    if cases[0][1] is sp.true:
+        return _one_case(model, x0, v0, cases[0][0], method, form, stable_one)
+    return sp.Piecewise(*[(_one_case(model, x0, v0, c, method, form, stable_all), cond)
+                          for c, cond in cases])
 
 
 def _initial_value(value, name: str, model) -> sp.Expr:
@@ -255,12 +260,9 @@ def free_response(model, x0=None, v0=None, *, case=None, method: str = "characte
         )
     x0 = _initial_value(x0, "x0", model)
     v0 = _initial_value(v0, "v0", model)
-    decided = resolve_case(model, case)
-    x = model.coordinate
-    if decided is not None:
-        return sp.Eq(x, _one_case(model, x0, v0, decided, method, form))
     stable = method == "characteristic" and form == "standard"
-    return sp.Eq(x, _all_cases(model, x0, v0, method, form, stable))
+    return sp.Eq(model.coordinate,
+                 _built(model, x0, v0, case, method, form, stable_one=False, stable_all=stable))
 
 
 def stable_free_response(model, x0=None, v0=None, *, case=None) -> sp.Expr:
@@ -282,10 +284,8 @@ def stable_free_response(model, x0=None, v0=None, *, case=None) -> sp.Expr:
     """
     x0 = _initial_value(x0, "x0", model)
     v0 = _initial_value(v0, "v0", model)
-    decided = resolve_case(model, case)
-    if decided is not None:
-        return _one_case(model, x0, v0, decided, "characteristic", "standard", stable=True)
-    return _all_cases(model, x0, v0, "characteristic", "standard", stable=True)
+    return _built(model, x0, v0, case, "characteristic", "standard",
+                  stable_one=True, stable_all=True)
 
 
 def compare_routes(model, x0=None, v0=None, *, case=None) -> bool:
@@ -317,10 +317,7 @@ def compare_routes(model, x0=None, v0=None, *, case=None) -> bool:
     >>> compare_routes(SDOF(1, 3, 1), 1, 0)
     True
     """
-    cases = [resolve_case(model, case)]
-    if cases[0] is None:
-        cases = [c for c, cond in case_conditions(model).items() if cond is not sp.false]
-    for c in cases:
+    for c, _ in cases_to_build(model, case):
         a = free_response(model, x0, v0, case=c).rhs
         b = free_response(model, x0, v0, case=c, method="dsolve").rhs
         if not is_identically_zero(a - b):

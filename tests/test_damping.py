@@ -20,7 +20,7 @@ from symvib import (
     omega_n,
     zeta,
 )
-from symvib.damping import as_case, case_conditions, damping_case
+from symvib.damping import as_case, case_conditions, cases_to_build, damping_case
 
 m, c, k = sp.symbols("m c k", positive=True)
 M, C, K = sp.symbols("M C K")
@@ -278,3 +278,27 @@ def test_case_conditions_without_spring_eq22(damping):
     """With k = 0, cc = 0 (Eq. 22): the mass is undamped (c = 0) or overdamped (c > 0)."""
     assert SDOF(m, damping, 0).case_conditions() == {
         U: sp.Eq(damping, 0), UD: sp.false, CD: sp.false, O: damping > 0}
+
+
+@pytest.mark.parametrize("model, case, expected", [
+    (SDOF(1, 3, 1), None, [(O, sp.true)]),                                # decided by numbers
+    (SDOF(1, 2, 1), "critically damped", [(CD, sp.true)]),               # given and agreeing
+    (SDOF(m, c, k), "underdamped", [(UD, sp.true)]),                     # given, allowed
+    (SDOF(m, c, k), None, [(UD, c < 2 * sp.sqrt(k) * sp.sqrt(m)),
+                           (CD, sp.Eq(c, 2 * sp.sqrt(k) * sp.sqrt(m))),
+                           (O, c > 2 * sp.sqrt(k) * sp.sqrt(m))]),
+    (SDOF(m, C, 0), None, [(U, sp.Eq(C, 0)), (O, C > 0)]),               # no spring (Eq. 22)
+])
+def test_cases_to_build_eqs_22_28(model, case, expected):
+    """The one decision of which cases to build: the given or decided one, else those allowed."""
+    assert cases_to_build(model, case) == expected
+
+
+@pytest.mark.parametrize("model, case, match", [
+    (SDOF(1, 3, 1), "underdamped", r"^case='underdamped' was asked for, but the model is overdamped$"),
+    (SDOF(m, c, k), "undamped", r"^case='undamped' was asked for, but the assumptions on the "
+     r"model's symbols exclude it: it needs c = 0, and c = c$"),
+])
+def test_cases_to_build_refuses_a_contradicted_case(model, case, match):
+    with pytest.raises(ModelError, match=match):
+        cases_to_build(model, case)

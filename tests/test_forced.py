@@ -765,3 +765,11 @@ def test_a_wrong_result_is_never_returned(monkeypatch):
         SDOF(1, 1, 4, sp.sin(t)).steady_state()
     with pytest.raises(VerificationError, match="underdamped forced response: the particular"):
         SDOF(1, 1, 4, sp.sin(t)).response(0, 0)
+
+
+def test_response_case_excluded_by_assumptions_is_refused():
+    """Eqs. 29-30: c > 0 cannot be undamped; the total response says so, as the free one does."""
+    model = SDOF(m, c, k, F0 * sp.sin(w * t))
+    with pytest.raises(ModelError, match=r"^case='undamped' was asked for, but the assumptions "
+                                         r"on the model's symbols exclude it"):
+        model.response(0, 0, case="undamped")
