@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from ._sympify import sympify_strict
+from ._validate import initial_conditions as initial_values
 from ._verify import is_identically_zero, require_zero
 from .body import FreeBody
 from .curves import unbalance_ratio
@@ -297,8 +297,7 @@ def derive(model, **initial_conditions) -> Derivation:
     unknown = set(initial_conditions) - {"x0", "v0"}
     if unknown:
         raise SymvibTypeError(f"derive takes the initial conditions x0 and v0, got {sorted(unknown)}")
-    x0 = sympify_strict(initial_conditions.get("x0", sp.Symbol("x_0", real=True)), what="x0")
-    v0 = sympify_strict(initial_conditions.get("v0", sp.Symbol("v_0", real=True)), what="v0")
+    x0, v0 = initial_values(initial_conditions.get("x0"), initial_conditions.get("v0"))
     if isinstance(model, FreeBody):
         steps = _forces_steps(model)
         sdof = model.sdof()

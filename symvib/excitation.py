@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ._sympify import sympify_strict
-from ._validate import constant
+from ._validate import constant, initial_conditions
 from ._verify import require_zero
 from .body import FreeBody
 from .damping import DampingCase, cases_to_build
@@ -550,7 +550,7 @@ def duhamel_response(model, forcing=None, x0=0, v0=0, *, case=None,
         raise ModelError(
             f"forcing must be a function of t only, got {forcing}, which depends on {x}"
         )
-    x0, v0 = constant(x0, "x0"), constant(v0, "v0")
+    x0, v0 = initial_conditions(x0, v0)
 
     if unevaluated:
         def build(c: DampingCase, stable: bool) -> sp.Expr:

@@ -35,8 +35,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 from sympy.simplify.fu import TR8
 
-from ._sympify import sympify_strict
-from ._validate import constant
+from ._validate import constant, initial_conditions
 from ._verify import is_identically_zero
 from .damping import DampingCase, cases_to_build
 from .errors import (
@@ -664,11 +663,7 @@ def stable_response(model, x0=None, v0=None) -> sp.Expr:
 
 def _total(model, x0, v0, case, *, stable) -> sp.Expr:
     """The total response; ``stable=None``: stable transients only in an all-case Piecewise."""
-    x0 = sp.Symbol("x_0", real=True) if x0 is None else sympify_strict(x0, what="x0")
-    v0 = sp.Symbol("v_0", real=True) if v0 is None else sympify_strict(v0, what="v0")
-    for name, value in (("x0", x0), ("v0", v0)):
-        if value.has(t) or value.has(model.coordinate):
-            raise ModelError(f"{name} must be a constant, got {value}")
+    x0, v0 = initial_conditions(x0, v0)
     cases = cases_to_build(model, case)
     if stable is None:
         stable = len(cases) > 1

@@ -17,10 +17,10 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ._sympify import sympify_strict
+from ._validate import initial_conditions
 from ._verify import is_identically_zero, require_zero
 from .damping import DampingCase, cases_to_build
-from .errors import ModelError, SymvibTypeError, VerificationError
+from .errors import SymvibTypeError, VerificationError
 from .special import damped_cos, damped_sinc
 from .symbols import t
 
@@ -165,20 +165,6 @@ def _built(model, x0, v0, case, method, form, *, stable_one: bool, stable_all: b
                           for c, cond in cases])
 
 
-def _initial_value(value, name: str, model) -> sp.Expr:
-    """``value`` as an exact real constant, or the symbol ``name`` if omitted."""
-    if value is None:
-        return sp.Symbol({"x0": "x_0", "v0": "v_0"}[name], real=True)
-    value = sympify_strict(value, what=name)
-    if value.has(t, model.coordinate) or t.name in {str(sym) for sym in value.free_symbols}:
-        raise ModelError(
-            f"{name} must be a constant (the value at t = 0), got {value}, which depends on time t"
-        )
-    if value.is_extended_real is False:
-        raise ModelError(f"{name} must be real, got {value}")
-    return value
-
-
 def free_response(model, x0=None, v0=None, *, case=None, method: str = "characteristic",
                   form: str = "standard") -> sp.Equality:
     """Return the free response ``Eq(x(t), ...)`` with x(0) = x0, x'(0) = v0.
@@ -258,8 +244,7 @@ def free_response(model, x0=None, v0=None, *, case=None, method: str = "characte
             f"form={form!r} is built by method='characteristic'; method='dsolve' gives "
             "the form sympy.dsolve returns (form='standard')"
         )
-    x0 = _initial_value(x0, "x0", model)
-    v0 = _initial_value(v0, "v0", model)
+    x0, v0 = initial_conditions(x0, v0)
     stable = method == "characteristic" and form == "standard"
     return sp.Eq(model.coordinate,
                  _built(model, x0, v0, case, method, form, stable_one=False, stable_all=stable))
@@ -282,8 +267,7 @@ def stable_free_response(model, x0=None, v0=None, *, case=None) -> sp.Expr:
     >>> stable_free_response(SDOF(1, 2 * (1 + p) * w, w**2), 1, 0)
     omega_n*(p + 1)*damped_sinc(omega_n*(p + 1), omega_n, t) + damped_cos(omega_n*(p + 1), omega_n, t)
     """
-    x0 = _initial_value(x0, "x0", model)
-    v0 = _initial_value(v0, "v0", model)
+    x0, v0 = initial_conditions(x0, v0)
     return _built(model, x0, v0, case, "characteristic", "standard",
                   stable_one=True, stable_all=True)
 

@@ -741,7 +741,7 @@ def test_nondimensional_needs_a_spring():
 def test_response_bad_initial_conditions_and_case():
     """response(): constant initial conditions, a case the model has."""
     model = SDOF(1, 1, 4, sp.sin(t))
-    with pytest.raises(ModelError, match="x0 must be a constant, got t"):
+    with pytest.raises(ModelError, match=r"^x0 must be constant, got t, which depends on t$"):
         model.response(t, 0)
     with pytest.raises(ModelError, match="case='overdamped' was asked for, but the model is "
                                          "underdamped"):

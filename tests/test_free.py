@@ -603,7 +603,7 @@ def test_amplitude_phase_needs_the_characteristic_route():
 def test_initial_condition_must_be_constant(value, shown, name):
     """x0 and v0 depending on time raise ModelError naming the argument."""
     kwargs = {"x0": 1, "v0": 0, name: value}
-    with pytest.raises(ModelError, match=f"{name} must be a constant .*got {shown}"):
+    with pytest.raises(ModelError, match=f"^{name} must be constant, got {shown}"):
         SDOF(1, 1, 1).free_response(kwargs["x0"], kwargs["v0"])
 
 

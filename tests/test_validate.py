@@ -3,7 +3,8 @@
 import pytest
 import sympy as sp
 
-from symvib import coordinate, t
+from symvib import SDOF, coordinate, derive, t
+from symvib.checking.checker import reference_quantity
 from symvib._validate import constant, initial_conditions, real, v_0, x_0
 from symvib.errors import ModelError, SymvibTypeError
 
@@ -127,3 +128,31 @@ def test_initial_conditions_default_to_the_real_symbols():
 def test_initial_conditions_refuse(x0, v0, error, message):
     with pytest.raises(error, match=message):
         initial_conditions(x0, v0)
+
+
+#: every place that takes x0, v0 with the default of Eqs. 10, 26-28 (the symbols x_0, v_0)
+TAKERS = {
+    "free_response": lambda model, **ic: model.free_response(**ic).rhs,
+    "response": lambda model, **ic: model.response(**ic).rhs,
+    "derive": lambda model, **ic: derive(model, **ic).steps[-1].relation.rhs,
+    "reference": lambda model, **ic: reference_quantity(model, "free_response", **ic).rhs,
+}
+
+
+@pytest.mark.parametrize("taker", TAKERS)
+def test_one_default_for_the_initial_conditions(taker):
+    """Eq. 10: x = x0 cos ωn t + (v0/ωn) sin ωn t, with x_0, v_0 wherever they are omitted."""
+    got = TAKERS[taker](SDOF(1, 0, 4))
+    assert got == x_0 * sp.cos(2 * t) + v_0 * sp.sin(2 * t) / 2
+
+
+@pytest.mark.parametrize("taker", TAKERS)
+@pytest.mark.parametrize("x0, message", [
+    (t, r"^x0 must be constant, got t, which depends on t$"),
+    (sp.I, r"^x0 must be real, got I$"),
+    (sp.Symbol("a") * (1 + sp.I), r"^x0 must be real, got a\*\(1 \+ I\), whose imaginary part a"),
+])
+def test_one_rule_for_the_initial_conditions(taker, x0, message):
+    """x0 is a real constant, the value at t = 0, for every response and the derivation."""
+    with pytest.raises(ModelError, match=message):
+        TAKERS[taker](SDOF(1, 0, 4), x0=x0, v0=0)

@@ -93,6 +93,7 @@ from .compare import compare
 from .verdict import Counterexample, StepsVerdict, Verdict
 from .domain import Job, Outcome
 from .._sympify import sympify_strict
+from .._validate import initial_conditions
 from ..body import FreeBody
 from ..damping import DampingCase, as_case, damping_case
 from ..errors import CheckTimeout, IndeterminateCaseError, SymvibError, SymvibTypeError
@@ -268,8 +269,8 @@ def _model_reference(model, name: str, x0=None, v0=None, case=None) -> _Referenc
             decided = damping_case(sdof)
         except IndeterminateCaseError:
             decided = None
-    x0 = sp.Symbol("x_0", real=True) if x0 is None else _expression(x0, "x0")
-    v0 = sp.Symbol("v_0", real=True) if v0 is None else _expression(v0, "v0")
+    x0, v0 = initial_conditions(*(None if value is None else _expression(value, what)
+                                  for value, what in ((x0, "x0"), (v0, "v0"))))
     x = sdof.coordinate
     definitions = _model_definitions(sdof, decided)
     ode = initial = None
