@@ -4,8 +4,8 @@ import pytest
 import sympy as sp
 
 from symvib import SDOF, coordinate, derive, t
-from symvib.checking.checker import reference_quantity
 from symvib._validate import constant, initial_conditions, real, v_0, x_0
+from symvib.checking.checker import reference_quantity
 from symvib.errors import ModelError, SymvibTypeError
 
 k = sp.Symbol("k")                                  # no assumptions: sign and reality open
@@ -59,11 +59,11 @@ def test_constant_refuses(value, sign, message):
 
 
 @pytest.mark.parametrize("value, sign, message", [
-    (k, "positive", r"^p must be positive, got k, whose sign the assumptions do not decide; "
-                    r"declare its symbols positive=True$"),
+    (k, "positive", (r"^p must be positive, got k, whose sign the assumptions do not decide; "
+                     r"declare its symbols positive=True$")),
     (sp.Symbol("k", nonnegative=True), "positive", r"^p must be positive, got k, whose sign"),
-    (k, "nonnegative", r"^p must be non-negative, got k, whose sign the assumptions do not "
-                       r"decide; declare its symbols nonnegative=True$"),
+    (k, "nonnegative", (r"^p must be non-negative, got k, whose sign the assumptions do not "
+                        r"decide; declare its symbols nonnegative=True$")),
     (-kp, "positive", r"^p must be positive, got -k$"),
 ])
 def test_constant_decided_refuses_an_open_sign(value, sign, message):
