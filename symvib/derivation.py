@@ -13,12 +13,12 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from ._sympify import sympify_strict
+from ._validate import initial_conditions as initial_values
 from ._verify import is_identically_zero, require_zero
 from .body import FreeBody
 from .curves import unbalance_ratio
-from .damping import DampingCase
-from .errors import IndeterminateCaseError, SymvibTypeError, VerificationError
+from .damping import DampingCase, cases_to_build
+from .errors import SymvibTypeError, VerificationError
 from .latex import (
     derivation_document,
     derivation_latex,
@@ -203,11 +203,7 @@ def _model_steps(model: SDOF, x0, v0) -> list[Step]:
                       sp.Eq(sp.Symbol("s_2"), s2, evaluate=False)),
              "quadratic formula", "Eq. 19"),
     ]
-    conditions = model.case_conditions()
-    try:
-        cases = [model.damping_case()]
-    except IndeterminateCaseError:
-        cases = [case for case, cond in conditions.items() if cond is not sp.false]
+    cases = [case for case, _ in cases_to_build(model)]
     equations = {DampingCase.UNDAMPED: "Eq. 10", DampingCase.UNDERDAMPED: "Eq. 26",
                  DampingCase.CRITICALLY_DAMPED: "Eq. 28", DampingCase.OVERDAMPED: "Eq. 27"}
     if len(cases) > 1:
@@ -301,8 +297,7 @@ def derive(model, **initial_conditions) -> Derivation:
     unknown = set(initial_conditions) - {"x0", "v0"}
     if unknown:
         raise SymvibTypeError(f"derive takes the initial conditions x0 and v0, got {sorted(unknown)}")
-    x0 = sympify_strict(initial_conditions.get("x0", sp.Symbol("x_0", real=True)), what="x0")
-    v0 = sympify_strict(initial_conditions.get("v0", sp.Symbol("v_0", real=True)), what="v0")
+    x0, v0 = initial_values(initial_conditions.get("x0"), initial_conditions.get("v0"))
     if isinstance(model, FreeBody):
         steps = _forces_steps(model)
         sdof = model.sdof()

@@ -35,11 +35,10 @@ from dataclasses import dataclass, field
 import sympy as sp
 from sympy.simplify.fu import TR8
 
-from ._sympify import sympify_strict
+from ._validate import constant, initial_conditions
 from ._verify import is_identically_zero
-from .damping import DampingCase, as_case, case_conditions, damping_case
+from .damping import DampingCase, cases_to_build
 from .errors import (
-    IndeterminateCaseError,
     ModelError,
     NonHarmonicForcingError,
     ResonanceError,
@@ -91,13 +90,12 @@ def _sinusoid(dep: sp.Expr):
 
 
 def _check_frequency(w: sp.Expr, term: sp.Expr) -> None:
-    if w.is_extended_real is False:
-        raise ModelError(f"the forcing term {term} has the frequency {w}, which is not real")
-    if w.is_negative:
-        raise ModelError(
-            f"the forcing term {term} has the frequency {w}, which is negative; write the "
-            "forcing with a positive frequency omega > 0"
-        )
+    """Refuse a forcing frequency ω that is not a positive constant, or not known to be one.
+
+    :func:`symvib._validate.constant` accepts an undecided sign; the steady
+    state asks more, since its phase φ in [0, π] is the lag only for ω > 0.
+    """
+    constant(w, f"the frequency of the forcing term {term}", sign="positive")
     if not w.is_positive:
         raise ModelError(
             f"cannot tell that the frequency {w} of the forcing term {term} is positive "
@@ -124,8 +122,6 @@ def _split_forcing(forcing: sp.Expr) -> tuple[sp.Expr, tuple[_Harmonic, ...]]:
                 pending += [(part, term) for part in sp.Add.make_args(sp.expand(coeff * linear))]
                 continue
             raise NonHarmonicForcingError(term if origin is None else origin, forcing)
-        if coeff.is_extended_real is False:
-            raise ModelError(f"the forcing must be real, got the term {term}")
         _check_frequency(parsed[0], term)
         found.append((coeff, *parsed))
     harmonics = []
@@ -517,22 +513,6 @@ def nondimensional_steady_state(model, index: int | None = None) -> Nondimension
 # --- total response -----------------------------------------------------------
 
 
-def _cases(model, case) -> list[tuple[DampingCase, sp.Basic]]:
-    """The damping case(s) to build, each with the condition under which it holds."""
-    try:
-        actual = damping_case(model)
-    except IndeterminateCaseError:
-        actual = None
-    if case is not None:
-        case = as_case(case)
-        if actual is not None and actual is not case:
-            raise ModelError(f"case={case.value!r} was asked for, but the model is {actual.value}")
-        return [(case, sp.true)]
-    if actual is not None:
-        return [(actual, sp.true)]
-    return [(c, cond) for c, cond in case_conditions(model).items() if cond is not sp.false]
-
-
 def _particular_options(harmonic: _Harmonic, model) -> list[tuple[sp.Expr, sp.Expr, sp.Basic]]:
     """``[(x_p, force, condition)]`` for one harmonic: regular, secular, or both."""
     F0, psi = harmonic.amplitude, harmonic.phase
@@ -683,12 +663,8 @@ def stable_response(model, x0=None, v0=None) -> sp.Expr:
 
 def _total(model, x0, v0, case, *, stable) -> sp.Expr:
     """The total response; ``stable=None``: stable transients only in an all-case Piecewise."""
-    x0 = sp.Symbol("x_0", real=True) if x0 is None else sympify_strict(x0, what="x0")
-    v0 = sp.Symbol("v_0", real=True) if v0 is None else sympify_strict(v0, what="v0")
-    for name, value in (("x0", x0), ("v0", v0)):
-        if value.has(t) or value.has(model.coordinate):
-            raise ModelError(f"{name} must be a constant, got {value}")
-    cases = _cases(model, case)
+    x0, v0 = initial_conditions(x0, v0)
+    cases = cases_to_build(model, case)
     if stable is None:
         stable = len(cases) > 1
     branches = []

@@ -341,7 +341,7 @@ def test_peak_of_an_undamped_system_is_unbounded(peak):
     """Eqs. 35, 40 at ζ = 0: unbounded at r = 1."""
     with pytest.raises(ResonanceError, match="no finite peak: the .* is unbounded at r = 1"):
         peak(0)
-    with pytest.raises(ModelError, match="damping ratio zeta must be real and non-negative"):
+    with pytest.raises(ModelError, match=r"^damping ratio zeta must be non-negative, got -1/10$"):
         peak(-Rat(1, 10))
 
 
@@ -679,15 +679,17 @@ def test_curves_take_exact_input_only():
     assert magnification_factor(0.5, 0) == Rat(4, 3)
 
 
-@pytest.mark.parametrize("frequency, message", [
-    (sp.Symbol("w", negative=True), "has the frequency w, which is negative"),
-    (sp.Symbol("w", real=True), "cannot tell that the frequency w .* is positive"),
-    (sp.Symbol("w", nonnegative=True), r"omega = 0 is a static load"),
-    (sp.Symbol("w", imaginary=True), "has the frequency w, which is not real"),
+@pytest.mark.parametrize("forcing, message", [
+    (3 * sp.sin(sp.Symbol("w", negative=True) * t),
+     r"^the frequency of the forcing term 3\*sin\(t\*w\) must be positive, got w$"),
+    (3 * sp.sin(sp.Symbol("w", real=True) * t), "cannot tell that the frequency w .* is positive"),
+    (3 * sp.sin(sp.Symbol("w", nonnegative=True) * t), r"omega = 0 is a static load"),
+    (3 * sp.cos(sp.Symbol("w", imaginary=True) * t),       # cos(i a t) = cosh(a t) is real
+     r"^the frequency of the forcing term 3\*cos\(t\*w\) must be real, got w$"),
 ])
-def test_frequency_must_be_positive(frequency, message):
-    """Eq. 29: ω > 0; a negative, zero-able or undecided ω is refused."""
-    model = SDOF(1, 1, 1, 3 * sp.sin(frequency * t))
+def test_frequency_must_be_positive(forcing, message):
+    """Eq. 29: ω > 0; a negative, complex, zero-able or undecided ω is refused."""
+    model = SDOF(1, 1, 1, forcing)
     with pytest.raises(ModelError, match=message):
         model.steady_state()
 
@@ -698,10 +700,17 @@ def test_zero_frequency_is_a_static_load():
     assert model.steady_state().expression == F0 / k
 
 
-def test_complex_forcing_is_refused():
-    """Eq. 29: the force is real."""
-    with pytest.raises(ModelError, match=r"the forcing must be real, got the term I\*sin\(t\)"):
-        SDOF(1, 1, 1, sp.I * sp.sin(t)).steady_state()
+@pytest.mark.parametrize("forcing, message", [
+    (sp.I * sp.sin(t), r"^forcing must be real, got I\*sin\(t\), whose imaginary part sin\(t\) "
+     r"is not zero$"),
+    (sp.sin(sp.I * t), r"^forcing must be real, got I\*sinh\(t\)"),
+    (sp.Symbol("F") * (1 + sp.I) + sp.I, r"^forcing must be real, got F\*\(1 \+ I\) \+ I, whose "
+     r"imaginary part F \+ 1 is not zero$"),
+])
+def test_complex_forcing_is_refused(forcing, message):
+    """Eq. 29: the force is real; SDOF refuses one that is not (the steady state never sees it)."""
+    with pytest.raises(ModelError, match=message):
+        SDOF(1, 1, 1, forcing)
 
 
 def test_several_harmonics_have_no_single_amplitude():
@@ -732,7 +741,7 @@ def test_nondimensional_needs_a_spring():
 def test_response_bad_initial_conditions_and_case():
     """response(): constant initial conditions, a case the model has."""
     model = SDOF(1, 1, 4, sp.sin(t))
-    with pytest.raises(ModelError, match="x0 must be a constant, got t"):
+    with pytest.raises(ModelError, match=r"^x0 must be constant, got t, which depends on t$"):
         model.response(t, 0)
     with pytest.raises(ModelError, match="case='overdamped' was asked for, but the model is "
                                          "underdamped"):
@@ -756,3 +765,11 @@ def test_a_wrong_result_is_never_returned(monkeypatch):
         SDOF(1, 1, 4, sp.sin(t)).steady_state()
     with pytest.raises(VerificationError, match="underdamped forced response: the particular"):
         SDOF(1, 1, 4, sp.sin(t)).response(0, 0)
+
+
+def test_response_case_excluded_by_assumptions_is_refused():
+    """Eqs. 29-30: c > 0 cannot be undamped; the total response says so, as the free one does."""
+    model = SDOF(m, c, k, F0 * sp.sin(w * t))
+    with pytest.raises(ModelError, match=r"^case='undamped' was asked for, but the assumptions "
+                                         r"on the model's symbols exclude it"):
+        model.response(0, 0, case="undamped")
