@@ -204,8 +204,53 @@ def _finite_elements(solutions: sp.Set, excluded: tuple = ()):
     return None
 
 
+#: At most this many absolute values are split into their two signs.
+_MAX_ABSOLUTE_VALUES = 3
+
+
+def _holds(condition) -> bool | None:
+    """Whether ``condition`` (an expression ≥ 0 is meant) holds: True, False or None."""
+    if condition.is_nonnegative is not None:
+        return bool(condition.is_nonnegative)
+    simplified = sp.simplify(condition)
+    return None if simplified.is_nonnegative is None else bool(simplified.is_nonnegative)
+
+
+def _roots_without_absolute_values(f, d, x, low, high, shown, seconds):
+    """The roots of ``f`` with each |u| split into u ≥ 0 and u < 0, or None.
+
+    |1 − r²| written |1 − r|(1 + r) (the exact detuning of the transmissibility) is
+    beyond ``solveset`` when r = ω sqrt(m/k); with the signs chosen each branch is
+    algebraic. A root of a branch is kept where its sign choice holds, or where the
+    assumptions leave that open and it satisfies the condition itself.
+    """
+    absolutes = sorted(f.atoms(sp.Abs), key=sp.default_sort_key)
+    found = []
+    for signs in itertools.product((1, -1), repeat=len(absolutes)):
+        chosen = {a: sign * a.args[0] for a, sign in zip(absolutes, signs)}
+        roots = _exact_roots(f.xreplace(chosen), d, x, low, high, shown, seconds)
+        if roots is None:
+            return None
+        for root, excluded in roots:
+            held = [_holds(value.xreplace({d: root})) for value in chosen.values()]
+            if False in held:
+                continue
+            if None in held and not sp.simplify(f.xreplace({d: root})).is_zero:
+                continue
+            if all(not (root - other).is_zero for other, _ in found):
+                found.append((root, excluded))
+    return found
+
+
 def _exact_roots(f, d, x, low, high, shown, seconds):
     """The real roots of ``f`` (all of them), or None where SymPy cannot give them in time."""
+    if f.has(sp.Abs) and len(f.atoms(sp.Abs)) <= _MAX_ABSOLUTE_VALUES:
+        try:
+            split = _roots_without_absolute_values(f, d, x, low, high, shown, seconds)
+        except ModelError:              # a branch holds on an interval: ask solveset whole
+            split = None
+        if split is not None:
+            return split
     try:
         with budget(seconds):
             parts = _rational_parts(f, d)

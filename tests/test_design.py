@@ -63,14 +63,17 @@ def test_frequency_ratio_for_a_transmissibility_of_one_tenth():
 
 
 def test_isolator_outside_the_interval_lists_each_rejected_root():
-    """Asking for k > m ω²/2 (r < √2, where T > 1) leaves no isolator."""
+    """Asking for k > m ω²/2 (r < √2, where T > 1) leaves no isolator.
+
+    T = 1/(|1 − r|(1 + r)) with the exact detuning: the branch 1 − r ≥ 0 gives
+    r² = −9, where |1 − r| is not 1 − r, so only k = m ω²/11 is a root to reject.
+    """
     T = displacement_transmissibility(w / sp.sqrt(k / m), 0)
     with pytest.raises(NoSolutionError, match=(
-            r"no admissible solution of .* for k: k = -m\*omega\*\*2/9: not positive "
-            r"\(k is declared positive\); k = m\*omega\*\*2/11: below the interval "
+            r"no admissible solution of .* for k: k = m\*omega\*\*2/11: below the interval "
             r"\[m\*omega\*\*2/2, oo\]")) as raised:
         solve_design(sp.Eq(T, 0.1), k, interval=(m * w**2 / 2, sp.oo))
-    assert [value for value, _ in raised.value.rejected] == [-m * w**2 / 9, m * w**2 / 11]
+    assert [value for value, _ in raised.value.rejected] == [m * w**2 / 11]
 
 
 # --- (b) ζ from a measured decay --------------------------------------------------
@@ -391,7 +394,9 @@ def test_a_polynomial_root_that_fails_substitution_is_never_returned(monkeypatch
 
 def test_a_slow_exact_route_gives_way_to_the_numeric_one(monkeypatch):
     def slow(*args, **kwargs):
-        time.sleep(30)
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:        # busy, as SymPy is: budgets count CPU time
+            pass
         raise AssertionError("the time limit did not stop the exact route")
 
     monkeypatch.setattr(sp, "solveset", slow)
