@@ -63,9 +63,10 @@ from .excitation import (
     impulse_response,
     step_response,
 )
+from .transient import Peak, first_peak, overshoot, settling_time, shock_spectrum
 from .friction import CoulombDamped, HalfCycle, equivalent_viscous_damping
 from .numeric import Evaluator, evaluator
-from . import stiffness
+from . import loads, stiffness
 from .design import IndeterminateSolutionError, NoSolutionError, solve_design
 from .derivation import Derivation, Step, derive
 from .parsing import parse
@@ -89,6 +90,8 @@ __all__ = [
     "force_transmissibility", "transmissibility_phase", "relative_motion_ratio",
     "relative_motion_phase", "peak_of_transmissibility", "step_response", "impulse_response",
     "duhamel_response",
+    # loads in time, their responses and peaks
+    "loads", "shock_spectrum", "first_peak", "overshoot", "settling_time", "Peak",
     # dry friction and equivalent damping
     "CoulombDamped", "HalfCycle", "equivalent_viscous_damping",
     # design and equivalent stiffness

@@ -24,9 +24,11 @@ from .errors import (
 from .forced import nondimensional_steady_state, response, steady_state
 from .free import free_response
 from .latex import relation_latex
+from .loads import is_switched
 from .numeric import model_evaluator
 from .symbols import coordinate as make_coordinate
 from .symbols import g, is_coordinate, omega_n, s, t, zeta
+from .transient import response as transient_response
 
 __all__ = ["SDOF", "natural_frequency_from_deflection"]
 
@@ -368,7 +370,16 @@ class SDOF:
         return steady_state(self)
 
     def response(self, x0=None, v0=None, case=None) -> sp.Equality:
-        """The total response ``Eq(x(t), ...)``; see :func:`symvib.forced.response`."""
+        """The total response ``Eq(x(t), ...)``, meeting x(0) = x0, x'(0) = v0.
+
+        Harmonic forcing (and constant loads): transient plus steady state,
+        :func:`symvib.forced.response`. Pulses, ramps, delayed loads and
+        impulses (:mod:`symvib.loads`, any ``Heaviside``/``DiracDelta`` forcing):
+        the Laplace route of :func:`symvib.transient.response`, an impulse at
+        t = 0 counted whole.
+        """
+        if is_switched(self.forcing):
+            return transient_response(self, x0, v0, case=case)
         return response(self, x0, v0, case=case)
 
     def nondimensional_steady_state(self, index=None):

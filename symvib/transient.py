@@ -41,8 +41,9 @@ import sympy as sp
 
 from ._sympify import sympify_strict
 from ._verify import is_identically_zero, require_zero
-from .damping import DampingCase, as_case, damping_case
-from .errors import IndeterminateCaseError, ModelError, UnsupportedForcingError
+from ._validate import initial_conditions
+from .damping import DampingCase, cases_to_build
+from .errors import ModelError, UnsupportedForcingError
 from .loads import Decomposition, decompose, known_sign
 from .numeric import evaluator
 from .symbols import t
@@ -362,29 +363,6 @@ def _verify(system: _System, d: Decomposition, raw: dict, loads: dict, impulses:
         previous = x
 
 
-def _case(model, case) -> DampingCase:
-    if case is None:
-        return damping_case(model)           # raises IndeterminateCaseError if undecided
-    case = as_case(case)
-    try:
-        actual = damping_case(model)
-    except IndeterminateCaseError:            # undecided: the caller chose
-        return case
-    if actual is not case:
-        raise ModelError(f"case={case.value!r} was asked for, but the model is {actual.value}")
-    return case
-
-
-def _initial(value, name: str) -> sp.Expr:
-    """The initial value, or the real symbol x_0 / v_0 if omitted (as free and forced do)."""
-    if value is None:
-        return sp.Symbol({"x0": "x_0", "v0": "v_0"}[name], real=True)
-    value = sympify_strict(value, what=name)
-    if value.has(t):
-        raise ModelError(f"{name} must be a constant (the value at t = 0), got {value}")
-    return value
-
-
 def response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
     """Return the exact total response x(t), t >= 0, to pulses, ramps, delays and impulses.
 
@@ -400,7 +378,9 @@ def response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
         x(0) and x'(0-), before any impulse at t = 0; the symbols ``x_0``,
         ``v_0`` if omitted, as in :func:`symvib.forced.response`.
     case : DampingCase or str, optional
-        The damping case; decided from the model if omitted.
+        The damping case; decided from the model if omitted. When the model does
+        not decide it, the result is a ``Piecewise`` over the cases its
+        assumptions allow (:func:`symvib.damping.cases_to_build`).
 
     Returns
     -------
@@ -410,8 +390,6 @@ def response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
 
     Raises
     ------
-    IndeterminateCaseError
-        If the case is not decided by the model and not given.
     UnsupportedForcingError
         For a load piece outside the forms above (named).
     ModelError
@@ -435,13 +413,16 @@ def response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
     >>> response(SDOF(1, 2, 1, impulse(3)), 0, 0)
     Eq(x(t), 3*t*exp(-t))
     """
-    decided = _case(model, case)
     forcing = sympify_strict(model.forcing, what="forcing")
     if forcing.has(model.coordinate):
         raise ModelError(f"forcing must be a function of t only, got {forcing}")
-    solution = _solve(model.mass, model.damping, model.stiffness, forcing,
-                      _initial(x0, "x0"), _initial(v0, "v0"), decided)
-    return sp.Eq(model.coordinate, solution.expression())
+    x0, v0 = initial_conditions(x0, v0)
+    cases = cases_to_build(model, case)
+    built = [(_solve(model.mass, model.damping, model.stiffness, forcing, x0, v0, c).expression(),
+              condition) for c, condition in cases]
+    if len(built) == 1:
+        return sp.Eq(model.coordinate, built[0][0])
+    return sp.Eq(model.coordinate, sp.Piecewise(*built))
 
 
 # --- peaks of a response --------------------------------------------------------------

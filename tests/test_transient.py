@@ -15,11 +15,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq, minimize_scalar
 
 from symvib import SDOF, DampingCase, coordinate, evaluator, t
-from symvib.errors import (
-    IndeterminateCaseError,
-    ModelError,
-    UnsupportedForcingError,
-)
+from symvib.errors import ModelError, UnsupportedForcingError
 from symvib.excitation import impulse_response, step_response
 from symvib.loads import (
     decompose,
@@ -193,9 +189,16 @@ def test_symbolic_critically_damped_rectangular_pulse():
 # --- refusals ----------------------------------------------------------------------
 
 
-def test_an_undecided_case_names_the_conditions():
-    with pytest.raises(IndeterminateCaseError, match="cannot decide the damping case"):
-        response(SDOF(m, c, k, rectangular_pulse(1, 1)))
+def test_an_undecided_case_gives_the_piecewise_over_the_cases():
+    """As the free response: one branch per case the assumptions allow, each that case's."""
+    model = SDOF(m, c, k, rectangular_pulse(1, 1))
+    got = response(model, 0, 0).rhs
+    assert isinstance(got, sp.Piecewise)
+    conditions = model.case_conditions()
+    cases = [case for case, cond in conditions.items() if cond is not sp.false]
+    assert [cond for _, cond in got.args] == [conditions[case] for case in cases]
+    for (branch, _), case in zip(got.args, cases):
+        assert branch == response(model, 0, 0, case=case).rhs
 
 
 def test_a_case_that_contradicts_the_model():
@@ -232,7 +235,7 @@ def test_a_forcing_on_the_coordinate_is_refused():
 
 
 def test_initial_conditions_must_be_constants():
-    with pytest.raises(ModelError, match="x0 must be a constant"):
+    with pytest.raises(ModelError, match="x0 must be constant"):
         response(SDOF(1, 1, 1, impulse(1)), t, 0)
 
 
@@ -378,3 +381,17 @@ def test_spectrum_of_500_points_is_finite_everywhere():
 def test_shock_spectrum_refuses(args, match):
     with pytest.raises(ModelError, match=match):
         shock_spectrum(*args)
+
+
+def test_sdof_response_takes_the_laplace_route_for_switched_loads():
+    """SDOF.response with pulses and impulses is transient.response (issue: two impulses,
+    20 N·s at t = 0 counted whole and 10 N·s at t = 0.2 s on m = 5, c = 10, k = 2000)."""
+    model = SDOF(5, 10, 2000, impulse(20) + impulse(10, sp.Rational(1, 5)))
+    got = model.response(0, 0)
+    assert got == response(model, 0, 0)
+    # x(t) = (I/(m ωd)) e^{-σt} sin ωd t for t < 0.2, σ = 1, ωd = sqrt(399)
+    wd = sp.sqrt(399)
+    expected = 20 / (5 * wd) * sp.exp(-t) * sp.sin(wd * t)
+    at = sp.Rational(1, 10)
+    assert abs(float(got.rhs.subs(t, at) - expected.subs(t, at))) < 1e-15
+    assert abs(float(got.rhs.subs(t, at)) - 0.164947) < 5e-7
