@@ -37,6 +37,7 @@ from sympy.simplify.fu import TR8
 
 from ._validate import constant, initial_conditions
 from ._verify import is_identically_zero
+from .curves import magnification_factor, phase_angle
 from .damping import DampingCase, cases_to_build
 from .errors import (
     ModelError,
@@ -44,8 +45,8 @@ from .errors import (
     ResonanceError,
     VerificationError,
 )
-from .curves import magnification_factor, phase_angle
 from .free import case_model, free_response, stable_free_response
+from .loads import FourierSeries, fourier_series
 from .symbols import r as r_symbol
 from .symbols import t
 from .symbols import zeta as zeta_symbol
@@ -55,6 +56,7 @@ __all__ = [
     "SteadyState",
     "NondimensionalForm",
     "steady_state",
+    "PeriodicSteadyState",
     "response",
     "nondimensional_steady_state",
     "stable_response",
@@ -454,6 +456,46 @@ def steady_state(model) -> SteadyState:
                       what=f"the steady state {part.expression} in the equation of motion")
         parts.append(part)
     return SteadyState(model, tuple(parts), _static(static, model), sp.And(*conditions))
+
+
+@dataclass(frozen=True)
+class PeriodicSteadyState:
+    """The steady state under a periodic force: the sum of its harmonics' steady states.
+
+    Attributes
+    ----------
+    series : symvib.loads.FourierSeries
+        The force's truncated Fourier series, with its truncation error
+        (``mean_square_error``, ``rms_error``: Parseval's identity).
+    state : SteadyState
+        The steady state of the truncated series, one component per harmonic
+        (Eqs. 30-32 each) and the mean load's static deflection.
+    """
+
+    series: FourierSeries
+    state: SteadyState
+
+    @property
+    def expression(self) -> sp.Expr:
+        """x_p(t), the sum over the harmonics kept."""
+        return self.state.expression
+
+    def _repr_latex_(self) -> str:
+        return (f"$\\displaystyle x_p(t) = {sp.latex(self.expression)}$ "
+                f"(first {len(self.series.a)} harmonics; RMS error of the force "
+                f"{sp.latex(sp.N(self.series.rms_error, 6))})")
+
+
+def periodic_steady_state(model, f, period, terms: int) -> PeriodicSteadyState:
+    """The steady state under the periodic force ``f`` (one period given), to ``terms`` harmonics.
+
+    The force is expanded by :func:`symvib.loads.fourier_series`; each harmonic's
+    steady state is Eqs. 30-32 and the mean load's is its static deflection; the
+    sum is checked in the equation of motion as every steady state is. The model's
+    own forcing is not used: ``f`` is the force.
+    """
+    series = fourier_series(f, period, terms)
+    return PeriodicSteadyState(series, steady_state(model.replace(forcing=series.expression)))
 
 
 def _nondimensional(model, part: HarmonicResponse) -> NondimensionalForm:

@@ -21,7 +21,7 @@ from .errors import (
     SymvibTypeError,
     TimeVaryingModelError,
 )
-from .forced import nondimensional_steady_state, response, steady_state
+from .forced import nondimensional_steady_state, periodic_steady_state, response, steady_state
 from .free import free_response
 from .latex import relation_latex
 from .loads import is_switched
@@ -381,6 +381,15 @@ class SDOF:
         if is_switched(self.forcing):
             return transient_response(self, x0, v0, case=case)
         return response(self, x0, v0, case=case)
+
+    def periodic_steady_state(self, f, period, terms: int):
+        """The steady state under a periodic force ``f`` given over one period, to ``terms`` harmonics.
+
+        The sum of the harmonics' steady states (Eqs. 30-32) of the force's
+        Fourier series (:func:`symvib.loads.fourier_series`), with the series and
+        its truncation error; see :class:`symvib.forced.PeriodicSteadyState`.
+        """
+        return periodic_steady_state(self, f, period, terms)
 
     def nondimensional_steady_state(self, index=None):
         """X and φ in r = ω/ωn and ζ (Eqs. 35-36, 40-41); see

@@ -773,3 +773,25 @@ def test_response_case_excluded_by_assumptions_is_refused():
     with pytest.raises(ModelError, match=r"^case='undamped' was asked for, but the assumptions "
                                          r"on the model's symbols exclude it"):
         model.response(0, 0, case="undamped")
+
+
+def test_periodic_steady_state_is_the_sum_of_the_harmonics_steady_states():
+    """A square wave (+1, then -1, period 2) on m = 1, c = 1/10, k = 4: the Fourier series
+    is Σ 4/(nπ) sin(nπt) over odd n; the steady state is the sum of Eq. 30 per harmonic,
+    satisfies the equation of motion with the series as the force, and the truncation error
+    is Parseval's: 1 - (1/2) Σ b_n²."""
+    square = 1 - 2 * sp.Heaviside(t - 1, 1)
+    model = SDOF(1, Rat(1, 10), 4)
+    periodic = model.periodic_steady_state(square, 2, 5)
+    b = [4 / (n * sp.pi) if n % 2 else 0 for n in range(1, 6)]
+    assert [sp.simplify(got - want) for got, want in zip(periodic.series.b, b)] == [0] * 5
+    force = sum(bn * sp.sin(n * sp.pi * t) for n, bn in enumerate(b, 1))
+    x = model.coordinate
+    residual = (x.diff(t, 2) + x.diff(t) / 10 + 4 * x - force).subs(x, periodic.expression)
+    one_by_one = sum(SDOF(1, Rat(1, 10), 4, bn * sp.sin(n * sp.pi * t)).steady_state().expression
+                     for n, bn in enumerate(b, 1) if bn)
+    for at in (Rat(1, 10), Rat(7, 10), Rat(13, 10), Rat(19, 10)):     # at 40 digits
+        assert abs(residual.doit().subs(t, at).evalf(40)) < 1e-35
+        assert abs((periodic.expression - one_by_one).subs(t, at).evalf(40)) < 1e-35
+    assert sp.simplify(periodic.series.mean_square_error
+                       - (1 - sum(bn**2 for bn in b) / 2)) == 0
