@@ -11,6 +11,7 @@ from .errors import (
     CheckTimeout,
     EvaluatorError,
     IndeterminateCaseError,
+    IndeterminateStabilityError,
     ModelError,
     ModelFileError,
     NoEquilibriumError,
@@ -21,6 +22,7 @@ from .errors import (
     SymvibError,
     SymvibTypeError,
     TimeVaryingModelError,
+    UnstableModelError,
     UnsupportedForcingError,
     VerificationError,
 )
@@ -29,7 +31,7 @@ from .forces import Force, damper, harmonic_force, spring, weight
 from .harmonic import HarmonicMotion
 from .body import FreeBody
 from .energy import EnergyModel
-from .damping import DampingCase
+from .damping import DampingCase, Stability
 from .sdof import SDOF, natural_frequency_from_deflection
 from .forced import SteadyState
 from .identification import (
@@ -79,7 +81,7 @@ __all__ = [
     "t", "s", "zeta", "omega_n", "omega_d", "omega", "r", "coordinate",
     "Force", "spring", "damper", "weight", "harmonic_force", "HarmonicMotion",
     # the free body and the linear model
-    "FreeBody", "EnergyModel", "SDOF", "natural_frequency_from_deflection", "DampingCase",
+    "FreeBody", "EnergyModel", "SDOF", "natural_frequency_from_deflection", "DampingCase", "Stability",
     # forced response and measurements
     "SteadyState", "magnification_factor", "phase_angle", "unbalance_ratio",
     "magnification_peak", "unbalance_peak",
@@ -102,6 +104,7 @@ __all__ = [
     # errors
     "SymvibError", "SymvibTypeError", "ModelError", "NonlinearModelError",
     "TimeVaryingModelError", "NoEquilibriumError", "IndeterminateCaseError",
+    "IndeterminateStabilityError", "UnstableModelError",
     "VerificationError", "NonHarmonicForcingError", "ResonanceError",
     "UnsupportedForcingError", "ParseError", "EvaluatorError", "ModelFileError",
     "CheckTimeout",

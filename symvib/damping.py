@@ -1,8 +1,13 @@
-"""The damping case of a linear single-degree-of-freedom model (Eqs. 22-28).
+"""The stability and the damping case of a linear single-degree-of-freedom model (Eqs. 22-28).
 
-The case follows from the sign of the discriminant ``c**2 - 4 m k`` of the
-characteristic equation (Eq. 18), i.e. from ζ = c/c_c against 1 (Eq. 23).
-It is decided from numbers or from the symbols' assumptions, never guessed.
+The stability follows from the signs of c and k (m > 0): both positive, the
+free vibration dies out; one zero and the other positive, it stays bounded;
+either negative (the linearized inverted pendulum, negative damping of
+self-excited vibration) or both zero, it grows. The damping case of a stable or
+marginally stable model follows from the sign of the discriminant
+``c**2 - 4 m k`` of the characteristic equation (Eq. 18), i.e. from ζ = c/c_c
+against 1 (Eq. 23). Both are decided from numbers or from the symbols'
+assumptions, never guessed.
 """
 
 from __future__ import annotations
@@ -11,11 +16,17 @@ import enum
 
 import sympy as sp
 
-from .errors import IndeterminateCaseError, ModelError, SymvibTypeError
+from .errors import (
+    IndeterminateCaseError,
+    IndeterminateStabilityError,
+    ModelError,
+    SymvibTypeError,
+    UnstableModelError,
+)
 from .symbols import zeta
 
-__all__ = ["DampingCase", "as_case", "case_conditions", "cases_to_build", "damping_case",
-           "resolve_case"]
+__all__ = ["DampingCase", "Stability", "as_case", "case_conditions", "cases_to_build",
+           "damping_case", "resolve_case", "stability"]
 
 
 class DampingCase(enum.Enum):
@@ -35,6 +46,14 @@ class DampingCase(enum.Enum):
             DampingCase.CRITICALLY_DAMPED: sp.Eq(zeta, 1),
             DampingCase.OVERDAMPED: zeta > 1,
         }[self]
+
+
+class Stability(enum.Enum):
+    """Whether the free vibration of a linear model dies out, stays bounded or grows."""
+
+    STABLE = "stable"                        #: c > 0, k > 0: every free response decays
+    MARGINALLY_STABLE = "marginally stable"  #: c = 0 < k or k = 0 < c: bounded, not decaying
+    UNSTABLE = "unstable"                    #: c < 0 or k < 0 (or c = k = 0): it grows
 
 
 def as_case(case) -> DampingCase:
@@ -101,6 +120,112 @@ def _sign(expr: sp.Expr):
     return None
 
 
+def _with_values(model, values):
+    """``model`` with ``values`` substituted, refusing a symbol the model does not hold."""
+    if not values:
+        return model
+    known = model.free_symbols
+    for key in values:
+        if isinstance(key, sp.Symbol) and key not in known:
+            names = sorted(str(sym) for sym in known)
+            hint = (f" (its {key.name} is a symbol with other assumptions; pass the name "
+                    f"{key.name!r} or the model's own symbol)" if key.name in names else "")
+            raise ModelError(f"the model has no symbol {key}{hint}; it has {names}")
+    return model.subs(values)
+
+
+def stability(model, values=None) -> Stability:
+    """Decide whether the free vibration of ``model`` decays, stays bounded or grows.
+
+    Parameters
+    ----------
+    model : SDOF
+    values : dict, optional
+        Values for the model's symbols (keys may be the symbols or their names).
+
+    Returns
+    -------
+    Stability
+        ``STABLE`` for c > 0 and k > 0 (both roots of Eq. 18 in the left half
+        plane); ``MARGINALLY_STABLE`` for c = 0 < k (roots ±i ωn) or k = 0 < c
+        (a root at 0: the mass settles elsewhere); ``UNSTABLE`` for c < 0 or
+        k < 0 (a root with positive real part) and for c = k = 0 (a double root
+        at 0: x = x0 + v0 t).
+
+    Raises
+    ------
+    IndeterminateStabilityError
+        If the numbers and assumptions leave a needed sign open; the message
+        states the conditions.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import SDOF
+    >>> m, g, l = sp.symbols("m g l", positive=True)
+    >>> stability(SDOF(m * l**2, 0, -m * g * l))          # the inverted pendulum
+    <Stability.UNSTABLE: 'unstable'>
+    >>> stability(SDOF(1, sp.Symbol("c", positive=True), 4))
+    <Stability.STABLE: 'stable'>
+    """
+    model = _with_values(model, values)
+    c_sign, k_sign = _sign(model.damping), _sign(model.stiffness)
+    if c_sign == -1 or k_sign == -1:
+        return Stability.UNSTABLE
+    if c_sign is None or k_sign is None:
+        c, k = model.damping, model.stiffness
+        raise IndeterminateStabilityError(
+            f"cannot decide the stability: the sign of the "
+            f"{'damping ' + str(c) if c_sign is None else ''}"
+            f"{' and the ' if c_sign is None and k_sign is None else ''}"
+            f"{'stiffness ' + str(k) if k_sign is None else ''} is not known from the values "
+            f"or assumptions given (stable if {c} > 0 and {k} > 0; marginally stable if one "
+            "is 0 and the other positive; unstable if either is negative); pass values=... or "
+            "give the symbols assumptions"
+        )
+    if c_sign == 1 and k_sign == 1:
+        return Stability.STABLE
+    if c_sign + k_sign == 1:
+        return Stability.MARGINALLY_STABLE
+    return Stability.UNSTABLE
+
+
+def _require_not_unstable(model) -> None:
+    """Refuse an unstable model the damping case, which it does not have."""
+    if _is_unstable(model):
+        raise UnstableModelError(
+            f"the model is unstable (damping {model.damping}, stiffness {model.stiffness}): "
+            "a damping case (ζ = c/c_c against 1) describes a stable model, and this one's free "
+            "vibration grows; see SDOF.stability(). Its free response is still derived "
+            "(SDOF.free_response())"
+        )
+
+
+def root_case(model) -> DampingCase:
+    """The form of the free response of any model, stable or not, from the roots of Eq. 18.
+
+    The same formulas as the damping cases, named by the root structure:
+    complex roots (``UNDERDAMPED``'s formula, Eq. 26, its envelope growing when
+    c < 0), a double root (``CRITICALLY_DAMPED``'s, (A + Bt) e^{-ct/(2m)}),
+    distinct real roots (``OVERDAMPED``'s, Eqs. 20-21: k < 0 always has them),
+    and no damping and no spring (``UNDAMPED``'s, x0 + v0 t).
+
+    Raises
+    ------
+    IndeterminateCaseError
+        If the sign of the discriminant is not decided.
+    """
+    c, k = model.damping, model.stiffness
+    if c.is_zero and k.is_zero:
+        return DampingCase.UNDAMPED
+    disc = c**2 - 4 * model.mass * k
+    d_sign = _sign(disc)
+    if d_sign is None:
+        raise IndeterminateCaseError(disc, case_conditions(model))
+    return {1: DampingCase.OVERDAMPED, 0: DampingCase.CRITICALLY_DAMPED,
+            -1: DampingCase.UNDERDAMPED}[d_sign]
+
+
 def damping_case(model, values=None) -> DampingCase:
     """Decide the damping case of ``model``, from ``values`` or from assumptions.
 
@@ -115,22 +240,17 @@ def damping_case(model, values=None) -> DampingCase:
     IndeterminateCaseError
         If neither the numbers nor the assumptions decide the sign of
         ``c**2 - 4 k m``; the message states the conditions of each case.
+    UnstableModelError
+        For an unstable model (c < 0 or k < 0), which has no damping case; its
+        :func:`stability` says so, and its free response is still derived.
     ModelError
         If ``values`` names a symbol the model does not hold (a value that
         would silently change nothing, e.g. for a symbol with other assumptions).
     """
-    if values:
-        known = model.free_symbols
-        numeric = model.subs(values)
-        for key in values:
-            if isinstance(key, sp.Symbol) and key not in known:
-                names = sorted(str(sym) for sym in known)
-                hint = (f" (its {key.name} is a symbol with other assumptions; pass the name "
-                        f"{key.name!r} or the model's own symbol)" if key.name in names else "")
-                raise ModelError(f"the model has no symbol {key}{hint}; it has {names}")
-        model = numeric
+    model = _with_values(model, values)
     c = model.damping
     disc = c**2 - 4 * model.mass * model.stiffness
+    _require_not_unstable(model)
     c_sign = _sign(c)
     if c_sign == 0:
         return DampingCase.UNDAMPED
@@ -219,7 +339,25 @@ def cases_to_build(model, case=None) -> list[tuple[DampingCase, sp.Basic]]:
     >>> cases_to_build(SDOF(1, sp.Symbol("c", positive=True), 0))
     [(<DampingCase.OVERDAMPED: 'overdamped'>, True)]
     """
+    if _is_unstable(model):
+        form = root_case(model)
+        if case is not None and as_case(case) is not form:
+            raise UnstableModelError(
+                f"case={as_case(case).value!r} was asked for, but the model is unstable "
+                "(see SDOF.stability()): it has no damping case, and its free response has "
+                f"the form of the {form.value} one")
+        return [(form, sp.true)]
     decided = resolve_case(model, case)
     if decided is not None:
         return [(decided, sp.true)]
     return [(c, cond) for c, cond in case_conditions(model).items() if cond is not sp.false]
+
+
+def _is_unstable(model) -> bool:
+    """Unstable, and not the free mass (c = k = 0, whose x0 + v0 t is the "undamped" case)."""
+    if model.damping.is_zero and model.stiffness.is_zero:
+        return False
+    try:
+        return stability(model) is Stability.UNSTABLE
+    except IndeterminateStabilityError:
+        return False

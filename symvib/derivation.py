@@ -17,8 +17,8 @@ from ._validate import initial_conditions as initial_values
 from ._verify import is_identically_zero, require_zero
 from .body import FreeBody
 from .curves import unbalance_ratio
-from .damping import DampingCase, cases_to_build
-from .errors import SymvibTypeError, VerificationError
+from .damping import DampingCase, Stability, cases_to_build
+from .errors import IndeterminateStabilityError, SymvibTypeError, VerificationError
 from .latex import (
     derivation_document,
     derivation_latex,
@@ -184,7 +184,10 @@ def _model_steps(model: SDOF, x0, v0) -> list[Step]:
         Step("Natural frequency", sp.Eq(omega_n, model.natural_frequency, evaluate=False),
              "ωn² = k/m", "Eq. 7"),
     ]
-    if not model.stiffness.is_zero:
+    unstable = _is_unstable(model)
+    if unstable:                       # ωn, ζ describe a stable model: the roots tell instead
+        steps = steps[:2]
+    if not model.stiffness.is_zero and not unstable:
         steps += [
             Step("Natural period", sp.Eq(tau_n, model.period, evaluate=False),
                  "τn = 2π/ωn", "Eq. 11"),
@@ -206,6 +209,22 @@ def _model_steps(model: SDOF, x0, v0) -> list[Step]:
     cases = [case for case, _ in cases_to_build(model)]
     equations = {DampingCase.UNDAMPED: "Eq. 10", DampingCase.UNDERDAMPED: "Eq. 26",
                  DampingCase.CRITICALLY_DAMPED: "Eq. 28", DampingCase.OVERDAMPED: "Eq. 27"}
+    if unstable:
+        growing = sp.factor_terms(sp.re(s1)) if sp.im(s1) != 0 else s1
+        steps.append(Step("Stability", sp.Gt(sp.Symbol("s_1") if sp.im(s1) == 0
+                                              else sp.re(sp.Symbol("s_1")), 0, evaluate=False),
+                          f"the model is unstable: the root s_1 has the positive real part "
+                          f"{growing} (a negative stiffness or damping), so the free vibration "
+                          "grows instead of dying out; it has no damping case", None))
+        response = model.free_response(x0, v0)
+        check = model.free_response(x0, v0, method="dsolve")
+        if not is_identically_zero(response.rhs - check.rhs):
+            raise VerificationError("unstable model: the characteristic and dsolve routes differ")
+        steps.append(Step("Free response, growing", response,
+                          f"x(0) = {x0}, x'(0) = {v0}; the roots' form of "
+                          f"{equations[cases[0]]}, checked in the ODE and against dsolve",
+                          equations[cases[0]]))
+        return steps
     if len(cases) > 1:
         steps.append(Step("Damping cases", sp.Eq(zeta, model.damping_ratio, evaluate=False),
                           "; ".join(f"{case.value} if {_ZETA_TEXT[case]}" for case in cases),
@@ -279,6 +298,14 @@ def _forced_steps(model) -> list[tuple[str, sp.Basic, str, str]]:
              "cω/k = 2ζr", cite[3]),
         ]
     return rows
+
+
+def _is_unstable(model) -> bool:
+    try:
+        return model.stability() is Stability.UNSTABLE and not (
+            model.damping.is_zero and model.stiffness.is_zero)
+    except IndeterminateStabilityError:
+        return False
 
 
 def derive(model, **initial_conditions) -> Derivation:

@@ -101,6 +101,14 @@ class IndeterminateCaseError(SymvibError, ValueError):
         )
 
 
+class IndeterminateStabilityError(SymvibError, ValueError):
+    """The stability cannot be decided: the signs of the damping or stiffness are unknown."""
+
+
+class UnstableModelError(ModelError):
+    """A question that has no answer for an unstable model (its damping case, say)."""
+
+
 class VerificationError(SymvibError, ArithmeticError):
     """A derived result failed its own check (substitution into its equation).
 

@@ -46,8 +46,9 @@ def case_model(model, case: DampingCase):
     """
     if case is DampingCase.UNDAMPED:
         return model.replace(damping=0)
-    if case is DampingCase.CRITICALLY_DAMPED:
-        return model.replace(damping=model.critical_damping)
+    if case is DampingCase.CRITICALLY_DAMPED:          # c = -c_c: the unstable double root
+        sign = -1 if model.damping.is_negative else 1
+        return model.replace(damping=sign * model.critical_damping)
     return model
 
 
@@ -76,6 +77,8 @@ def _characteristic(model, x0, v0, case: DampingCase, form: str) -> sp.Expr:
             return amplitude * sp.exp(-sigma * t) * sp.sin(wd * t + sp.atan2(x0, b))
         return sp.exp(-sigma * t) * (x0 * sp.cos(wd * t) + b * sp.sin(wd * t))
     if case is DampingCase.CRITICALLY_DAMPED:
+        if model.damping.is_negative:                     # a double root σ = -c/(2m) > 0
+            return (x0 + (v0 + sigma * x0) * t) * sp.exp(-sigma * t)
         wn = model.natural_frequency
         return (x0 + (v0 + wn * x0) * t) * sp.exp(-wn * t)               # Eq. 28
     root = sp.sqrt(sp.factor_terms(c**2 - 4 * k * m))                     # 2 m sqrt(ζ²-1) ωn
@@ -106,7 +109,8 @@ def _dsolve(model, x0, v0, case: DampingCase) -> sp.Expr:
         ode = x.diff(t, 2) + 2 * sig * x.diff(t) + (sig**2 + w**2) * x
         back = {sig: c / (2 * m), w: sp.sqrt(sp.factor_terms(4 * k * m - c**2)) / (2 * m)}
     elif case is DampingCase.CRITICALLY_DAMPED:
-        ode, back = x.diff(t, 2) + 2 * w * x.diff(t) + w**2 * x, {w: model.natural_frequency}
+        sign = -1 if c.is_negative else 1                 # c = -c_c: the double root is +ωn
+        ode, back = x.diff(t, 2) + sign * 2 * w * x.diff(t) + w**2 * x, {w: model.natural_frequency}
     else:
         ode = x.diff(t, 2) + 2 * sig * x.diff(t) + (sig**2 - w**2) * x
         back = {sig: c / (2 * m), w: sp.sqrt(sp.factor_terms(c**2 - 4 * k * m)) / (2 * m)}
@@ -132,6 +136,8 @@ def _stable(model, x0, v0, case: DampingCase) -> sp.Expr:
     be zero x0 cos ωn t + v0 t sinc(ωn t) (no division by ωn).
     """
     wn = model.natural_frequency
+    if model.damping.is_negative or model.stiffness.is_negative:     # unstable: it grows, and
+        return _characteristic(model, x0, v0, case, "standard")     # the textbook form is exact
     if case is DampingCase.UNDAMPED and not (wn.is_positive or wn.is_zero):
         return x0 * sp.cos(wn * t) + v0 * t * sp.sinc(wn * t)
     if case in (DampingCase.UNDAMPED, DampingCase.CRITICALLY_DAMPED):

@@ -859,6 +859,8 @@ def _generic(model):
     """
     if any(getattr(model, f).free_symbols for f in ("mass", "damping", "stiffness")):
         return model, {}
+    if model.damping.is_negative or model.stiffness.is_negative:    # unstable: its one form
+        return model, {}
     taken = {s_.name for s_ in model.free_symbols}
     changes, defaults = {}, {}
     for field_name, short in (("mass", "m"), ("damping", "c"), ("stiffness", "k")):

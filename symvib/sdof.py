@@ -13,7 +13,7 @@ import sympy as sp
 
 from ._sympify import sympify_strict
 from ._validate import constant, real
-from .damping import DampingCase, case_conditions, damping_case
+from .damping import DampingCase, Stability, case_conditions, damping_case, stability
 from .errors import (
     IndeterminateCaseError,
     ModelError,
@@ -76,7 +76,9 @@ class SDOF:
     Parameters
     ----------
     mass, damping, stiffness : expression
-        m > 0, c >= 0, k >= 0; floats are taken as exact rationals.
+        m > 0; c and k real, of either sign (c > 0, k > 0 is a stable model; a
+        negative one is unstable, see :meth:`stability`); floats are taken as
+        exact rationals.
     forcing : expression
         F(t), the external force; 0 for free vibration.
     coordinate : applied function, optional
@@ -109,8 +111,7 @@ class SDOF:
                 f"got {x!r}"
             )
         object.__setattr__(self, "coordinate", x)
-        for name, sign in (("mass", "positive"), ("damping", "nonnegative"),
-                           ("stiffness", "nonnegative")):
+        for name, sign in (("mass", "positive"), ("damping", None), ("stiffness", None)):
             object.__setattr__(self, name, _coefficient(getattr(self, name), name, x, sign=sign))
         forcing = sympify_strict(self.forcing, what="forcing")
         if _uses_coordinate(forcing, x):
@@ -353,6 +354,15 @@ class SDOF:
         See :func:`symvib.damping.damping_case`.
         """
         return damping_case(self, values)
+
+    def stability(self, values=None) -> Stability:
+        """Whether the free vibration decays, stays bounded or grows; see :func:`symvib.damping.stability`.
+
+        A negative stiffness (the linearized inverted pendulum) or damping
+        (self-excited vibration) is an unstable model: accepted, its free
+        response derived (it grows), but it has no damping case.
+        """
+        return stability(self, values)
 
     def case_conditions(self) -> dict:
         """``{DampingCase: condition}``; see :func:`symvib.damping.case_conditions`."""

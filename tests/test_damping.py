@@ -17,6 +17,7 @@ from symvib import (
     ModelError,
     SymvibError,
     SymvibTypeError,
+    UnstableModelError,
     omega_n,
     zeta,
 )
@@ -123,7 +124,7 @@ def test_damping_case_of_standard_form_eq24(values, expected):
         ([("c", 1)], SymvibTypeError, r"^values must be a dict of symbol -> value, got "),
         ({"c": "2"}, SymvibTypeError, r"^value of c must be a number or a SymPy expression"),
         ({"c": float("inf")}, ModelError, r"^value of c must be finite, got inf$"),
-        ({"c": -1}, ModelError, r"^damping must be non-negative, got -1$"),
+        ({"c": -1}, UnstableModelError, r"^the model is unstable \(damping -1, stiffness k\)"),
     ],
 )
 def test_damping_case_bad_values_raise(values, error, match):

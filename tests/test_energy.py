@@ -8,7 +8,8 @@ import pytest
 import sympy as sp
 
 from symvib import (
-    SDOF, FreeBody, ModelError, NoEquilibriumError, NonlinearModelError, SymvibTypeError,
+    SDOF, FreeBody, ModelError, NoEquilibriumError, NonlinearModelError, Stability,
+    SymvibTypeError,
     TimeVaryingModelError, coordinate, damper, spring, t,
 )
 from symvib.derivation import Step
@@ -86,16 +87,15 @@ def test_pendulum_is_nonlinear_until_linearized():
 
 
 def test_inverted_pendulum_has_negative_stiffness():
-    """About θ = π the stiffness is −m g l; SDOF refuses it for now (ModelError).
-
-    Pending: once SDOF accepts unstable models this becomes
-    ``.stability() is Stability.UNSTABLE``.
-    """
+    """About θ = π the stiffness is −m g l: an unstable model, accepted, whose free
+    response grows as cosh(sqrt(g/l) t)."""
     linear = pendulum().linearized(about=sp.pi)
     assert linear.potential == -m * g * l * theta**2 / 2
     assert linear.effective_stiffness() == -m * g * l
-    with pytest.raises(ModelError, match="stiffness must be non-negative"):
-        linear.sdof()
+    model = linear.sdof()
+    assert model.stability() is Stability.UNSTABLE
+    growing = model.free_response(sp.Rational(1, 100), 0).rhs
+    assert sp.simplify(growing - sp.cosh(sp.sqrt(g / l) * t) / 100) == 0
     with pytest.raises(ModelError, match="no minimum.*unstable"):
         pendulum().rayleigh_frequency(about=sp.pi)
 

@@ -118,10 +118,6 @@ def test_float_forcing_exact_eq29():
         (dict(mass=0.0, damping=1, stiffness=1), "mass must be positive, got 0"),
         (dict(mass=-1, damping=1, stiffness=1), "mass must be positive, got -1"),
         (dict(mass=-m, damping=c, stiffness=k), "mass must be positive, got -m"),
-        (dict(mass=m, damping=-1, stiffness=k), "damping must be non-negative, got -1"),
-        (dict(mass=m, damping=-c, stiffness=k), "damping must be non-negative, got -c"),
-        (dict(mass=m, damping=c, stiffness=-2.5), "stiffness must be non-negative, got -5/2"),
-        (dict(mass=m, damping=c, stiffness=-k), "stiffness must be non-negative, got -k"),
         (dict(mass=sp.I, damping=c, stiffness=k), "mass must be real, got I"),
         (dict(mass=m, damping=1j, stiffness=k), "damping must be real, got I"),
         (dict(mass=m, damping=c, stiffness=k * (1 + sp.I)), "stiffness must be real"),
@@ -472,9 +468,7 @@ def test_from_equation_coordinate_at_another_time_raises_eq15(other):
 
 @pytest.mark.parametrize(
     "equation, match",
-    [(sp.Eq(m * xdd - c * xd + k * x, 0), "damping must be non-negative, got -c"),
-     (sp.Eq(m * xdd + c * xd - k * x, 0), "stiffness must be non-negative, got -k"),
-     (sp.Eq(xdd + sp.I * k * x, 0), "stiffness must be real"),
+    [(sp.Eq(xdd + sp.I * k * x, 0), "stiffness must be real"),
      (sp.Eq(xdd + (K + sp.I * K + 1 + sp.I) * x, 0),
       "stiffness must be real, got K + I*K + 1 + I, whose imaginary part K + 1 is not zero"),
      (sp.Eq(M * xdd + sp.I * (M * xd + x) + x, 0), "damping must be real, got I*M")],
@@ -483,6 +477,15 @@ def test_from_equation_unphysical_raises_eq15(equation, match):
     """Identified coefficients are validated like SDOF's own (Eq. 15)."""
     with pytest.raises(ModelError, match=re.escape(match)):
         SDOF.from_equation(equation, x)
+
+
+def test_from_equation_takes_a_negative_damping_or_stiffness_as_an_unstable_model():
+    """m x'' - c x' + k x = 0 (self-excited) and m x'' + c x' - k x = 0 (inverted pendulum)."""
+    for equation, (damping, stiffness) in ((sp.Eq(m * xdd - c * xd + k * x, 0), (-c, k)),
+                                           (sp.Eq(m * xdd + c * xd - k * x, 0), (c, -k))):
+        model = SDOF.from_equation(equation, x)
+        assert (model.mass, model.damping, model.stiffness) == (m, damping, stiffness)
+        assert model.stability().value == "unstable"
 
 
 @pytest.mark.parametrize("bad", ["m*x'' + k*x", 5, None, sp.true, m * xdd > 0], ids=str)
