@@ -44,9 +44,10 @@ def test_stability_from_values():
 def test_an_unstable_model_has_no_damping_case():
     with pytest.raises(UnstableModelError, match=r"the model is unstable .*see SDOF.stability\(\)"):
         SDOF(1, 0, -4).damping_case()
-    with pytest.raises(UnstableModelError, match=r"case='underdamped' was asked for, but the "
-                                                 r"model is unstable"):
-        SDOF(1, -1, 4).free_response(1, 0, case="underdamped")
+    with pytest.raises(UnstableModelError, match=r"case='overdamped' was asked for, but the "
+                                                 r"model is unstable .* the form of the "
+                                                 r"underdamped one"):
+        SDOF(1, -1, 4).free_response(1, 0, case="overdamped")
     assert isinstance(UnstableModelError("x"), ModelError)
 
 
