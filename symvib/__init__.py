@@ -27,7 +27,9 @@ from .errors import (
     VerificationError,
 )
 from .symbols import coordinate, omega, omega_d, omega_n, r, s, t, zeta
-from .forces import Force, damper, harmonic_force, spring, weight
+from .forces import (
+    Force, damper, harmonic_force, spring, torsional_damper, torsional_spring, weight,
+)
 from .harmonic import HarmonicMotion
 from .body import FreeBody
 from .energy import EnergyModel
@@ -79,7 +81,8 @@ from .checking import Counterexample, StepsVerdict, Verdict, check, check_steps
 __all__ = [
     # symbols and forces
     "t", "s", "zeta", "omega_n", "omega_d", "omega", "r", "coordinate",
-    "Force", "spring", "damper", "weight", "harmonic_force", "HarmonicMotion",
+    "Force", "spring", "damper", "torsional_spring", "torsional_damper", "weight",
+    "harmonic_force", "HarmonicMotion",
     # the free body and the linear model
     "FreeBody", "EnergyModel", "SDOF", "natural_frequency_from_deflection", "DampingCase", "Stability",
     # forced response and measurements

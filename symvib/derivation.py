@@ -19,6 +19,7 @@ from .body import FreeBody
 from .curves import unbalance_ratio
 from .damping import DampingCase, Stability, cases_to_build
 from .errors import IndeterminateStabilityError, SymvibTypeError, VerificationError
+from .forces import is_torsional
 from .latex import (
     derivation_document,
     derivation_latex,
@@ -27,7 +28,7 @@ from .latex import (
     relation_latex,
 )
 from .sdof import SDOF
-from .symbols import omega_n, s, t, zeta
+from .symbols import is_angular, omega_n, s, t, zeta
 from .symbols import r as r_symbol
 from .symbols import zeta as zeta_symbol
 
@@ -125,17 +126,31 @@ _ZETA_TEXT = {
 }
 
 
+def _rotational(body: FreeBody) -> bool:
+    """A body that turns: on an angle, or held by torsional elements."""
+    return is_angular(body.x) or any(is_torsional(f) for f in body.forces)
+
+
 def _forces_steps(body: FreeBody) -> list[Step]:
-    total = sp.Symbol("F_net")
     labels = ", ".join(f.label for f in body.forces)
-    steps = [Step("Forces on the free body",
-                  sp.Eq(total, body.net_force(), evaluate=False),
-                  f"the sum of the forces on the body ({labels}), each positive along x",
-                  "Fig. 2-3")]
+    name = display(body.x)
+    if _rotational(body):
+        total = sp.Symbol("M_net")
+        first = Step("Moments on the free body", sp.Eq(total, body.net_force(), evaluate=False),
+                     f"the sum of the moments about the axis ({labels}), each positive along "
+                     f"{sp.pretty(name, use_unicode=True)}", None)
+        law = ("Newton's second law for rotation",
+               "the mass moment of inertia times the angular acceleration equals the sum of "
+               "the moments")
+    else:
+        total = sp.Symbol("F_net")
+        first = Step("Forces on the free body", sp.Eq(total, body.net_force(), evaluate=False),
+                     f"the sum of the forces on the body ({labels}), each positive along "
+                     f"{sp.pretty(name, use_unicode=True)}", "Fig. 2-3")
+        law = ("Newton's second law", "mass times acceleration equals the sum of the forces")
+    steps = [first]
     eom = body.equation_of_motion()
-    steps.append(Step("Newton's second law", eom,
-                      "mass times acceleration equals the sum of the forces",
-                      "Eq. 6" if not body.attached else "Eq. 37"))
+    steps.append(Step(law[0], eom, law[1], "Eq. 6" if not body.attached else "Eq. 37"))
     if body.has_constant_loads():
         equilibrium = body.static_equilibrium()
         (unknown, value), = equilibrium.items()

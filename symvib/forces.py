@@ -16,7 +16,9 @@ from ._validate import constant, real
 from .errors import SymvibTypeError
 from .symbols import g, is_coordinate, t
 
-__all__ = ["Force", "Spring", "Damper", "as_force", "spring", "damper", "weight", "harmonic_force"]
+__all__ = ["Force", "Spring", "Damper", "TorsionalSpring", "TorsionalDamper", "as_force",
+           "spring", "damper", "torsional_spring", "torsional_damper", "is_torsional", "weight",
+           "harmonic_force"]
 
 @dataclass(frozen=True)
 class Force:
@@ -71,6 +73,16 @@ class Damper(Force):
         coefficient = constant(self.coefficient, "damping coefficient c", sign="nonnegative",
                                 hint=_AS_EXPRESSION)
         object.__setattr__(self, "coefficient", coefficient)
+
+
+@dataclass(frozen=True)
+class TorsionalSpring(Spring):
+    """A torsional spring's restoring moment ``-k_t (θ + offset)``; built by :func:`torsional_spring`."""
+
+
+@dataclass(frozen=True)
+class TorsionalDamper(Damper):
+    """A torsional damper's moment ``-c_t θ'``; built by :func:`torsional_damper`."""
 
 
 def as_force(value, *, index: int = 0) -> Force:
@@ -153,6 +165,72 @@ def damper(c, x) -> Damper:
     _require_coordinate(x, "damper")
     c = constant(c, "damping coefficient c", sign="nonnegative", hint=_AS_EXPRESSION)
     return Damper("damper", -c * x.diff(t), coefficient=c)
+
+
+def torsional_spring(k_t, theta, offset=0) -> Spring:
+    """Return the restoring moment ``-k_t (theta + offset)`` of a torsional spring.
+
+    The moment on the body about its axis, positive along the angle θ; a shaft
+    of torsional stiffness k_t = G J/l (:func:`symvib.stiffness.shaft`) is one.
+
+    Parameters
+    ----------
+    k_t : expression
+        Torsional stiffness (N·m/rad).
+    theta : applied function
+        The angle θ(t), best made by ``symvib.coordinate("theta", angular=True)``.
+    offset : expression
+        The spring's twist when θ = 0.
+
+    Raises
+    ------
+    SymvibTypeError
+        If ``theta`` is not a coordinate.
+    ModelError
+        If ``k_t`` is negative, depends on t or θ, or is not real.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import coordinate
+    >>> k_t = sp.Symbol("k_t", positive=True)
+    >>> moment = torsional_spring(k_t, coordinate("theta", angular=True))
+    >>> moment.label, moment.expr
+    ('torsional spring', -k_t*theta(t))
+    """
+    _require_coordinate(theta, "torsional_spring")
+    k_t = constant(k_t, "torsional stiffness k_t", sign="nonnegative", hint=_AS_EXPRESSION)
+    offset = sympify_strict(offset, what="torsional spring offset")
+    return TorsionalSpring("torsional spring", -k_t * (theta + offset), stiffness=k_t,
+                           offset=offset)
+
+
+def torsional_damper(c_t, theta) -> Damper:
+    """Return the viscous damping moment ``-c_t theta'`` of a torsional damper.
+
+    Raises
+    ------
+    SymvibTypeError
+        If ``theta`` is not a coordinate.
+    ModelError
+        If ``c_t`` is negative, depends on t or θ, or is not real.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import coordinate
+    >>> torsional_damper(sp.Symbol("c_t"), coordinate("theta", angular=True)).expr
+    -c_t*Derivative(theta(t), t)
+    """
+    _require_coordinate(theta, "torsional_damper")
+    c_t = constant(c_t, "torsional damping coefficient c_t", sign="nonnegative",
+                   hint=_AS_EXPRESSION)
+    return TorsionalDamper("torsional damper", -c_t * theta.diff(t), coefficient=c_t)
+
+
+def is_torsional(force) -> bool:
+    """Whether ``force`` is the moment of a torsional element (spring or damper)."""
+    return isinstance(force, (TorsionalSpring, TorsionalDamper))
 
 
 def weight(m, g=g) -> Force:

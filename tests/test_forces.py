@@ -10,7 +10,8 @@ import sympy as sp
 from symvib import (
     Force, ModelError, SymvibTypeError, coordinate, damper, harmonic_force, spring, t, weight,
 )
-from symvib.forces import Damper, Spring, as_force
+from symvib import FreeBody, derive, torsional_damper, torsional_spring
+from symvib.forces import Damper, Spring, as_force, is_torsional
 from symvib.forces import g as standard_g
 
 x = coordinate("x")
@@ -343,3 +344,25 @@ def test_eq6_as_force_refuses_what_is_not_a_force(value, match):
     """Eq. 6: ΣF holds forces only: no strings, relations, booleans or None."""
     with pytest.raises(SymvibTypeError, match=match):
         as_force(value)
+
+
+def test_torsional_elements_are_moments_on_an_angle():
+    """-k_t (θ + offset) and -c_t θ' (DESIGN: torsional_spring, torsional_damper), labelled as
+    torsional, and a body on them is derived in the words of rotation."""
+    theta = coordinate("theta", angular=True)
+    k_t, c_t, J, a = sp.symbols("k_t c_t J alpha", positive=True)
+    spring_ = torsional_spring(k_t, theta, offset=a)
+    damper_ = torsional_damper(c_t, theta)
+    assert spring_.expr == -k_t * (theta + a) and spring_.stiffness == k_t
+    assert damper_.expr == -c_t * theta.diff(t) and damper_.coefficient == c_t
+    assert is_torsional(spring_) and is_torsional(damper_)
+    assert not is_torsional(spring(k_t, theta))
+    with pytest.raises(ModelError, match="torsional stiffness k_t must be non-negative, got -1"):
+        torsional_spring(-1, theta)
+    with pytest.raises(SymvibTypeError, match="torsional_damper needs the coordinate"):
+        torsional_damper(c_t, sp.Symbol("theta"))
+    steps = derive(FreeBody(J, theta, [torsional_spring(k_t, theta), damper_])).steps
+    assert steps[0].title == "Moments on the free body"
+    assert "moments about the axis" in steps[0].justification and "θ" in steps[0].justification
+    assert steps[1].title == "Newton's second law for rotation"
+    assert steps[1].relation == sp.Eq(J * theta.diff(t, 2), -c_t * theta.diff(t) - k_t * theta)
