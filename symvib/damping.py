@@ -25,8 +25,7 @@ from .errors import (
 )
 from .symbols import zeta
 
-__all__ = ["DampingCase", "Stability", "as_case", "case_conditions", "cases_to_build",
-           "damping_case", "resolve_case", "stability"]
+__all__ = ["DampingCase", "Stability", "as_case", "cases_to_build", "resolve_case"]
 
 
 class DampingCase(enum.Enum):
@@ -80,7 +79,7 @@ def as_case(case) -> DampingCase:
     )
 
 
-def case_conditions(model) -> dict:
+def _case_conditions(model) -> dict:
     """Return ``{DampingCase: condition}`` in the model's parameters.
 
     With c_c = 2 sqrt(k m) (Eq. 22): undamped if c = 0, underdamped if
@@ -93,7 +92,7 @@ def case_conditions(model) -> dict:
     >>> import sympy as sp
     >>> from symvib import SDOF
     >>> m, c, k = sp.symbols("m c k", positive=True)
-    >>> case_conditions(SDOF(m, c, k))[DampingCase.UNDERDAMPED]
+    >>> _case_conditions(SDOF(m, c, k))[DampingCase.UNDERDAMPED]
     c < 2*sqrt(k)*sqrt(m)
     """
     c, cc = model.damping, model.critical_damping
@@ -134,7 +133,7 @@ def _with_values(model, values):
     return model.subs(values)
 
 
-def stability(model, values=None) -> Stability:
+def _stability(model, values=None) -> Stability:
     """Decide whether the free vibration of ``model`` decays, stays bounded or grows.
 
     Parameters
@@ -163,9 +162,9 @@ def stability(model, values=None) -> Stability:
     >>> import sympy as sp
     >>> from symvib import SDOF
     >>> m, g, l = sp.symbols("m g l", positive=True)
-    >>> stability(SDOF(m * l**2, 0, -m * g * l))          # the inverted pendulum
+    >>> _stability(SDOF(m * l**2, 0, -m * g * l))          # the inverted pendulum
     <Stability.UNSTABLE: 'unstable'>
-    >>> stability(SDOF(1, sp.Symbol("c", positive=True), 4))
+    >>> _stability(SDOF(1, sp.Symbol("c", positive=True), 4))
     <Stability.STABLE: 'stable'>
     """
     model = _with_values(model, values)
@@ -221,12 +220,12 @@ def root_case(model) -> DampingCase:
     disc = c**2 - 4 * model.mass * k
     d_sign = _sign(disc)
     if d_sign is None:
-        raise IndeterminateCaseError(disc, case_conditions(model))
+        raise IndeterminateCaseError(disc, _case_conditions(model))
     return {1: DampingCase.OVERDAMPED, 0: DampingCase.CRITICALLY_DAMPED,
             -1: DampingCase.UNDERDAMPED}[d_sign]
 
 
-def damping_case(model, values=None) -> DampingCase:
+def _damping_case(model, values=None) -> DampingCase:
     """Decide the damping case of ``model``, from ``values`` or from assumptions.
 
     Parameters
@@ -261,7 +260,7 @@ def damping_case(model, values=None) -> DampingCase:
         return DampingCase.CRITICALLY_DAMPED
     if c_sign == 1 and d_sign == -1:
         return DampingCase.UNDERDAMPED
-    raise IndeterminateCaseError(disc, case_conditions(model))
+    raise IndeterminateCaseError(disc, _case_conditions(model))
 
 
 _NEEDS = {
@@ -284,14 +283,14 @@ def resolve_case(model, case) -> DampingCase | None:
     """
     if case is None:
         try:
-            return damping_case(model)
+            return _damping_case(model)
         except IndeterminateCaseError:
             return None
     case = as_case(case)
     try:
-        actual = damping_case(model)
+        actual = _damping_case(model)
     except IndeterminateCaseError:
-        if case_conditions(model)[case] is sp.false:
+        if _case_conditions(model)[case] is sp.false:
             raise ModelError(
                 f"case={case.value!r} was asked for, but the assumptions on the model's "
                 f"symbols exclude it: it needs {_NEEDS[case]}, and c = {model.damping}"
@@ -350,7 +349,7 @@ def cases_to_build(model, case=None) -> list[tuple[DampingCase, sp.Basic]]:
     decided = resolve_case(model, case)
     if decided is not None:
         return [(decided, sp.true)]
-    return [(c, cond) for c, cond in case_conditions(model).items() if cond is not sp.false]
+    return [(c, cond) for c, cond in _case_conditions(model).items() if cond is not sp.false]
 
 
 def _is_unstable(model) -> bool:
@@ -358,6 +357,6 @@ def _is_unstable(model) -> bool:
     if model.damping.is_zero and model.stiffness.is_zero:
         return False
     try:
-        return stability(model) is Stability.UNSTABLE
+        return _stability(model) is Stability.UNSTABLE
     except IndeterminateStabilityError:
         return False

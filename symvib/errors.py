@@ -128,7 +128,7 @@ class UnsupportedForcingError(ModelError):
 class NonHarmonicForcingError(ModelError):
     """A forcing term that is not a constant or a sinusoid of ω t + ψ (the term is named).
 
-    Raised by :func:`symvib.forced.steady_state` and :func:`symvib.forced.response`.
+    Raised by :meth:`SDOF.steady_state` and :meth:`SDOF.response`.
     """
 
     def __init__(self, term, forcing=None) -> None:

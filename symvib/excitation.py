@@ -30,7 +30,7 @@ from .errors import (
     UnsupportedForcingError,
 )
 from .forces import Force
-from .free import case_model, free_response, stable_free_response
+from .free import case_model, _free_response, stable_free_response
 from .latex import relation_latex
 from .sdof import SDOF
 from .symbols import coordinate as make_coordinate
@@ -237,7 +237,7 @@ def _free(model, x0, v0, case: DampingCase, stable: bool) -> sp.Expr:
     """The free response of ``case``: the stable form or the textbook one."""
     if stable:
         return stable_free_response(model, x0, v0, case=case)
-    return free_response(model, x0, v0, case=case).rhs
+    return _free_response(model, x0, v0, case=case).rhs
 
 
 def _verify_response(model, case, expr, forcing, x0, v0, what) -> None:

@@ -45,22 +45,13 @@ from .errors import (
     ResonanceError,
     VerificationError,
 )
-from .free import case_model, free_response, stable_free_response
+from .free import case_model, _free_response, stable_free_response
 from .loads import FourierSeries, fourier_series
 from .symbols import r as r_symbol
 from .symbols import t
 from .symbols import zeta as zeta_symbol
 
-__all__ = [
-    "HarmonicResponse",
-    "SteadyState",
-    "NondimensionalForm",
-    "steady_state",
-    "PeriodicSteadyState",
-    "response",
-    "nondimensional_steady_state",
-    "stable_response",
-]
+__all__ = ["HarmonicResponse", "SteadyState", "NondimensionalForm", "PeriodicSteadyState"]
 
 
 # --- the forcing as harmonics -----------------------------------------------
@@ -387,7 +378,7 @@ def _check_decomposition(model, static, harmonics) -> None:
     _require_zero(rebuilt - model.forcing, what="the harmonics of the forcing")
 
 
-def steady_state(model) -> SteadyState:
+def _steady_state(model) -> SteadyState:
     """Return the steady-state response to harmonic forcing (Eqs. 30-34).
 
     Parameters
@@ -427,12 +418,12 @@ def steady_state(model) -> SteadyState:
     >>> import sympy as sp
     >>> from symvib import SDOF, t
     >>> m, c, k, F0, w = sp.symbols("m c k F_0 omega", positive=True)
-    >>> ss = steady_state(SDOF(m, c, k, F0 * sp.sin(w * t)))
+    >>> ss = _steady_state(SDOF(m, c, k, F0 * sp.sin(w * t)))
     >>> ss.amplitude
     F_0/sqrt(c**2*omega**2 + (k - m*omega**2)**2)
     >>> ss.phase
     atan2(c*omega, k - m*omega**2)
-    >>> steady_state(SDOF(1, 0, 4, 3 * sp.cos(t))).expression
+    >>> _steady_state(SDOF(1, 0, 4, 3 * sp.cos(t))).expression
     cos(t)
     """
     static, harmonics = _split_forcing(model.forcing)
@@ -486,7 +477,7 @@ class PeriodicSteadyState:
                 f"{sp.latex(sp.N(self.series.rms_error, 6))})")
 
 
-def periodic_steady_state(model, f, period, terms: int) -> PeriodicSteadyState:
+def _periodic_steady_state(model, f, period, terms: int) -> PeriodicSteadyState:
     """The steady state under the periodic force ``f`` (one period given), to ``terms`` harmonics.
 
     The force is expanded by :func:`symvib.loads.fourier_series`; each harmonic's
@@ -495,7 +486,7 @@ def periodic_steady_state(model, f, period, terms: int) -> PeriodicSteadyState:
     own forcing is not used: ``f`` is the force.
     """
     series = fourier_series(f, period, terms)
-    return PeriodicSteadyState(series, steady_state(model.replace(forcing=series.expression)))
+    return PeriodicSteadyState(series, _steady_state(model.replace(forcing=series.expression)))
 
 
 def _nondimensional(model, part: HarmonicResponse) -> NondimensionalForm:
@@ -515,7 +506,7 @@ def _nondimensional(model, part: HarmonicResponse) -> NondimensionalForm:
                               {r_symbol: w / wn, zeta_symbol: model.damping_ratio})
 
 
-def nondimensional_steady_state(model, index: int | None = None) -> NondimensionalForm:
+def _nondimensional_steady_state(model, index: int | None = None) -> NondimensionalForm:
     """Return the model's steady X and φ in r = ω/ωn and ζ (Eqs. 35-36, 40-41).
 
     Parameters
@@ -543,13 +534,13 @@ def nondimensional_steady_state(model, index: int | None = None) -> Nondimension
     Examples
     --------
     >>> from symvib import models
-    >>> form = nondimensional_steady_state(models.unbalance().sdof())
+    >>> form = _nondimensional_steady_state(models.unbalance().sdof())
     >>> form.static_deflection
     e*m*r**2/M
     >>> form.amplitude
     e*m*r**2/(M*sqrt(4*r**2*zeta**2 + (1 - r)**2*(r + 1)**2))
     """
-    return steady_state(model).nondimensional(index)
+    return _steady_state(model).nondimensional(index)
 
 
 # --- total response -----------------------------------------------------------
@@ -611,7 +602,7 @@ def _case_branches(model, x0, v0, case: DampingCase,
     if stable:                                  # finite and accurate at every ζ (free.py)
         homogeneous = stable_free_response(model, a, b, case=case)
     else:
-        homogeneous = free_response(model, a, b, case=case).rhs      # verified in free.py
+        homogeneous = _free_response(model, a, b, case=case).rhs      # verified in free.py
     fixed = _static_particular(static, exact)
     branches = []
     for combo in itertools.product(*(_particular_options(h, exact) for h in harmonics)):
@@ -633,7 +624,7 @@ def _case_branches(model, x0, v0, case: DampingCase,
     return branches
 
 
-def response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
+def _response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
     """Return the total response ``Eq(x(t), transient + steady state)``.
 
     Parameters
@@ -647,7 +638,7 @@ def response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
         The damping case; decided from the model if omitted. When the model
         does not decide it, the result is a ``Piecewise`` over the cases,
         whose underdamped and overdamped transients are the stable formula of
-        :func:`symvib.free.free_response` (finite and accurate at every ζ).
+        :meth:`SDOF.free_response` (finite and accurate at every ζ).
 
     Returns
     -------
@@ -662,7 +653,7 @@ def response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
 
     Notes
     -----
-    The homogeneous solution comes from :func:`symvib.free.free_response`
+    The homogeneous solution comes from :meth:`SDOF.free_response`
     (verified there for arbitrary initial conditions); the particular solution
     of each branch is substituted into the equation of motion and the total
     into both initial conditions before the result is returned.
@@ -678,9 +669,9 @@ def response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
     --------
     >>> import sympy as sp
     >>> from symvib import SDOF, t
-    >>> response(SDOF(1, 0, 1, sp.sin(t)), 0, 0)
+    >>> _response(SDOF(1, 0, 1, sp.sin(t)), 0, 0)
     Eq(x(t), -t*cos(t)/2 + sin(t)/2)
-    >>> response(SDOF(1, 0, 4, 3 * sp.sin(t)), 0, 0)
+    >>> _response(SDOF(1, 0, 4, 3 * sp.sin(t)), 0, 0)
     Eq(x(t), sin(t) - sin(2*t)/2)
     """
     return sp.Eq(model.coordinate, _total(model, x0, v0, case, stable=None))

@@ -24,7 +24,7 @@ from .errors import SymvibTypeError, VerificationError
 from .special import damped_cos, damped_sinc
 from .symbols import t
 
-__all__ = ["free_response", "compare_routes", "case_model", "stable_free_response"]
+__all__ = []
 
 _METHODS = ("characteristic", "dsolve")
 _FORMS = ("standard", "amplitude_phase")
@@ -171,7 +171,7 @@ def _built(model, x0, v0, case, method, form, *, stable_one: bool, stable_all: b
                           for c, cond in cases])
 
 
-def free_response(model, x0=None, v0=None, *, case=None, method: str = "characteristic",
+def _free_response(model, x0=None, v0=None, *, case=None, method: str = "characteristic",
                   form: str = "standard") -> sp.Equality:
     """Return the free response ``Eq(x(t), ...)`` with x(0) = x0, x'(0) = v0.
 
@@ -234,11 +234,11 @@ def free_response(model, x0=None, v0=None, *, case=None, method: str = "characte
     >>> import sympy as sp
     >>> from symvib import SDOF
     >>> m, k = sp.symbols("m k", positive=True)
-    >>> free_response(SDOF(m, 0, k), 1, 0)
+    >>> _free_response(SDOF(m, 0, k), 1, 0)
     Eq(x(t), cos(sqrt(k)*t/sqrt(m)))
-    >>> free_response(SDOF(1, 2, 1), 1, 0)
+    >>> _free_response(SDOF(1, 2, 1), 1, 0)
     Eq(x(t), (t + 1)*exp(-t))
-    >>> free_response(SDOF(1, 0, 4), 1, 2, form="amplitude_phase")
+    >>> _free_response(SDOF(1, 0, 4), 1, 2, form="amplitude_phase")
     Eq(x(t), sqrt(2)*sin(2*t + pi/4))
     """
     if method not in _METHODS:
@@ -308,8 +308,8 @@ def compare_routes(model, x0=None, v0=None, *, case=None) -> bool:
     True
     """
     for c, _ in cases_to_build(model, case):
-        a = free_response(model, x0, v0, case=c).rhs
-        b = free_response(model, x0, v0, case=c, method="dsolve").rhs
+        a = _free_response(model, x0, v0, case=c).rhs
+        b = _free_response(model, x0, v0, case=c, method="dsolve").rhs
         if not is_identically_zero(a - b):
             raise VerificationError(
                 f"{c.value}: the characteristic route gives {a}, dsolve gives {b}"

@@ -34,7 +34,7 @@ takes, per point, the side of ζ = 1 it is on, with
             (e^{s1 t} + e^{-(σ+β) t})/2,  -e^{s1 t} expm1(-2βt)/(2β)
 
 so each is finite and warning-free at every ζ ≥ 0 and accurate to a few ulps.
-The all-case ``Piecewise`` of :func:`symvib.free.free_response` uses them in
+The all-case ``Piecewise`` of :meth:`SDOF.free_response` uses them in
 its underdamped and overdamped branches (the critically damped and undamped
 branches are the textbook ones, finite everywhere), so even ``numpy.select``
 evaluating every branch stays exact and silent. The steady state in r and ζ is
@@ -122,7 +122,7 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from . import curves, special
 from .errors import EvaluatorError, SymvibError, SymvibTypeError
-from .forced import stable_response, steady_state
+from .forced import stable_response, _steady_state
 from .free import stable_free_response
 from .special import damped_cos, damped_sinc
 from .symbols import t as time
@@ -784,7 +784,7 @@ def _symbol_latex(name: str) -> str:
 _RESPONSES = ("free", "steady_state", "total")
 
 
-def model_evaluator(model, response: str = "free", args=None, *, x0=None, v0=None,
+def _model_evaluator(model, response: str = "free", args=None, *, x0=None, v0=None,
                     modules: str = "numpy", cse=True) -> Evaluator:
     """Return an evaluator of a model's free, steady-state or total response.
 
@@ -836,7 +836,7 @@ def model_evaluator(model, response: str = "free", args=None, *, x0=None, v0=Non
     if response == "free":
         expr = stable_free_response(generic, x0, v0)
     elif response == "steady_state":
-        expr = steady_state(generic).expression
+        expr = _steady_state(generic).expression
     else:
         expr = stable_response(generic, x0, v0)
     if args is None:

@@ -13,7 +13,7 @@ import sympy as sp
 
 from ._sympify import sympify_strict
 from ._validate import constant, real
-from .damping import DampingCase, Stability, case_conditions, damping_case, stability
+from .damping import DampingCase, Stability, _case_conditions, _damping_case, _stability
 from .errors import (
     IndeterminateCaseError,
     ModelError,
@@ -21,11 +21,11 @@ from .errors import (
     SymvibTypeError,
     TimeVaryingModelError,
 )
-from .forced import nondimensional_steady_state, periodic_steady_state, response, steady_state
-from .free import free_response
+from .forced import _nondimensional_steady_state, _periodic_steady_state, _response, _steady_state
+from .free import _free_response
 from .latex import relation_latex
 from .loads import is_switched
-from .numeric import model_evaluator
+from .numeric import _model_evaluator
 from .symbols import coordinate as make_coordinate
 from .symbols import g, is_coordinate, omega_n, s, t, zeta
 from .transient import response as transient_response
@@ -351,46 +351,56 @@ class SDOF:
     def damping_case(self, values=None) -> DampingCase:
         """The damping case, decided from ``values`` or from assumptions.
 
-        See :func:`symvib.damping.damping_case`.
+        Decided from the sign of c² − 4mk (Eq. 18), i.e. ζ against 1 (Eq. 23):
+        from ``values`` (numbers for the model's symbols, by symbol or name) or from
+        the symbols' assumptions; :class:`~symvib.errors.IndeterminateCaseError`
+        states the conditions when neither decides, and an unstable model raises
+        :class:`~symvib.errors.UnstableModelError` (see :meth:`stability`).
         """
-        return damping_case(self, values)
+        return _damping_case(self, values)
 
     def stability(self, values=None) -> Stability:
-        """Whether the free vibration decays, stays bounded or grows; see :func:`symvib.damping.stability`.
+        """Whether the free vibration decays, stays bounded or grows (see :mod:`symvib.damping`).
 
         A negative stiffness (the linearized inverted pendulum) or damping
         (self-excited vibration) is an unstable model: accepted, its free
         response derived (it grows), but it has no damping case.
         """
-        return stability(self, values)
+        return _stability(self, values)
 
     def case_conditions(self) -> dict:
-        """``{DampingCase: condition}``; see :func:`symvib.damping.case_conditions`."""
-        return case_conditions(self)
+        """``{DampingCase: condition}``, each in the model's own parameters (Eq. 22)."""
+        return _case_conditions(self)
 
     def free_response(self, x0=None, v0=None, case=None, method: str = "characteristic",
                       *, form: str = "standard") -> sp.Equality:
-        """The free response ``Eq(x(t), ...)``; see :func:`symvib.free.free_response`."""
-        return free_response(self, x0, v0, case=case, method=method, form=form)
+        """The free response ``Eq(x(t), ...)``, x(0) = x0, x'(0) = v0 (Eqs. 9-28).
+
+        ``method="characteristic"`` builds it from the roots of Eq. 18,
+        ``"dsolve"`` through ``sympy.dsolve``; both are verified by substitution.
+        With the case undecided, a ``Piecewise`` over the cases the assumptions
+        allow; ``form="amplitude_phase"`` gives Eq. 26 for the underdamped case."""
+        return _free_response(self, x0, v0, case=case, method=method, form=form)
 
     # --- forced response (symvib.forced) ---
 
     def steady_state(self):
-        """The harmonic steady state (Eqs. 30-34); see :func:`symvib.forced.steady_state`."""
-        return steady_state(self)
+        """The harmonic steady state (Eqs. 30-34): X, φ and x_p = X sin(ωt − φ), verified in the
+        equation of motion; one component per harmonic of the forcing."""
+        return _steady_state(self)
 
     def response(self, x0=None, v0=None, case=None) -> sp.Equality:
         """The total response ``Eq(x(t), ...)``, meeting x(0) = x0, x'(0) = v0.
 
         Harmonic forcing (and constant loads): transient plus steady state,
-        :func:`symvib.forced.response`. Pulses, ramps, delayed loads and
+        in :mod:`symvib.forced`. Pulses, ramps, delayed loads and
         impulses (:mod:`symvib.loads`, any ``Heaviside``/``DiracDelta`` forcing):
         the Laplace route of :func:`symvib.transient.response`, an impulse at
         t = 0 counted whole.
         """
         if is_switched(self.forcing):
             return transient_response(self, x0, v0, case=case)
-        return response(self, x0, v0, case=case)
+        return _response(self, x0, v0, case=case)
 
     def periodic_steady_state(self, f, period, terms: int):
         """The steady state under a periodic force ``f`` given over one period, to ``terms`` harmonics.
@@ -399,23 +409,23 @@ class SDOF:
         Fourier series (:func:`symvib.loads.fourier_series`), with the series and
         its truncation error; see :class:`symvib.forced.PeriodicSteadyState`.
         """
-        return periodic_steady_state(self, f, period, terms)
+        return _periodic_steady_state(self, f, period, terms)
 
     def nondimensional_steady_state(self, index=None):
-        """X and φ in r = ω/ωn and ζ (Eqs. 35-36, 40-41); see
-        :func:`symvib.forced.nondimensional_steady_state`."""
-        return nondimensional_steady_state(self, index)
+        """X and φ in r = ω/ωn and ζ (Eqs. 35-36, 40-41)."""
+        return _nondimensional_steady_state(self, index)
 
     # --- numeric evaluators (symvib.numeric) ---
 
-    def evaluator(self, response: str = "free", args=None, *, x0=None, v0=None,
+    def evaluator(self, _response: str = "free", args=None, *, x0=None, v0=None,
                   modules: str = "numpy", cse=True):
         """A fast numeric function of the free, steady-state or total response.
 
         Stable at every ζ, with the numeric parameters bound (and overridable);
-        see :func:`symvib.numeric.model_evaluator`.
+        the numbers of a numeric model become parameters with
+        defaults, so the stable all-case form is evaluated (see :mod:`symvib.numeric`).
         """
-        return model_evaluator(self, response, args, x0=x0, v0=v0, modules=modules, cse=cse)
+        return _model_evaluator(self, _response, args, x0=x0, v0=v0, modules=modules, cse=cse)
 
     # --- display ------------------------------------------------------------
 

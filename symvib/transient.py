@@ -376,7 +376,7 @@ def response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
         ``DiracDelta(t - b)``.
     x0, v0 : expression, optional
         x(0) and x'(0-), before any impulse at t = 0; the symbols ``x_0``,
-        ``v_0`` if omitted, as in :func:`symvib.forced.response`.
+        ``v_0`` if omitted, as in :meth:`SDOF.response`.
     case : DampingCase or str, optional
         The damping case; decided from the model if omitted. When the model does
         not decide it, the result is a ``Piecewise`` over the cases its

@@ -21,7 +21,7 @@ from symvib import (
     omega_n,
     zeta,
 )
-from symvib.damping import as_case, case_conditions, cases_to_build, damping_case
+from symvib.damping import as_case, _case_conditions, cases_to_build, _damping_case
 
 m, c, k = sp.symbols("m c k", positive=True)
 M, C, K = sp.symbols("M C K")
@@ -79,7 +79,7 @@ def test_damping_case_from_numbers_eqs_22_23(mass, damping, stiffness, expected)
     """The case from c against cc = 2 sqrt(k m) (Eqs. 22-23), in exact arithmetic."""
     model = SDOF(mass, damping, stiffness)
     assert model.damping_case() is expected
-    assert damping_case(model) is expected
+    assert _damping_case(model) is expected
 
 
 @pytest.mark.parametrize(
@@ -215,7 +215,7 @@ def test_case_conditions_positive_symbols_eq22():
 def test_case_conditions_unassumed_symbols_eq22():
     """With nothing assumed each case needs its sign of c as well (Eq. 22)."""
     cc = 2 * sp.sqrt(K * M)
-    assert case_conditions(SDOF(M, C, K)) == {
+    assert _case_conditions(SDOF(M, C, K)) == {
         U: sp.Eq(C, 0), UD: sp.And(C > 0, C < cc), CD: sp.And(sp.Eq(C, cc), C > 0), O: C > cc}
 
 

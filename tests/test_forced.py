@@ -38,9 +38,9 @@ from symvib import (
 from symvib.forced import (
     HarmonicResponse,
     NondimensionalForm,
-    nondimensional_steady_state,
-    response,
-    steady_state,
+    _nondimensional_steady_state,
+    _response,
+    _steady_state,
 )
 from symvib.derivation import _forced_steps as forced_steps
 from symvib.free import case_model
@@ -96,7 +96,7 @@ def test_eq29_forced_model_from_the_free_body():
 def test_eq30_steady_state_is_x_sin_wt_minus_phi():
     """Eq. 30: x_p = X sin(ωt − φ), exactly, with X and φ of Eqs. 31-32."""
     ss = FORCED.steady_state()
-    assert isinstance(ss, SteadyState) and ss == steady_state(FORCED)
+    assert isinstance(ss, SteadyState) and ss == _steady_state(FORCED)
     assert ss.expression == ss.amplitude * sp.sin(w * t - ss.phase)
     assert (ss.frequency, ss.force_amplitude, ss.force_phase) == (w, F0, 0)
     assert vanishes(residual(FORCED, ss.expression))
@@ -518,7 +518,7 @@ def test_response_chosen_case_and_default_initial_conditions():
     assert underdamped.lhs == x
     assert vanishes(underdamped.rhs.subs(t, 0) - x0)
     assert vanishes(sp.diff(underdamped.rhs, t).subs(t, 0) - v0)
-    assert underdamped == response(FORCED, case=DampingCase.UNDERDAMPED)
+    assert underdamped == _response(FORCED, case=DampingCase.UNDERDAMPED)
 
 
 def test_response_of_an_unforced_model_is_the_free_response():
@@ -641,6 +641,11 @@ def test_non_harmonic_forcing_is_named(forcing, term):
     model = SDOF(1, 1, 1, forcing)
     with pytest.raises(NonHarmonicForcingError, match=f"the term {term}.* is not harmonic"):
         model.steady_state()
+    if forcing.has(sp.Heaviside):           # a switched load: the Laplace route (transient)
+        response = model.response(0, 0).rhs
+        assert sp.simplify(response - (1 - sp.exp(-t / 2) * (
+            sp.cos(sp.sqrt(3) * t / 2) + sp.sin(sp.sqrt(3) * t / 2) / sp.sqrt(3)))) == 0
+        return
     with pytest.raises(NonHarmonicForcingError, match="Duhamel"):
         model.response(0, 0)
 
@@ -735,7 +740,7 @@ def test_constant_force_without_spring_has_no_static_state():
 def test_nondimensional_needs_a_spring():
     """Eq. 35: r = ω/ωn is undefined when k = 0."""
     with pytest.raises(ModelError, match="frequency ratio r = omega/omega_n is undefined"):
-        nondimensional_steady_state(SDOF(1, 1, 0, sp.sin(t)))
+        _nondimensional_steady_state(SDOF(1, 1, 0, sp.sin(t)))
 
 
 def test_response_bad_initial_conditions_and_case():

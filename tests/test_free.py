@@ -21,7 +21,7 @@ from symvib import (
     coordinate,
     t,
 )
-from symvib.free import compare_routes, free_response
+from symvib.free import compare_routes, _free_response
 
 x = coordinate("x")
 m, c, k = sp.symbols("m c k", positive=True)
@@ -661,7 +661,7 @@ def test_forcing_is_ignored_by_the_free_response():
 def test_sdof_method_and_function_agree():
     """SDOF.free_response delegates to symvib.free.free_response."""
     model = SDOF(m, c, k)
-    assert model.free_response(x0, v0, case="overdamped") == free_response(
+    assert model.free_response(x0, v0, case="overdamped") == _free_response(
         model, x0, v0, case="overdamped")
 
 

@@ -21,7 +21,7 @@ import sympy as sp
 import symvib
 from symvib import SDOF, CheckTimeout, IndeterminateCaseError, ParseError, SymvibError, check
 from symvib.checking import sandbox
-from symvib.damping import damping_case
+from symvib.damping import _damping_case
 from symvib.errors import NonlinearModelError, SymvibTypeError
 
 #: The directory that holds the symvib under test.
@@ -341,7 +341,7 @@ def test_worker_errors_arrive_whole():
     m, c, k = sp.symbols("m c k", positive=True)
     with pytest.raises(IndeterminateCaseError, match="the discriminant c\\*\\*2 - 4\\*k\\*m") \
             as raised:
-        sandbox.run(damping_case, SDOF(m, c, k), timeout=5)
+        sandbox.run(_damping_case, SDOF(m, c, k), timeout=5)
     assert raised.value.discriminant == c**2 - 4 * k * m
     assert raised.value.conditions[symvib.DampingCase.OVERDAMPED] == (c > 2 * sp.sqrt(k * m))
     t = symvib.t

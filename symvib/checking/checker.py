@@ -95,7 +95,7 @@ from .domain import Job, Outcome
 from .._sympify import sympify_strict
 from .._validate import initial_conditions
 from ..body import FreeBody
-from ..damping import DampingCase, as_case, damping_case
+from ..damping import DampingCase, as_case, _damping_case
 from ..errors import CheckTimeout, IndeterminateCaseError, SymvibError, SymvibTypeError
 from ..free import case_model
 from ..models import StandardModel
@@ -266,7 +266,7 @@ def _model_reference(model, name: str, x0=None, v0=None, case=None) -> _Referenc
     decided = case
     if decided is None:
         try:
-            decided = damping_case(sdof)
+            decided = _damping_case(sdof)
         except IndeterminateCaseError:
             decided = None
     x0, v0 = initial_conditions(*(None if value is None else _expression(value, what)
