@@ -446,6 +446,9 @@ def curve_numpy(kind: str, r, zeta):
         return curve_math(kind, float(r), float(zeta))
     r = np.asarray(r, dtype=float)
     zeta = np.asarray(zeta, dtype=float)
+    fast = _fast_curve(kind, r, zeta)
+    if fast is not None:
+        return fast
     q = np.maximum(r, 1.0)
     m = np.minimum(r, 1.0)                            # r below r = 1, 1 above
     a = ((1 - r) / q) * ((1 + r) / q) * 0.5
@@ -461,6 +464,37 @@ def curve_numpy(kind: str, r, zeta):
         if kind == "unbalance":
             return (m * m * 0.5) / h
         return np.hypot((0.5 / q) / q, b) / h
+
+
+def _fast_curve(kind: str, r, zeta):
+    """The curve as written, on the exact detuning (1 - r)(1 + r), or None outside its range.
+
+    Accurate to a few ulps where nothing can overflow or underflow: r, ζ ≤ 1e70
+    and, near resonance (|1 - r²| < 1e-150), ζ zero or above 1e-150 -- every r,
+    ζ of a real frequency sweep, the undamped resonance included (+inf, the
+    truth). The bounds are read off r and ζ themselves, which in a broadcast
+    grid are its edges, so the formula costs what the hand-written one does;
+    the scaled kernel takes the rest.
+    """
+    if kind in ("phase", "transmissibility_phase"):
+        return None
+    if not (r.size and zeta.size) or not (r.max() <= 1e70 and zeta.max() <= 1e70):
+        return None                                    # NaN fails these too
+    d = (1 - r) * (1 + r)
+    near = np.abs(d) < 1e-150
+    if near.any():
+        if (d[near] != 0).any():                       # (1 - r²)² would underflow
+            return None
+        if ((zeta > 0) & (zeta < 1e-150)).any():       # and so would (2ζr)² at r = 1
+            return None
+    b = 2 * zeta * r
+    h2 = d * d + b * b
+    with np.errstate(divide="ignore"):                 # h2 = 0 only at r = 1, ζ = 0: +inf
+        if kind == "magnification":
+            return 1 / np.sqrt(h2)
+        if kind == "unbalance":
+            return r * r / np.sqrt(h2)
+        return np.sqrt((1 + b * b) / h2)
 
 
 def _np_lag(r, zeta, a, b, m, high):
