@@ -23,7 +23,6 @@ import random
 from dataclasses import dataclass, field
 
 import mpmath
-
 import numpy as np
 import sympy as sp
 from sympy.polys.polyfuncs import symmetrize
@@ -31,27 +30,39 @@ from sympy.polys.polyfuncs import symmetrize
 from ._sympify import sympify_strict
 from .errors import (
     ModelError,
-    VerificationError,
     NonHarmonicForcingError,
     NonlinearModelError,
     ResonanceError,
     SymvibTypeError,
     TimeVaryingModelError,
+    VerificationError,
 )
 from .sdof import SDOF
 from .special import damped_pair_numpy
 from .symbols import coordinate as make_coordinate
 from .symbols import is_coordinate, omega, t
 
-__all__ = ["MDOF", "ModalAnalysis", "MDOFSteadyState", "NumericMDOF", "NumericModes",
-           "ModalResponse", "StateSpaceResponse", "DenHartogTuning", "den_hartog",
-           "EXACT_LIMIT"]
+__all__ = [
+    "EXACT_LIMIT",
+    "MDOF",
+    "MU",
+    "DenHartogTuning",
+    "MDOFSteadyState",
+    "ModalAnalysis",
+    "ModalResponse",
+    "NumericMDOF",
+    "NumericModes",
+    "StateSpaceResponse",
+    "den_hartog",
+]
 
 #: Largest number of degrees of freedom of a numeric model solved exactly.
 EXACT_LIMIT = 8
 
 _LAM = sp.Dummy("lambda")          # ω², the eigenvalue of K φ = λ M φ
 _J = sp.Dummy("j")                 # the imaginary unit as a polynomial variable, j² = -1
+#: The absorber's mass ratio μ = m_a/m, the default of :func:`den_hartog`.
+MU = sp.Symbol("mu", positive=True)
 
 
 # --- validation ------------------------------------------------------------
@@ -261,7 +272,7 @@ class MDOF:
     # --- construction ---------------------------------------------------
 
     @classmethod
-    def from_equations(cls, equations, coordinates) -> "MDOF":
+    def from_equations(cls, equations, coordinates) -> MDOF:
         """Read M, C, K and F(t) from n linear equations of motion in n coordinates.
 
         Equation i is row i: its coefficient of x_j'' is M[i, j] (the row's
@@ -344,11 +355,11 @@ class MDOF:
                              "mass (not divided by the mass)") from None
 
     @classmethod
-    def numeric(cls, M, K, C=None) -> "NumericMDOF":
+    def numeric(cls, M, K, C=None) -> NumericMDOF:
         """The float model on numpy or scipy.sparse matrices, skipping the exact path."""
         return NumericMDOF(M, K, C)
 
-    def to_numeric(self, values=None) -> "NumericMDOF":
+    def to_numeric(self, values=None) -> NumericMDOF:
         """This model's matrices as floats (``values`` gives numbers for its symbols)."""
         mats = [A.subs(values or {}) for A in (self.M, self.K, self.C)]
         left = set().union(*(A.free_symbols for A in mats))
@@ -453,7 +464,7 @@ class MDOF:
         return tuple(sp.expand(sp.sqrt(lam)) if numbers else sp.sqrt(lam)   # expand: one spelling
                      for lam, _, mult in eigen for _ in range(mult))
 
-    def numeric_modes(self, k: int | None = None, values=None) -> "NumericModes":
+    def numeric_modes(self, k: int | None = None, values=None) -> NumericModes:
         """The lowest ``k`` (default all) modes as floats, through :meth:`NumericMDOF.modes`."""
         return self.to_numeric(values).modes(k)
 
@@ -509,7 +520,7 @@ class MDOF:
         gap = self.C * Minv * self.K - self.K * Minv * self.C
         return all(_vanishes(g) for g in gap)
 
-    def modal(self) -> "ModalAnalysis":
+    def modal(self) -> ModalAnalysis:
         """The modal matrices Φᵀ M Φ = I, Φᵀ K Φ = diag(ωᵢ²), Φᵀ C Φ, and the modal coordinates."""
         frequencies = self.natural_frequencies()
         Phi = self.mode_shapes()
@@ -543,8 +554,8 @@ class MDOF:
         q'(0) = Φᵀ M v0, each qᵢ the free response of ``SDOF(1, 2ζᵢωᵢ, ωᵢ²)``
         (Eqs. 10, 25-28; ``case`` passed on), and x = Φ q. The result is
         substituted into M x'' + C x' + K x = 0 and the initial conditions
-        (:func:`symvib._verify.require_zero`: exact expansion and
-        simplification first, else 40-digit values at random points).
+        (:func:`_vanishes`: exact expansion first, else mpmath values at 60
+        working digits at 6 random points, every symbol and t positive).
 
         Raises
         ------
@@ -600,7 +611,7 @@ class MDOF:
             raise ModelError(f"the forcing frequency must be positive, got {frequency}")
         return sp.Matrix(amplitudes), frequency
 
-    def steady_state(self) -> "MDOFSteadyState":
+    def steady_state(self) -> MDOFSteadyState:
         """The steady state under F(t) = F0 sin(ω t): X = (K - ω² M + i ω C)⁻¹ F0.
 
         Coordinate i moves as Re(Xᵢ) sin ωt + Im(Xᵢ) cos ωt = |Xᵢ| sin(ωt - φᵢ),
@@ -776,7 +787,7 @@ class DenHartogTuning:
     symbols: tuple = field(repr=False)
 
 
-def den_hartog(mu=sp.Symbol("mu", positive=True)) -> DenHartogTuning:
+def den_hartog(mu=None) -> DenHartogTuning:
     """Derive Den Hartog's optimal tuning of a damped vibration absorber.
 
     The main mass m on k carries an absorber μm on k_a and c_a (x_st = F₀/k,
@@ -789,13 +800,23 @@ def den_hartog(mu=sp.Symbol("mu", positive=True)) -> DenHartogTuning:
        (A' + ζ² B') - (B/D)(C' + ζ² D') = 0 (linear there); the optimum takes
        the mean of the two (Brock's rule).
 
+    Parameters
+    ----------
+    mu : expression, optional
+        The mass ratio μ = m_a/m > 0; the symbol ``MU`` (μ) by default.
+
+    Returns
+    -------
+    DenHartogTuning
+        f = 1/(1 + μ) and ζ = sqrt(3μ/(8(1 + μ)³)) as the derivation gives them.
+
     Examples
     --------
     >>> tuning = den_hartog()
     >>> tuning.frequency_ratio, tuning.damping_ratio
     (1/(mu + 1), sqrt(6)*sqrt(mu)/(4*(mu + 1)**(3/2)))
     """
-    mu = sympify_strict(mu, what="mass ratio mu")
+    mu = MU if mu is None else sympify_strict(mu, what="mass ratio mu")
     if mu.is_positive is False:
         raise ModelError(f"the mass ratio mu must be positive, got {mu}")
     f, g, z, G = sp.symbols("f g zeta G", positive=True)
@@ -807,10 +828,10 @@ def den_hartog(mu=sp.Symbol("mu", positive=True)) -> DenHartogTuning:
     (A, B), (Cc, D) = ([sp.expand(s_).coeff(z, 0), sp.expand(s_).coeff(z, 2)] for s_ in size2)
     A, B, Cc, D = (sp.expand(e.subs(g, sp.sqrt(G))) for e in (A, B, Cc, D))
     fixed = sp.Poly(sp.factor(A * D - B * Cc), G)
-    quadratic = [p for p, _ in fixed.factor_list()[1] if p.degree() == 2 and p.has(f)][0]
+    quadratic = next(p for p, _ in fixed.factor_list()[1] if p.degree() == 2 and p.has(f))
     a2, a1, a0 = quadratic.all_coeffs()
     height = sp.cancel(B / D)
-    G1, G2, s1, s2 = sp.symbols("G_1 G_2 s_1 s_2")
+    G1, G2 = sp.symbols("G_1 G_2")
     equal = sp.numer(sp.cancel((height.subs(G, G1) - height.subs(G, G2)) / (G1 - G2)))
     symmetric, remainder, defs = symmetrize(sp.expand(equal), G1, G2, formal=True)
     if remainder != 0:
@@ -900,7 +921,7 @@ class NumericMDOF:
     def is_sparse(self) -> bool:
         return not isinstance(self.K, np.ndarray) or not isinstance(self.M, np.ndarray)
 
-    def modes(self, k: int | None = None, *, sigma: float = 0.0) -> "NumericModes":
+    def modes(self, k: int | None = None, *, sigma: float = 0.0) -> NumericModes:
         """The lowest ``k`` modes (all by default), mass-normalized, signed like the exact ones.
 
         Dense: ``scipy.linalg.eigh(K, M)`` (``subset_by_index`` for k). Sparse:
@@ -986,6 +1007,10 @@ class ModalResponse:
 
     def __call__(self, times) -> np.ndarray:
         times = np.asarray(times, dtype=float)
+        if not self.decay_rates.any() and self.frequencies.all():       # undamped: Eq. 10
+            phase = self.frequencies[:, None] * times.reshape(1, -1)
+            q = self.a[:, None] * np.cos(phase) + (self.b / self.frequencies)[:, None] * np.sin(phase)
+            return (self.shapes @ q).reshape((self.shapes.shape[0],) + times.shape)
         q = damped_pair_numpy(self.decay_rates[:, None], self.frequencies[:, None],
                               times.reshape(1, -1), self.a[:, None], self.b[:, None])
         return (self.shapes @ q).reshape((self.shapes.shape[0],) + times.shape)
@@ -1000,7 +1025,7 @@ class StateSpaceResponse:
     coefficients: np.ndarray
 
     @classmethod
-    def build(cls, model: NumericMDOF, x0, v0) -> "StateSpaceResponse":
+    def build(cls, model: NumericMDOF, x0, v0) -> StateSpaceResponse:
         import scipy.linalg
 
         n = model.size

@@ -1,6 +1,5 @@
 """The multi-degree-of-freedom model: frequencies, modes, modal model, responses, absorbers."""
 
-import mpmath as mp
 import numpy as np
 import pytest
 import scipy.linalg
@@ -17,7 +16,14 @@ from symvib.errors import (
     SymvibTypeError,
     TimeVaryingModelError,
 )
-from symvib.mdof import MDOF, EXACT_LIMIT, ModalResponse, NumericMDOF, StateSpaceResponse, den_hartog
+from symvib.mdof import (
+    EXACT_LIMIT,
+    MDOF,
+    ModalResponse,
+    NumericMDOF,
+    StateSpaceResponse,
+    den_hartog,
+)
 
 m1, m2, k1, k2, c, F0, w = sp.symbols("m_1 m_2 k_1 k_2 c F_0 w", positive=True)
 CHAIN = MDOF([[m1, 0], [0, m2]], None, [[k1 + k2, -k2], [-k2, k2]])
@@ -130,7 +136,7 @@ def test_repeated_frequency_gets_an_orthonormal_basis():
 
 def test_symbolic_three_dof_chain_with_equal_masses():
     m, k = sp.symbols("m k", positive=True)
-    M, K = chain(3)
+    M, _ = chain(3)
     model = MDOF(m * M, None, k * sp.Matrix([[2, -1, 0], [-1, 2, -1], [0, -1, 2]]))
     squares = [sp.simplify(f**2 * m / k) for f in model.natural_frequencies()]
     assert squares == [2 - sp.sqrt(2), 2, 2 + sp.sqrt(2)]
