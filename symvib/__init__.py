@@ -70,6 +70,7 @@ from .excitation import (
 from .transient import Peak, first_peak, overshoot, settling_time, shock_spectrum
 from .friction import CoulombDamped, HalfCycle, equivalent_viscous_damping
 from .mdof import MDOF, NumericMDOF, den_hartog
+from .system import System
 from .numeric import Evaluator, evaluator
 from . import loads, stiffness
 from .design import IndeterminateSolutionError, NoSolutionError, solve_design
@@ -99,7 +100,7 @@ __all__ = [
     # loads in time, their responses and peaks
     "loads", "shock_spectrum", "first_peak", "overshoot", "settling_time", "Peak",
     # several degrees of freedom
-    "MDOF", "NumericMDOF", "den_hartog",
+    "System", "MDOF", "NumericMDOF", "den_hartog",
     # dry friction and equivalent damping
     "CoulombDamped", "HalfCycle", "equivalent_viscous_damping",
     # design and equivalent stiffness

@@ -102,7 +102,28 @@ def as_force(value, *, index: int = 0) -> Force:
 _AS_EXPRESSION = "; write a nonlinear or time-varying force as a plain expression"
 
 
+def _is_deformation(x) -> bool:
+    """A coordinate, or a linear combination of coordinates such as x_1 - x_2 (a coupling)."""
+    if is_coordinate(x):
+        return True
+    if not isinstance(x, sp.Expr) or isinstance(x, (sp.Number, sp.Symbol)):
+        return False
+    coordinates = [f for f in x.atoms(sp.core.function.AppliedUndef) if is_coordinate(f)]
+    if not coordinates or x.atoms(sp.Derivative):
+        return False
+    rest = x.xreplace({f: 0 for f in coordinates})
+    try:
+        linear = all(sp.diff(x, f).free_symbols.isdisjoint({t}) and not sp.diff(x, f).has(
+            *coordinates) for f in coordinates)
+    except (TypeError, ValueError):
+        return False
+    return linear and not rest.has(t)
+
+
 def _require_coordinate(x, what: str) -> None:
+    if what in ("spring", "damper", "torsional_spring", "torsional_damper") and \
+            _is_deformation(x):
+        return
     if not is_coordinate(x):
         raise SymvibTypeError(
             f"{what} needs the coordinate as an applied function of t such as "
@@ -117,8 +138,10 @@ def spring(k, x, offset=0) -> Spring:
     ----------
     k : expression
         Stiffness (Hooke's law, F = k x, N/m).
-    x : applied function
-        The coordinate ``x(t)``.
+    x : applied function or expression
+        The coordinate ``x(t)``, or the spring's deformation between two bodies
+        such as ``x_1 - x_2`` (a coupling spring of a :class:`symvib.System`:
+        listed on one body, it pulls the other with the reaction).
     offset : expression
         The spring's extension when ``x = 0``; with ``x`` measured from the
         unstretched length it is 0, from the static equilibrium it is the
