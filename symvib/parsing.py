@@ -36,16 +36,19 @@ tokens. The ANTLR backend needs antlr4 4.11 exactly.
 from __future__ import annotations
 
 import ast
+import contextlib
 import keyword
 import math
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from time import monotonic
 from typing import NamedTuple
 
+import mpmath
 import sympy as sp
 
-from .errors import ParseError, SymvibTypeError
+from .errors import ParseError, SymvibError, SymvibTypeError
 from .symbols import omega, omega_d, omega_n, r, s, t, zeta
 
 __all__ = ["parse", "Limits"]
@@ -83,6 +86,16 @@ class Limits:
     derivative_order: int = 4
     #: Characters of one name.
     name_length: int = 40
+    #: Decimal exponent of the largest magnitude of any number the formula holds or
+    #: computes, and of the smallest nonzero literal: ``exp(700)`` (about 1e304) and
+    #: ``1e-301`` are refused.
+    magnitude: int = 300
+    #: Size of the real part of a constant argument of exp, sinh, cosh, tanh, coth,
+    #: and of the imaginary part of one of sin, cos, tan, cot, sec, csc: ``exp(-10^5)``
+    #: and ``sin(10^5 i)`` are refused.
+    function_argument: int = 10_000
+    #: Seconds that building the SymPy objects may take, checked between nodes.
+    seconds: float = 3.0
 
 
 #: Names are ASCII letters and digits, optionally with ``_subscripts``:
@@ -241,13 +254,33 @@ def parse(
                               f"got {imaginary_unit!r}")
     if latex is None:
         latex = any(mark in text for mark in "\\{}$")
-    tree = _latex_tree(text, limits) if latex else _text_tree(text, limits)
-    _check_tree(tree, limits)
-    builder = _Builder(table, coordinates, time, imaginary_unit, limits)
-    builder.infer_coordinates(tree)
-    result = builder.build_root(tree.body)
-    _check_result(result, limits)
+    with _boundary(text):
+        tree = _latex_tree(text, limits) if latex else _text_tree(text, limits)
+        _check_tree(tree, limits)
+        builder = _Builder(table, coordinates, time, imaginary_unit, limits)
+        builder.infer_coordinates(tree)
+        result = builder.build_root(tree.body)
+        _check_result(result, limits)
     return result
+
+
+#: What SymPy or Python may raise on input past what they handle; :func:`_boundary`
+#: reports these as a :class:`ParseError`.
+_CRASHES = (RecursionError, MemoryError, ArithmeticError, ValueError, TypeError)
+
+
+@contextlib.contextmanager
+def _boundary(text: str):
+    """Report a crash of SymPy or Python on hostile input as a ParseError naming it."""
+    try:
+        yield
+    except SymvibError:
+        raise
+    except _CRASHES as error:
+        detail = " ".join(str(error).split())[:100]
+        raise ParseError(f"cannot read {text[:60]!r}{'...' * (len(text) > 60)}: it is beyond "
+                         f"what can be evaluated safely ({type(error).__name__}: {detail})"
+                         ) from None
 
 
 # --------------------------------------------------------------------------- options
@@ -692,7 +725,12 @@ class _LatexParser:
             node = ast.UnaryOp(op=ast.USub(), operand=node)
         while self.peek().kind == "op" and self.peek().value in "+-":
             op = ast.Add() if self.take().value == "+" else ast.Sub()
-            node = _binop(node, op, self.parse_term())
+            negative = False                      # a - -b, a + -b, as plain text reads them
+            while self.peek().kind == "op" and self.peek().value in "+-":
+                negative ^= self.take().value == "-"
+            term = self.parse_term()
+            node = _binop(node, op, ast.UnaryOp(op=ast.USub(), operand=term) if negative
+                          else term)
         self.depth -= 1
         return node
 
@@ -1125,6 +1163,8 @@ class _Builder:
         self.time = time
         self.imaginary_unit = imaginary_unit
         self.limits = limits
+        self.magnitudes = _Magnitudes(limits)
+        self.deadline = monotonic() + limits.seconds
 
     # coordinates the text implies
     def infer_coordinates(self, tree: ast.Expression) -> None:
@@ -1178,6 +1218,9 @@ class _Builder:
 
     def expr(self, node: ast.AST) -> sp.Expr:
         """Build an expression (not a relation or a tuple)."""
+        if monotonic() > self.deadline:
+            raise ParseError(f"building the formula took more than {self.limits.seconds} s; "
+                             "it is too large")
         if isinstance(node, (ast.Compare, ast.Tuple)) or (
                 isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
                 and node.func.id == "Eq"):
@@ -1211,8 +1254,9 @@ class _Builder:
             elif isinstance(op, ast.Div):
                 value = self.power(value, sp.Integer(-1))
             result.append(value)
-        built = sp.Add(*result) if kind == "+" else sp.Mul(*result)
-        return self.checked(built)
+        built = self.checked(sp.Add(*result) if kind == "+" else sp.Mul(*result))
+        self.magnitudes.value(built)       # sums and products never evaluate a sign
+        return built
 
     def number(self, literal: str) -> sp.Rational:
         mantissa, _, exponent = literal.lower().partition("e")
@@ -1220,6 +1264,7 @@ class _Builder:
         value = sp.Rational(int(whole + fraction or "0"), 10 ** len(fraction))
         if exponent:
             value *= sp.Rational(10) ** int(exponent)
+        self.magnitudes.literal(value, literal)
         return self.checked(value)
 
     def name(self, raw: str) -> sp.Expr:
@@ -1267,6 +1312,7 @@ class _Builder:
     def power(self, base: sp.Expr, exponent: sp.Expr) -> sp.Expr:
         """``base**exponent``, refused before SymPy computes it when it would be huge."""
         _check_power(base, exponent, self.limits)
+        self.magnitudes.apply(sp.Pow, (base, exponent))
         return self.checked(sp.Pow(base, exponent))
 
     def checked(self, value: sp.Expr) -> sp.Expr:
@@ -1323,6 +1369,7 @@ class _Builder:
             if not index.is_Integer or index == 0:
                 raise ParseError(f"the root index must be a nonzero integer, got {index}")
             return self.power(args[0], self.power(index, sp.Integer(-1)))
+        self.magnitudes.apply(function, args)
         return self.checked(function(*args))
 
     def derivative(self, node: ast.Call) -> sp.Expr:
@@ -1381,6 +1428,124 @@ def _is_time(node: ast.AST, time: sp.Symbol) -> bool:
     return isinstance(node, ast.Name) and node.id == time.name
 
 
+# --------------------------------------------------------------------------- magnitudes
+
+#: A private mpmath context for the estimates, so that the global precision is untouched.
+_MP = mpmath.MPContext()
+_MP.prec = 128
+_REAL_PART_GROWS = frozenset({sp.exp, sp.sinh, sp.cosh, sp.tanh, sp.coth})
+_IMAGINARY_PART_GROWS = frozenset({sp.sin, sp.cos, sp.tan, sp.cot, sp.sec, sp.csc})
+_MPMATH = {
+    **{getattr(sp, name): getattr(_MP, name) for name in (
+        "sin", "cos", "tan", "cot", "sec", "csc", "asin", "acos", "atan", "acot",
+        "sinh", "cosh", "tanh", "coth", "asinh", "acosh", "atanh", "exp", "re", "im",
+        "arg", "floor")},
+    sp.log: lambda x, base=None: _MP.log(x) if base is None else _MP.log(x) / _MP.log(base),
+    sp.Abs: abs,
+    sp.conjugate: _MP.conj,
+    sp.ceiling: _MP.ceil,
+    sp.sign: lambda x: x / abs(x) if x else _MP.mpf(0),
+    sp.atan2: lambda y, x: _MP.atan2(y, x) if _real(y) and _real(x) else None,
+    sp.Max: lambda *xs: max(xs) if all(map(_real, xs)) else None,
+    sp.Min: lambda *xs: min(xs) if all(map(_real, xs)) else None,
+    sp.Add: lambda *xs: _MP.fsum(xs),
+    sp.Mul: lambda *xs: _MP.fprod(xs),
+    sp.Pow: _MP.power,
+}
+_UNKNOWN = object()
+
+
+class _Magnitudes:
+    """Estimates of the numbers in a formula, to refuse huge ones before SymPy evaluates.
+
+    SymPy decides the sign of a number it builds by evaluating it: ``Abs(sin(exp(10**7)))``
+    asks for the 4.3 million digits of ``exp(10**7)`` and hangs, ``sign(sin(exp(1e300)))``
+    overflows mpmath's recursion. Each operation is therefore first applied to 128-bit
+    mpmath estimates of its constant arguments, and refused when an argument or the
+    result is beyond :class:`Limits` (``magnitude``, ``exponent``, ``function_argument``).
+    The estimates are exact enough to refuse what is plainly huge; a number that cancels
+    to a small one (``10^300 - 10^300``) may read as anything up to 2^-128 of its terms.
+    """
+
+    def __init__(self, limits: Limits) -> None:
+        self.limits = limits
+        self.largest = _MP.mpf(10) ** limits.magnitude
+        self.values: dict[sp.Basic, object] = {}
+
+    def value(self, expr: sp.Basic):
+        """The estimate of a constant ``expr``, or None for a non-number or an unknown one."""
+        known = self.values.get(expr, _UNKNOWN)
+        if known is _UNKNOWN:
+            known = _atom_value(expr) if expr.is_Atom else self.apply(expr.func, expr.args)
+            self.values[expr] = known
+        return known
+
+    def apply(self, func, args) -> object:
+        """The estimate of ``func(*args)``, refused when it or an argument is beyond bounds."""
+        values = [self.value(arg) for arg in args]
+        if (func is sp.Pow and len(values) == 2 and values[1] is not None
+                and not args[1].is_Rational):      # rational ones: _check_power, _check_result
+            if abs(values[1]) > self.limits.exponent:
+                raise ParseError(f"the exponent of {_shown(func, args)} is about {_about(values[1])}; at "
+                                 f"most {self.limits.exponent} in size is accepted")
+        if func in _REAL_PART_GROWS and values and values[0] is not None:
+            self.bound_argument(func, args, "a real", _MP.re(values[0]))
+        if func in _IMAGINARY_PART_GROWS and values and values[0] is not None:
+            self.bound_argument(func, args, "an imaginary", _MP.im(values[0]))
+        compute = _MPMATH.get(func)
+        if compute is None or not values or any(v is None for v in values):
+            return None
+        try:
+            result = compute(*values)
+        except (ZeroDivisionError, ValueError, TypeError):
+            return None                    # an undefined value: SymPy makes it zoo or nan
+        if result is None or not _MP.isfinite(result):
+            return None
+        if abs(result) > self.largest:
+            raise ParseError(f"{_shown(func, args)} is about {_about(result)}; numbers up to "
+                             f"1e{self.limits.magnitude} in size are accepted")
+        return result
+
+    def bound_argument(self, func, args, part: str, value) -> None:
+        if abs(value) > self.limits.function_argument:
+            raise ParseError(f"the argument of {_shown(func, args)} has {part} part of "
+                             f"about {_about(value)}; at most {self.limits.function_argument} "
+                             "in size is accepted")
+
+    def literal(self, value: sp.Rational, text: str) -> None:
+        """Refuse a literal number beyond 1e±magnitude (0 is fine)."""
+        if value and not sp.Rational(1, 10**self.limits.magnitude) <= abs(value) \
+                <= 10**self.limits.magnitude:
+            side = "above" if abs(value) > 1 else "below"
+            raise ParseError(f"the number {text[:30]} is {side} 1e{'-' * (side == 'below')}"
+                             f"{self.limits.magnitude} in size; numbers from "
+                             f"1e-{self.limits.magnitude} to 1e{self.limits.magnitude} "
+                             "(and 0) are accepted")
+
+
+def _real(value) -> bool:
+    return isinstance(value, _MP.mpf) or value.imag == 0
+
+
+def _atom_value(expr: sp.Basic):
+    if expr.is_Rational:
+        return _MP.mpf(expr.p) / expr.q
+    if expr.is_Float:
+        return _MP.mpf(expr._mpf_)
+    return {sp.pi: _MP.pi, sp.E: _MP.e, sp.EulerGamma: _MP.euler,
+            sp.I: _MP.mpc(0, 1)}.get(expr)
+
+
+def _about(value) -> str:
+    """``2.2e+4`` for 22026.5: ``value`` (or its size, if complex) to two digits."""
+    return _MP.nstr(value if _real(value) else abs(value), 2, min_fixed=0, max_fixed=0)
+
+
+def _shown(func, args) -> str:
+    text = f"{getattr(func, '__name__', func)}({', '.join(str(arg) for arg in args)})"
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
 # --------------------------------------------------------------------------- result
 
 def _check_result(result: sp.Basic, limits: Limits) -> None:
@@ -1388,12 +1553,17 @@ def _check_result(result: sp.Basic, limits: Limits) -> None:
     if result.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
         raise ParseError(f"the formula is undefined or infinite ({result}); is there a "
                          "division by zero?")
+    _check_growth(result, limits, 20 * limits.nodes)
+
+
+def _check_growth(result: sp.Basic, limits: Limits, nodes: int) -> None:
+    """Refuse results of more than ``nodes`` parts, or whose expansion or powers would be huge."""
     order: list[sp.Basic] = []
     stack = [result]
     while stack:
         node = stack.pop()
         order.append(node)
-        if len(order) > 20 * limits.nodes:
+        if len(order) > nodes:
             raise ParseError("the formula grew too large while it was built")
         stack.extend(node.args)
     terms: dict[sp.Basic, float] = {}

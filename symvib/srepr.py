@@ -17,7 +17,7 @@ from sympy.core.assumptions import _assume_defined
 from sympy.functions.elementary.piecewise import ExprCondPair
 
 from .errors import ParseError, SymvibTypeError
-from .parsing import NAME, Limits, _check_power
+from .parsing import NAME, Limits, _boundary, _check_growth, _check_power, _Magnitudes
 
 __all__ = ["from_srepr"]
 
@@ -37,6 +37,9 @@ _SREPR_RELATIONS = {"Equality": sp.Eq, "Unequality": sp.Ne, "StrictLessThan": sp
 _SREPR_CONSTANTS = {"pi": sp.pi, "E": sp.E, "I": sp.I, "oo": sp.oo, "zoo": sp.zoo,
                     "nan": sp.nan, "true": sp.true, "false": sp.false,
                     "EulerGamma": sp.EulerGamma}
+#: Argument counts of the classes whose last positional parameter is ``evaluate``
+#: (``Pow(b, e, False)`` would skip the power bound and hang later, on ``.doit()``).
+_SREPR_ARITY = {"Pow": (2,), "sqrt": (1,)}
 _SREPR_ASSUMPTIONS = frozenset(_assume_defined)
 _SREPR_FLOAT = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?\Z")
 #: Bounds on srepr text: it is far more verbose than the formula it stands for.
@@ -112,7 +115,10 @@ def from_srepr(text: str, *, limits: Limits | None = None) -> sp.Basic:
             raise ParseError(f"the srepr text is too large or nested too deep (at most "
                              f"{_SREPR_NODES} parts, {_SREPR_DEPTH} levels)")
         stack.extend((child, depth + 1) for child in ast.iter_child_nodes(node))
-    return _SreprReader(limits).build(tree.body)
+    with _boundary(text):
+        result = _SreprReader(limits).build(tree.body)
+        _check_growth(result, limits, _SREPR_NODES)
+    return result
 
 
 class _SreprReader:
@@ -120,6 +126,7 @@ class _SreprReader:
 
     def __init__(self, limits: Limits) -> None:
         self.limits = limits
+        self.magnitudes = _Magnitudes(limits)
 
     def refuse(self, what: str):
         raise ParseError(f"srepr text may not hold {what}")
@@ -145,7 +152,11 @@ class _SreprReader:
     def integer(self, value: int) -> sp.Integer:
         if value.bit_length() > self.limits.number_bits:
             raise ParseError(f"an integer of more than {self.limits.number_bits} bits is too large")
-        return sp.Integer(value)
+        return self.number(sp.Integer(value))
+
+    def number(self, value: sp.Number) -> sp.Number:
+        self.magnitudes.literal(value, str(value))
+        return value
 
     def int_argument(self, node: ast.AST) -> int:
         sign = 1
@@ -200,7 +211,7 @@ class _SreprReader:
                 self.refuse(f"{name} with {len(numbers)} arguments")
             if len(numbers) == 2 and numbers[1] == 0:
                 raise ParseError("Rational(p, 0) is not a number")
-            return sp.Rational(*numbers)
+            return self.number(sp.Rational(*numbers))
         if name not in _SREPR_CLASSES and name not in _SREPR_RELATIONS:
             self.refuse(f"a call of {name!r} (not a SymPy class symvib reads back)")
         args = [self.build(arg) for arg in node.args]
@@ -208,7 +219,9 @@ class _SreprReader:
             if len(args) != 2:
                 self.refuse(f"{name} with {len(args)} sides")
             return _SREPR_RELATIONS[name](*args, evaluate=False)
-        if name == "Pow" and len(args) == 2:
+        if len(args) not in _SREPR_ARITY.get(name, range(len(args) + 1)):
+            self.refuse(f"{name} with {len(args)} arguments")   # Pow(b, e, False): unevaluated
+        if name == "Pow":
             return self.power(*args)
         if name == "Derivative":
             order = sum(int(v[1]) if isinstance(v, sp.Tuple) and len(v) == 2
@@ -216,6 +229,7 @@ class _SreprReader:
             if order > self.limits.derivative_order:
                 raise ParseError(f"a derivative of order {order} is beyond the "
                                  f"{self.limits.derivative_order} accepted")
+        self.magnitudes.apply(_SREPR_CLASSES[name], args)
         try:
             return _SREPR_CLASSES[name](*args)
         except (TypeError, ValueError) as error:
@@ -223,6 +237,7 @@ class _SreprReader:
 
     def power(self, base: sp.Basic, exponent: sp.Basic) -> sp.Basic:
         _check_power(base, exponent, self.limits)
+        self.magnitudes.apply(sp.Pow, (base, exponent))
         return sp.Pow(base, exponent)
 
     def float(self, node: ast.Call) -> sp.Float:
@@ -243,4 +258,5 @@ class _SreprReader:
             precision = self.int_argument(item.value)
         if not 1 <= precision <= 4 * self.limits.number_bits:
             raise ParseError(f"a Float precision of {precision} bits is out of range")
+        self.magnitudes.literal(sp.Rational(digits), digits)     # as written, not as rounded
         return sp.Float(digits, precision=precision)
