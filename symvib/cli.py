@@ -16,11 +16,13 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
 import tempfile
 from collections.abc import Callable
+from decimal import Decimal, InvalidOperation
 from fractions import Fraction
 from importlib import metadata
 from pathlib import Path
@@ -49,14 +51,46 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
+#: A decimal (``0.01``, ``-2.5e-3``) or a fraction (``1/2``) on the command line.
+_NUMBER = re.compile(r"\s*(?P<decimal>[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*\Z"
+                     r"|\s*(?P<p>[-+]?\d+)\s*/\s*(?P<q>\d+)\s*\Z")
+#: Bounds on a number option: ``|value| <= 1e300``, ``>= 1e-300`` unless 0, at most
+#: 300 digits (those of ``parse``); beyond them ``Fraction`` builds huge integers.
+_MAGNITUDE = 300
+_DIGITS = 300
+
+
 def _number(text: str) -> Fraction:
-    """An exact number from a decimal or fraction literal (never ``eval``)."""
-    try:
-        return Fraction(text.strip())
-    except (ValueError, ZeroDivisionError):
-        raise argparse.ArgumentTypeError(
-            f"expected a number such as 0.01 or 1/2, got {text!r}"
-        ) from None
+    """An exact number from a decimal or fraction literal (never ``eval``), within bounds."""
+    match = _NUMBER.match(text)
+    if match is None:
+        raise argparse.ArgumentTypeError(f"expected a number such as 0.01 or 1/2, got {text!r}")
+    beyond = argparse.ArgumentTypeError(
+        f"the number {text.strip()[:30]} is beyond the bounds: numbers from "
+        f"1e-{_MAGNITUDE} to 1e{_MAGNITUDE} in size (and 0) are accepted")
+    parts = [match["decimal"]] if match["decimal"] else [match["p"], match["q"]]
+    for part in parts:
+        try:
+            digits = Decimal(part).as_tuple().digits
+        except InvalidOperation:            # an exponent past what decimal holds
+            raise beyond from None
+        if len(digits) > _DIGITS:
+            raise argparse.ArgumentTypeError(f"the number {text.strip()[:20]}... has "
+                                             f"{len(digits)} digits; at most {_DIGITS} are "
+                                             "accepted")
+    if match["decimal"]:
+        size = Decimal(match["decimal"]).copy_abs()     # no context: no Overflow
+        if not size:
+            return Fraction(0)
+        if not Decimal(f"1e-{_MAGNITUDE}") <= size <= Decimal(f"1e{_MAGNITUDE}"):
+            raise beyond
+        return Fraction(Decimal(match["decimal"]))
+    if int(match["q"]) == 0:
+        raise argparse.ArgumentTypeError(f"{text.strip()} divides by zero")
+    value = Fraction(int(match["p"]), int(match["q"]))
+    if value and not Fraction(1, 10**_MAGNITUDE) <= abs(value) <= 10**_MAGNITUDE:
+        raise beyond
+    return value
 
 
 def _version() -> str:
