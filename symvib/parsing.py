@@ -72,8 +72,9 @@ class Limits:
     nodes: int = 2000
     #: Depth of the syntax tree (a chain like a + b + c counts once).
     depth: int = 100
-    #: Digits of one number literal.
-    digits: int = 50
+    #: Digits of one number literal: as many as a number of ``number_bits`` has, so
+    #: that what :func:`parse` builds, printed, reads back.
+    digits: int = 300
     #: Decimal exponent of one literal (``1e-300`` .. ``1e300``).
     decimal_exponent: int = 300
     #: Magnitude of a numeric exponent's numerator and denominator.
@@ -86,9 +87,9 @@ class Limits:
     derivative_order: int = 4
     #: Characters of one name.
     name_length: int = 40
-    #: Decimal exponent of the largest magnitude of any number the formula holds or
-    #: computes, and of the smallest nonzero literal: ``exp(700)`` (about 1e304) and
-    #: ``1e-301`` are refused.
+    #: Decimal exponent of the largest and (negated) of the smallest size of a nonzero
+    #: number the formula holds or computes: ``exp(700)`` (about 1e304), ``exp(-700)``
+    #: and ``1e-301`` are refused, so that the reciprocal of a number read is read too.
     magnitude: int = 300
     #: Size of the real part of a constant argument of exp, sinh, cosh, tanh, coth,
     #: and of the imaginary part of one of sin, cos, tan, cot, sec, csc: ``exp(-10^5)``
@@ -498,7 +499,7 @@ _LATEX_DROPPED = {
 }
 _LATEX_OPS = {"cdot": "*", "times": "*", "ast": "*", "div": "/", "ne": "!=", "neq": "!=",
               "le": "<=", "leq": "<=", "leqslant": "<=", "ge": ">=", "geq": ">=",
-              "geqslant": ">=", "lt": "<", "gt": ">", "lvert": "|", "rvert": "|", "vert": "|",
+              "geqslant": ">=", "lt": "<", "gt": ">", "lvert": "left|", "rvert": "right|", "vert": "|",
               "lbrace": "(", "rbrace": ")", "prime": "'"}
 _LATEX_FUNCTIONS = {
     "sin", "cos", "tan", "cot", "sec", "csc", "sinh", "cosh", "tanh", "coth", "exp", "log",
@@ -543,6 +544,7 @@ def _latex_tokens(text: str, limits: Limits) -> list[_Tok]:
     tokens: list[_Tok] = []
     depth = 0
     drop_dot = False
+    side = None          # "left" or "right" just before: \left| opens, \right| closes
     for match in _LATEX_TOKEN.finditer(text):
         kind, value, pos = match.lastgroup, match.group(), match.start()
         if len(tokens) > limits.tokens:
@@ -550,15 +552,17 @@ def _latex_tokens(text: str, limits: Limits) -> list[_Tok]:
         if kind == "ws":
             continue
         if drop_dot and value == ".":
-            drop_dot = False
+            drop_dot = side = None
             continue
         drop_dot = False
+        sized, side, count = side, None, len(tokens)
         if kind == "text":
             tokens.append(_Tok("text", re.sub(r"[{}\s]", "", match.group("content")), pos))
         elif kind == "cmd":
             name = value[1:]
             if name in _LATEX_DROPPED:
                 drop_dot = name in ("left", "right") or name.startswith(("big", "Big"))
+                side = name if name in ("left", "right") else None
             elif name in _LATEX_OPS:
                 tokens.append(_Tok("op", _LATEX_OPS[name], pos))
             elif name in _LATEX_REFUSED:
@@ -597,6 +601,8 @@ def _latex_tokens(text: str, limits: Limits) -> list[_Tok]:
             tokens.append(_Tok("op", value, pos))
         else:
             raise ParseError(f"unexpected character {value!r} at position {pos}")
+        if sized and len(tokens) == count + 1 and tokens[-1][:2] == ("op", "|"):
+            tokens[-1] = _Tok("op", f"{sized}|", tokens[-1].pos)     # nests: |\left|x\right||
     return _merge_relations(tokens) + [_Tok("end", "", len(text))]
 
 
@@ -765,7 +771,7 @@ class _LatexParser:
                 return functions
             return True
         if tok.kind == "op":
-            return tok.value in "([{" or (tok.value == "|" and not self.in_abs)
+            return tok.value in ("(", "[", "{", "left|") or (tok.value == "|" and not self.in_abs)
         return False
 
     def parse_factor(self) -> ast.AST:
@@ -783,6 +789,16 @@ class _LatexParser:
                  and isinstance(base, ast.Name) and base.id == "e")
         if euler or (start.kind == "text" and start.value == "e"):
             return _call("exp", exponent)
+        if isinstance(base, ast.Name) and self.at("{") and self.peek(1).kind == "op" \
+                and self.peek(1).value == "(":             # SymPy prints x(t)**2 as
+            save = self.i                                  # x^{2}{\left(t \right)}
+            self.take()
+            args = self.parse_arguments()
+            if self.at("}"):
+                self.take()
+                base = ast.Call(func=base, args=args, keywords=[])
+            else:
+                self.i = save
         return _binop(base, ast.Pow(), exponent)
 
     def parse_script(self) -> ast.AST:
@@ -809,6 +825,13 @@ class _LatexParser:
             closing = {"(": ")", "[": "]", "{": "}"}.get(tok.value)
             if closing:
                 return self.parse_group(closing)
+            if tok.value == "left|":
+                self.take()
+                outer, self.in_abs = self.in_abs, 0
+                node = self.parse_expr()
+                self.in_abs = outer
+                self.expect("right|")
+                return _call("Abs", node)
             if tok.value == "|" and not self.in_abs:
                 self.take()
                 self.in_abs += 1
@@ -1181,7 +1204,7 @@ class _Builder:
                 base, _ = _decode(node.func.id)
                 args = node.args
                 at_instant = len(args) == 1 and (_is_time(args[0], self.time)
-                                                 or isinstance(args[0], ast.Constant))
+                                                 or _is_numeral(args[0]))
                 if at_instant and base not in _FUNCTIONS and base not in _SPECIAL:
                     implied.add(base)
                 if base in ("diff", "Derivative") and args and isinstance(args[0], ast.Name):
@@ -1241,11 +1264,17 @@ class _Builder:
     def binop(self, node: ast.BinOp) -> sp.Expr:
         kind = _chain(node.op)
         if not kind:                                   # Pow
+            if isinstance(node.left, ast.Call) and self.is_product(node.left):
+                factor, group = node.left.func.id, node.left.args[0]    # m(g + a)^2
+                return self.checked(self.name(factor)
+                                    * self.power(self.expr(group), self.expr(node.right)))
             return self.power(self.expr(node.left), self.expr(node.right))
         operands = []
         while isinstance(node, ast.BinOp) and _chain(node.op) == kind:
             operands.append((node.op, node.right))
             node = node.left
+        if kind == "*":          # a/(b c) is a b^-1 c^-1: no b*(c + d) distributed first
+            operands = [pair for op, right in operands for pair in _factors(right, op)]
         result = [self.expr(node)]
         for op, right in reversed(operands):
             value = self.expr(right)
@@ -1348,10 +1377,17 @@ class _Builder:
             if argument.is_number or self.is_instant(argument):     # x(0), x'(t_1)
                 return value.subs(self.time, argument)
             return self.checked(value * argument)                    # \ddot{x} (M - m)
-        if (base in self.table or _SYMBOL_LIKE.match(base)) and len(node.args) == 1:
+        if self.is_product(node):
             return self.checked(self.name(raw) * self.expr(node.args[0]))   # m(g + a)
         known = ", ".join(sorted(set(_FUNCTIONS) | {"diff"}))
         raise ParseError(f"{base}() is not a known function; the known ones are {known}")
+
+    def is_product(self, node: ast.Call) -> bool:
+        """Whether a call ``m(g + a)`` is a product: a symbol's name, not a coordinate's."""
+        base, order = _decode(node.func.id)
+        return (not order and len(node.args) == 1 and base not in self.coordinates
+                and base not in _SPECIAL and (base in self.table or (
+                    base not in _FUNCTIONS and _SYMBOL_LIKE.match(base) is not None)))
 
     def is_instant(self, value: sp.Expr) -> bool:
         """Whether ``value`` names an instant, like t_0 or t_1."""
@@ -1424,6 +1460,22 @@ def _decode(raw: str) -> tuple[str, int]:
     return match.group("base"), int(match.group("order") or 0)
 
 
+def _factors(node: ast.AST, op: ast.operator) -> list[tuple[ast.operator, ast.AST]]:
+    """The factors of ``op node`` in a product, right to left: ``/ (b*c)`` is ``/ c, / b``."""
+    if not (isinstance(node, ast.BinOp) and _chain(node.op) == "*"):
+        return [(op, node)]
+    inverse = isinstance(op, ast.Div)
+    right_op = node.op if not inverse else (ast.Mult() if isinstance(node.op, ast.Div)
+                                            else ast.Div())
+    return _factors(node.right, right_op) + _factors(node.left, op)
+
+
+def _is_numeral(node: ast.AST) -> bool:
+    """Whether ``node`` is a number written with digits and arithmetic: 0, 1/2, -0.5."""
+    return all(isinstance(part, (ast.Constant, ast.BinOp, ast.UnaryOp, ast.operator,
+                                 ast.unaryop)) for part in ast.walk(node))
+
+
 def _is_time(node: ast.AST, time: sp.Symbol) -> bool:
     return isinstance(node, ast.Name) and node.id == time.name
 
@@ -1462,14 +1514,17 @@ class _Magnitudes:
     asks for the 4.3 million digits of ``exp(10**7)`` and hangs, ``sign(sin(exp(1e300)))``
     overflows mpmath's recursion. Each operation is therefore first applied to 128-bit
     mpmath estimates of its constant arguments, and refused when an argument or the
-    result is beyond :class:`Limits` (``magnitude``, ``exponent``, ``function_argument``).
-    The estimates are exact enough to refuse what is plainly huge; a number that cancels
-    to a small one (``10^300 - 10^300``) may read as anything up to 2^-128 of its terms.
+    result is beyond :class:`Limits` (``magnitude``, ``exponent``, ``function_argument``;
+    the last keeps the estimates themselves cheap). The estimates are exact enough to
+    refuse what is plainly huge or tiny; a difference that cancels (``sqrt(2)**2 - 2``)
+    may read as anything up to 2^-128 of its terms, so a cancelling difference of numbers
+    below 1e-260 may be refused although SymPy would make it 0.
     """
 
     def __init__(self, limits: Limits) -> None:
         self.limits = limits
         self.largest = _MP.mpf(10) ** limits.magnitude
+        self.smallest = 1 / self.largest
         self.values: dict[sp.Basic, object] = {}
 
     def value(self, expr: sp.Basic):
@@ -1501,9 +1556,10 @@ class _Magnitudes:
             return None                    # an undefined value: SymPy makes it zoo or nan
         if result is None or not _MP.isfinite(result):
             return None
-        if abs(result) > self.largest:
-            raise ParseError(f"{_shown(func, args)} is about {_about(result)}; numbers up to "
-                             f"1e{self.limits.magnitude} in size are accepted")
+        if result and not self.smallest <= abs(result) <= self.largest:
+            raise ParseError(f"{_shown(func, args)} is about {_about(result)}; numbers from "
+                             f"1e-{self.limits.magnitude} to 1e{self.limits.magnitude} in "
+                             "size (and 0) are accepted")
         return result
 
     def bound_argument(self, func, args, part: str, value) -> None:

@@ -426,7 +426,7 @@ HOSTILE_SIZES = [
     ("x**(10**9)", "exponent 1000000000 is too large"),
     (r"x^{10^{9}}", "exponent 1000000000 is too large"),
     ("1e999999999", "decimal exponent beyond"),
-    ("9" * 100, "has 100 digits"),
+    ("9" * 400, "has 400 digits"),
     ("(2**100)**100", "more than 1000 bits"),
     (" * ".join(["9" * 50] * 7), "number of more than 1000 bits came out"),
     ("+".join(["x"] * 100_000), "199999 characters long"),
@@ -460,7 +460,7 @@ def test_hostile_sizes_are_refused_quickly(text, match):
 
 
 @pytest.mark.parametrize("text", [
-    "x" * 5000, "(" * 500 + "x" + ")" * 500, "9" * 100, "1e999999999", "+".join(["x"] * 700),
+    "x" * 5000, "(" * 500 + "x" + ")" * 500, "9" * 400, "1e999999999", "+".join(["x"] * 700),
     "{" * 500 + "x" + "}" * 500, r"\frac{" * 45 + "x", "x" * 3999, "\\alpha" * 1300,
 ])
 def test_size_bounds_are_checked_before_any_parsing(text, monkeypatch):
