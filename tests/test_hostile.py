@@ -1,0 +1,238 @@
+"""Hostile and extreme input, bounded in the calling process (issue 18).
+
+Each input of the issue is a regression case: it once hung for minutes, or
+ended in a bare RecursionError, OverflowError or ValueError, because the
+bounds held only in the checker's worker. Now it is a ParseError (or one line
+on stderr and exit 2 from the command) naming the bound and the value, well
+within :data:`SECONDS`.
+"""
+
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from fractions import Fraction
+
+import pytest
+import sympy as sp
+
+from symvib.cli import _number, main
+from symvib.errors import ParseError
+from symvib.parsing import Limits, _Builder, parse
+from symvib.srepr import _SreprReader, from_srepr
+
+#: Seconds any refusal may take (it takes milliseconds).
+SECONDS = 5.0
+a, b, m = sp.symbols("a b m")
+
+
+def _refused(call, text, match):
+    started = time.monotonic()
+    with pytest.raises(ParseError, match=match):
+        call(text)
+    assert time.monotonic() - started < SECONDS
+
+
+EXP_OF_1E300 = r"the argument of exp\(1000000000000.*real part of about 1\.0e\+300; at most 10000"
+
+
+@pytest.mark.parametrize(("text", "match"), [
+    # hung for minutes: SymPy evaluated exp(10^7) to decide the sign
+    ("Abs(sin(exp(10000000)))",
+     r"the argument of exp\(10000000\) has a real part of about 1\.0e\+7; at most 10000 in size"),
+    ("Abs(sin(exp(exp(15))))", r"the argument of exp\(exp\(15\)\) has a real part of about 3\.3e\+6"),
+    (r"\left|\sin{\left(e^{10000000} \right)}\right|", r"real part of about 1\.0e\+7"),
+    # bare RecursionError
+    ("sign(sin(exp(1e300)))", EXP_OF_1E300),
+    ("Abs(sin(exp(1e300)))", EXP_OF_1E300),
+    ("log(sin(exp(1e300)))", EXP_OF_1E300),
+    ("atan2(sin(exp(1e300)), 1)", EXP_OF_1E300),
+    ("acosh(sin(exp(1e300)))", EXP_OF_1E300),
+    # bare OverflowError
+    ("Abs(sin(exp(exp(exp(10)))))", r"exp\(exp\(10\)\) has a real part of about 2\.2e\+4"),
+    # the other bounds of the estimates
+    ("exp(700)", r"exp\(700\) is about 1\.0e\+304; numbers from 1e-300 to 1e300 in size \(and 0\)"),
+    ("exp(-700)", r"exp\(-700\) is about 9\.9e-305; numbers from 1e-300 to 1e300"),
+    ("1/exp(-10000)", r"exp\(-10000\) is about 1\.1e-4343"),
+    ("exp(-100000)", r"exp\(-100000\) has a real part of about -1\.0e\+5"),
+    ("cosh(20000)", r"cosh\(20000\) has a real part of about 2\.0e\+4"),
+    ("sin(100000*sqrt(-1))", r"sin\(100000\*I\) has an imaginary part of about 1\.0e\+5"),
+    ("x^(exp(15))", r"the exponent of Pow\(x, exp\(15\)\) is about 3\.3e\+6; at most 1000"),
+    ("2^(pi*10^4)", r"the exponent of Pow\(2, 10000\*pi\) is about 3\.1e\+4"),
+    ("99999e300", r"the number 99999e300 is above 1e300 in size; numbers from 1e-300 to 1e300"),
+    ("0.001e-299", r"the number 0.001e-299 is below 1e-300 in size"),
+    ("1e-301", r"decimal exponent beyond ±300"),
+])
+def test_hostile_formulas_are_refused_in_the_calling_process(text, match):
+    _refused(parse, text, match)
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("exp(-690)", sp.exp(-690)),
+    ("sin(1e300)", sp.sin(sp.Integer(10)**300)),
+    ("Abs(sin(exp(9)))", sp.Abs(sp.sin(sp.exp(9)))),
+    ("exp(690)", sp.exp(690)),
+    ("1e300 - 1", sp.Integer(10)**300 - 1),
+    ("3*1e-300", sp.Rational(3, 10**300)),
+    ("sin(100*sqrt(-1))", sp.I * sp.sinh(100)),
+    ("x^(exp(6))", sp.Symbol("x")**sp.exp(6)),
+    ("9" * 300, sp.Integer("9" * 300)),
+])
+def test_numbers_at_the_bounds_are_read(text, expected):
+    started = time.monotonic()
+    assert parse(text) == expected
+    assert time.monotonic() - started < SECONDS
+
+
+@pytest.mark.parametrize("crash", [RecursionError, OverflowError, MemoryError, ValueError,
+                                   ZeroDivisionError, TypeError])
+def test_no_bare_exception_escapes_parse(crash, monkeypatch):
+    def build(self, node):
+        raise crash("deep inside SymPy")
+    monkeypatch.setattr(_Builder, "build_root", build)
+    with pytest.raises(ParseError, match=rf"cannot read 'x \+ 1': it is beyond what can be "
+                                         rf"evaluated safely \({crash.__name__}: deep inside"):
+        parse("x + 1")
+
+
+@pytest.mark.parametrize("crash", [RecursionError, OverflowError, MemoryError, ValueError])
+def test_no_bare_exception_escapes_from_srepr(crash, monkeypatch):
+    def build(self, node):
+        raise crash("deep inside SymPy")
+    monkeypatch.setattr(_SreprReader, "build", build)
+    with pytest.raises(ParseError, match=rf"it is beyond what can be evaluated safely "
+                                         rf"\({crash.__name__}: deep inside SymPy\)"):
+        from_srepr("Integer(1)")
+
+
+def test_the_bounds_hold_off_the_main_thread():
+    """No signal is involved: a worker thread is refused as quickly as the main one."""
+    with ThreadPoolExecutor(1) as pool:
+        future = pool.submit(lambda: (threading.current_thread() is threading.main_thread(),
+                                      pytest.raises(ParseError, parse, "Abs(sin(exp(exp(15))))")))
+        on_main, refused = future.result(timeout=SECONDS)
+    assert not on_main
+    assert refused.match("real part of about 3.3e")
+
+
+def test_building_is_bounded_in_time():
+    with pytest.raises(ParseError, match=r"building the formula took more than -1.0 s"):
+        parse("a + b", limits=Limits(seconds=-1.0))
+
+
+def test_a_smaller_function_argument_bound():
+    assert parse("exp(-50)") == sp.exp(-50)
+    with pytest.raises(ParseError, match=r"exp\(-50\) has a real part of about -5\.0e\+1; at most 10 "):
+        parse("exp(-50)", limits=Limits(function_argument=10))
+
+
+# --------------------------------------------------------------------------- LaTeX
+
+@pytest.mark.parametrize(("latex", "text"), [
+    (r"a - -\left(b\right)", "a - -(b)"),
+    (r"a + -b", "a + -b"),
+    (r"a - + - b", "a - + - b"),
+    (r"m - -\frac{a}{b}", "m - -(a/b)"),
+])
+def test_latex_reads_a_double_sign_as_plain_text_does(latex, text):
+    assert parse(latex, latex=True) == parse(text) == sp.sympify(text.replace("(b)", "b"))
+
+
+@pytest.mark.parametrize(("latex", "expected"), [
+    (r"\left|\left|a\right| - b\right|", sp.Abs(sp.Abs(a) - b)),
+    (r"\left|a - \left|b\right|\right|", sp.Abs(a - sp.Abs(b))),
+    (r"\lvert a \rvert + |b|", sp.Abs(a) + sp.Abs(b)),
+    (r"|a| |b|", sp.Abs(a) * sp.Abs(b)),
+])
+def test_latex_nests_sized_absolute_values(latex, expected):
+    """``\\left|`` opens and ``\\right|`` closes, as SymPy prints Abs(Abs(a) - b)."""
+    assert parse(latex, latex=True) == expected
+    assert parse(sp.latex(expected)) == expected
+
+
+def test_a_coordinate_at_a_fraction_reads_back_from_latex():
+    """m(0.5) is m at 1/2; SymPy prints it m{\\left(\\frac{1}{2} \\right)} (found by fuzzing)."""
+    value = parse("m (0.5)")
+    assert value == sp.Function("m")(sp.Rational(1, 2))
+    assert parse(sp.latex(value)) == value == parse("m(1/2)")
+
+
+def test_what_parse_builds_reads_back_as_text_and_latex():
+    """A 51-digit rational once came out of -0.5^163 and was refused on the way back in."""
+    value = parse("-0.5^163+(9)")
+    assert value == 9 - sp.Rational(1, 2**163)
+    assert parse(sp.latex(value)) == parse(str(value)) == value
+
+
+# --------------------------------------------------------------------------- from_srepr
+
+@pytest.mark.parametrize(("text", "match"), [
+    # an unevaluated Pow(2, 10**9) that hung on .doit(), on e + 1 and inside check
+    ("Pow(Integer(2), Integer(1000000000), Integer(0))", r"Pow with 3 arguments"),
+    ("Pow(Integer(2), Integer(1000000000), false)", r"Pow with 3 arguments"),
+    ("sqrt(Integer(2), false)", r"sqrt with 2 arguments"),
+    ("Abs(sin(exp(Integer(10000000))))", r"exp\(10000000\) has a real part of about 1\.0e\+7"),
+    ("sign(sin(exp(Float('1e300'))))", r"real part of about 1\.0e\+300"),
+    ("Heaviside(sin(exp(Integer(100000))))", r"real part of about 1\.0e\+5"),
+    ("Pow(Symbol('x'), exp(Integer(15)))", r"the exponent of Pow\(x, exp\(15\)\) is about 3\.3e\+6"),
+    ("exp(Integer(700))", r"exp\(700\) is about 1\.0e\+304"),
+    ("Rational(1, " + str(10**301) + ")", r"the number 1" + "0" * 29 + " is above 1e300"),
+    ("Float('0.0001e-300')", r"the number 0.0001e-300 is below 1e-300 in size"),
+    ("Pow(Add(Symbol('x'), Symbol('y'), Symbol('z')), Integer(1000))",
+     r"expanding the formula would give more than 100000 terms"),
+])
+def test_hostile_srepr_is_refused_in_the_calling_process(text, match):
+    _refused(from_srepr, text, match)
+
+
+@pytest.mark.parametrize("obj", [
+    sp.Integer(10)**300, sp.Rational(1, 10**300), sp.Float("1e300"), sp.Float("-1.5e-300"),
+    sp.exp(-690), sp.sin(sp.Integer(10)**300), sp.Abs(sp.sin(sp.exp(9))),
+    sp.Pow(sp.Symbol("x"), sp.exp(6)),
+])
+def test_srepr_at_the_bounds_reads_back(obj):
+    assert from_srepr(sp.srepr(obj)) == obj
+
+
+# --------------------------------------------------------------------------- the command
+
+@pytest.mark.parametrize(("argv", "match"), [
+    (["derive", "--v0", "1e99999"], "argument --v0: the number 1e99999 is beyond the bounds"),
+    (["derive", "--x0", "1e-9999999"], "argument --x0: the number 1e-9999999 is beyond"),
+    (["derive", "--v0", "1e999999999"], "argument --v0: the number 1e999999999 is beyond"),
+    (["derive", "--v0", "1e9999999999999999999999"], "the number 1e99999999999999999999"),
+    (["plot", "free", "--zeta", "1e9999999"], "argument --zeta: the number 1e9999999 is beyond"),
+    (["derive", "--x0", "9" * 301], "has 301 digits; at most 300 are accepted"),
+    (["derive", "--x0", "1/" + "1" + "0" * 301], "has 302 digits; at most 300"),
+    (["derive", "--x0", "1/" + "1" + "0" * 299 + "1"], "the number 1/1000"),
+    (["derive", "--x0", "1/0"], "argument --x0: 1/0 divides by zero"),
+    (["derive", "--x0", "0x10"], "expected a number such as 0.01 or 1/2, got '0x10'"),
+])
+def test_number_options_are_bounded(argv, match, capsys):
+    started = time.monotonic()
+    with pytest.raises(SystemExit) as exit_:
+        main(argv)
+    assert exit_.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert match in err
+    assert time.monotonic() - started < SECONDS
+
+
+@pytest.mark.parametrize(("text", "value"), [
+    ("1e300", Fraction(10**300)), ("-1e-300", Fraction(-1, 10**300)), ("0e999999999", 0),
+    (" 1/3 ", Fraction(1, 3)), ("0.25", Fraction(1, 4)), ("-2.5e-3", Fraction(-1, 400)),
+    ("9" * 300, Fraction(int("9" * 300))),
+])
+def test_number_options_at_the_bounds(text, value):
+    assert _number(text) == value
+
+
+def test_check_refuses_a_hostile_candidate_before_the_worker(capsys):
+    """It was killed after 60 s with no output: the candidate is read in the calling process."""
+    started = time.monotonic()
+    status = main(["check", "Abs(sin(exp(exp(15))))", "x", "--timeout", "1"])
+    err = capsys.readouterr().err
+    assert status == 2
+    assert err == ("symvib: error: the argument of exp(exp(15)) has a real part of about "
+                   "3.3e+6; at most 10000 in size is accepted\n")
+    assert time.monotonic() - started < SECONDS
