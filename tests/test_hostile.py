@@ -7,6 +7,7 @@ on stderr and exit 2 from the command) naming the bound and the value, well
 within :data:`SECONDS`.
 """
 
+import re
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -39,7 +40,8 @@ EXP_OF_1E300 = r"the argument of exp\(1000000000000.*real part of about 1\.0e\+3
     # hung for minutes: SymPy evaluated exp(10^7) to decide the sign
     ("Abs(sin(exp(10000000)))",
      r"the argument of exp\(10000000\) has a real part of about 1\.0e\+7; at most 10000 in size"),
-    ("Abs(sin(exp(exp(15))))", r"the argument of exp\(exp\(15\)\) has a real part of about 3\.3e\+6"),
+    ("Abs(sin(exp(exp(15))))",
+     r"the argument of exp\(exp\(15\)\) has a real part of about 3\.3e\+6"),
     (r"\left|\sin{\left(e^{10000000} \right)}\right|", r"real part of about 1\.0e\+7"),
     # bare RecursionError
     ("sign(sin(exp(1e300)))", EXP_OF_1E300),
@@ -85,23 +87,19 @@ def test_numbers_at_the_bounds_are_read(text, expected):
 
 @pytest.mark.parametrize("crash", [RecursionError, OverflowError, MemoryError, ValueError,
                                    ZeroDivisionError, TypeError])
-def test_no_bare_exception_escapes_parse(crash, monkeypatch):
+@pytest.mark.parametrize(("reader", "method", "call", "text"), [
+    (_Builder, "build_root", parse, "x + 1"),
+    (_SreprReader, "build", from_srepr, "Integer(1)"),
+])
+def test_no_bare_exception_escapes(crash, reader, method, call, text, monkeypatch):
+    """A crash inside SymPy on hostile input is a ParseError naming it, never bare."""
     def build(self, node):
         raise crash("deep inside SymPy")
-    monkeypatch.setattr(_Builder, "build_root", build)
-    with pytest.raises(ParseError, match=rf"cannot read 'x \+ 1': it is beyond what can be "
-                                         rf"evaluated safely \({crash.__name__}: deep inside"):
-        parse("x + 1")
-
-
-@pytest.mark.parametrize("crash", [RecursionError, OverflowError, MemoryError, ValueError])
-def test_no_bare_exception_escapes_from_srepr(crash, monkeypatch):
-    def build(self, node):
-        raise crash("deep inside SymPy")
-    monkeypatch.setattr(_SreprReader, "build", build)
-    with pytest.raises(ParseError, match=rf"it is beyond what can be evaluated safely "
-                                         rf"\({crash.__name__}: deep inside SymPy\)"):
-        from_srepr("Integer(1)")
+    monkeypatch.setattr(reader, method, build)
+    with pytest.raises(ParseError, match=rf"cannot read {re.escape(repr(text))}: it is beyond "
+                                         rf"what can be evaluated safely \({crash.__name__}: "
+                                         "deep inside SymPy\\)"):
+        call(text)
 
 
 def test_the_bounds_hold_off_the_main_thread():
@@ -121,7 +119,8 @@ def test_building_is_bounded_in_time():
 
 def test_a_smaller_function_argument_bound():
     assert parse("exp(-50)") == sp.exp(-50)
-    with pytest.raises(ParseError, match=r"exp\(-50\) has a real part of about -5\.0e\+1; at most 10 "):
+    with pytest.raises(ParseError, match=r"exp\(-50\) has a real part of about -5\.0e\+1; "
+                                         "at most 10 in size"):
         parse("exp(-50)", limits=Limits(function_argument=10))
 
 
@@ -173,7 +172,8 @@ def test_what_parse_builds_reads_back_as_text_and_latex():
     ("Abs(sin(exp(Integer(10000000))))", r"exp\(10000000\) has a real part of about 1\.0e\+7"),
     ("sign(sin(exp(Float('1e300'))))", r"real part of about 1\.0e\+300"),
     ("Heaviside(sin(exp(Integer(100000))))", r"real part of about 1\.0e\+5"),
-    ("Pow(Symbol('x'), exp(Integer(15)))", r"the exponent of Pow\(x, exp\(15\)\) is about 3\.3e\+6"),
+    ("Pow(Symbol('x'), exp(Integer(15)))",
+     r"the exponent of Pow\(x, exp\(15\)\) is about 3\.3e\+6"),
     ("exp(Integer(700))", r"exp\(700\) is about 1\.0e\+304"),
     ("Rational(1, " + str(10**301) + ")", r"the number 1" + "0" * 29 + " is above 1e300"),
     ("Float('0.0001e-300')", r"the number 0.0001e-300 is below 1e-300 in size"),
