@@ -20,7 +20,17 @@ SymPy equation. Nothing of the text is ever executed: SymPy's ``sympify`` and
 4. *builder*: SymPy objects are built directly from the tree, with each power
    and each number checked before SymPy computes it, and the result checked so
    that nothing in it can hang later in an obvious way (huge powers, products
-   that expand to millions of terms).
+   that expand to millions of terms). SymPy evaluates as it builds, and decides
+   the sign of ``Abs(sin(exp(10**7)))`` by computing millions of digits; so each
+   power and function is first applied to low-precision estimates of its
+   constant arguments (:class:`_Magnitudes`) and refused past the size bounds
+   of :class:`Limits`. These bounds hold in any thread and need no signal:
+   a ``SIGALRM`` budget works only on the main thread, interrupts only between
+   bytecodes, and may be swallowed by SymPy's own ``except Exception``; and
+   :mod:`symvib.checking`, which holds the budget, imports this module. Building
+   is also bounded by ``Limits.seconds``, checked between nodes. Whatever Python
+   or SymPy still raises on hostile input (``RecursionError``, ``OverflowError``,
+   ...) is reported as a :class:`~symvib.errors.ParseError`.
 
 Why not SymPy's own LaTeX parser: ``parse_latex(..., backend="lark")`` (SymPy
 1.14) evaluates while it builds, so ``9^{9^{9}}`` hangs inside it before any
@@ -1495,6 +1505,7 @@ _MPMATH = {
     sp.log: lambda x, base=None: _MP.log(x) if base is None else _MP.log(x) / _MP.log(base),
     sp.Abs: abs,
     sp.conjugate: _MP.conj,
+    sp.sqrt: _MP.sqrt,
     sp.ceiling: _MP.ceil,
     sp.sign: lambda x: x / abs(x) if x else _MP.mpf(0),
     sp.atan2: lambda y, x: _MP.atan2(y, x) if _real(y) and _real(x) else None,

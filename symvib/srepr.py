@@ -59,7 +59,10 @@ def from_srepr(text: str, *, limits: Limits | None = None) -> sp.Basic:
     the constants ``pi``, ``E``, ``I``, ``oo``. Anything else -- attribute
     access, other names, lambdas, subscripts -- raises a :class:`ParseError`
     naming it; numbers, powers and derivative orders are bounded as in
-    :func:`parse`.
+    :func:`parse`, and every class is applied to estimates of its constant
+    arguments before SymPy evaluates it, so ``Abs(sin(exp(Integer(10**7))))``
+    is refused at once. ``Pow`` takes exactly two arguments: a third,
+    ``evaluate=False``, would skip the bounds.
 
     Parameters
     ----------
