@@ -20,7 +20,17 @@ SymPy equation. Nothing of the text is ever executed: SymPy's ``sympify`` and
 4. *builder*: SymPy objects are built directly from the tree, with each power
    and each number checked before SymPy computes it, and the result checked so
    that nothing in it can hang later in an obvious way (huge powers, products
-   that expand to millions of terms).
+   that expand to millions of terms). SymPy evaluates as it builds, and decides
+   the sign of ``Abs(sin(exp(10**7)))`` by computing millions of digits; so each
+   power and function is first applied to low-precision estimates of its
+   constant arguments (:class:`_Magnitudes`) and refused past the size bounds
+   of :class:`Limits`. These bounds hold in any thread and need no signal:
+   a ``SIGALRM`` budget works only on the main thread, interrupts only between
+   bytecodes, and may be swallowed by SymPy's own ``except Exception``; and
+   :mod:`symvib.checking`, which holds the budget, imports this module. Building
+   is also bounded by ``Limits.seconds``, checked between nodes. Whatever Python
+   or SymPy still raises on hostile input (``RecursionError``, ``OverflowError``,
+   ...) is reported as a :class:`~symvib.errors.ParseError`.
 
 Why not SymPy's own LaTeX parser: ``parse_latex(..., backend="lark")`` (SymPy
 1.14) evaluates while it builds, so ``9^{9^{9}}`` hangs inside it before any
@@ -36,16 +46,19 @@ tokens. The ANTLR backend needs antlr4 4.11 exactly.
 from __future__ import annotations
 
 import ast
+import contextlib
 import keyword
 import math
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from time import monotonic
 from typing import NamedTuple
 
+import mpmath
 import sympy as sp
 
-from .errors import ParseError, SymvibTypeError
+from .errors import ParseError, SymvibError, SymvibTypeError
 from .symbols import omega, omega_d, omega_n, r, s, t, zeta
 
 __all__ = ["parse", "Limits"]
@@ -69,8 +82,9 @@ class Limits:
     nodes: int = 2000
     #: Depth of the syntax tree (a chain like a + b + c counts once).
     depth: int = 100
-    #: Digits of one number literal.
-    digits: int = 50
+    #: Digits of one number literal: as many as a number of ``number_bits`` has, so
+    #: that what :func:`parse` builds, printed, reads back.
+    digits: int = 300
     #: Decimal exponent of one literal (``1e-300`` .. ``1e300``).
     decimal_exponent: int = 300
     #: Magnitude of a numeric exponent's numerator and denominator.
@@ -83,6 +97,16 @@ class Limits:
     derivative_order: int = 4
     #: Characters of one name.
     name_length: int = 40
+    #: Decimal exponent of the largest and (negated) of the smallest size of a nonzero
+    #: number the formula holds or computes: ``exp(700)`` (about 1e304), ``exp(-700)``
+    #: and ``1e-301`` are refused, so that the reciprocal of a number read is read too.
+    magnitude: int = 300
+    #: Size of the real part of a constant argument of exp, sinh, cosh, tanh, coth,
+    #: and of the imaginary part of one of sin, cos, tan, cot, sec, csc: ``exp(-10^5)``
+    #: and ``sin(10^5 i)`` are refused.
+    function_argument: int = 10_000
+    #: Seconds that building the SymPy objects may take, checked between nodes.
+    seconds: float = 3.0
 
 
 #: Names are ASCII letters and digits, optionally with ``_subscripts``:
@@ -241,13 +265,33 @@ def parse(
                               f"got {imaginary_unit!r}")
     if latex is None:
         latex = any(mark in text for mark in "\\{}$")
-    tree = _latex_tree(text, limits) if latex else _text_tree(text, limits)
-    _check_tree(tree, limits)
-    builder = _Builder(table, coordinates, time, imaginary_unit, limits)
-    builder.infer_coordinates(tree)
-    result = builder.build_root(tree.body)
-    _check_result(result, limits)
+    with _boundary(text):
+        tree = _latex_tree(text, limits) if latex else _text_tree(text, limits)
+        _check_tree(tree, limits)
+        builder = _Builder(table, coordinates, time, imaginary_unit, limits)
+        builder.infer_coordinates(tree)
+        result = builder.build_root(tree.body)
+        _check_result(result, limits)
     return result
+
+
+#: What SymPy or Python may raise on input past what they handle; :func:`_boundary`
+#: reports these as a :class:`ParseError`.
+_CRASHES = (RecursionError, MemoryError, ArithmeticError, ValueError, TypeError)
+
+
+@contextlib.contextmanager
+def _boundary(text: str):
+    """Report a crash of SymPy or Python on hostile input as a ParseError naming it."""
+    try:
+        yield
+    except SymvibError:
+        raise
+    except _CRASHES as error:
+        detail = " ".join(str(error).split())[:100]
+        raise ParseError(f"cannot read {text[:60]!r}{'...' * (len(text) > 60)}: it is beyond "
+                         f"what can be evaluated safely ({type(error).__name__}: {detail})"
+                         ) from None
 
 
 # --------------------------------------------------------------------------- options
@@ -465,7 +509,7 @@ _LATEX_DROPPED = {
 }
 _LATEX_OPS = {"cdot": "*", "times": "*", "ast": "*", "div": "/", "ne": "!=", "neq": "!=",
               "le": "<=", "leq": "<=", "leqslant": "<=", "ge": ">=", "geq": ">=",
-              "geqslant": ">=", "lt": "<", "gt": ">", "lvert": "|", "rvert": "|", "vert": "|",
+              "geqslant": ">=", "lt": "<", "gt": ">", "lvert": "left|", "rvert": "right|", "vert": "|",
               "lbrace": "(", "rbrace": ")", "prime": "'"}
 _LATEX_FUNCTIONS = {
     "sin", "cos", "tan", "cot", "sec", "csc", "sinh", "cosh", "tanh", "coth", "exp", "log",
@@ -510,6 +554,7 @@ def _latex_tokens(text: str, limits: Limits) -> list[_Tok]:
     tokens: list[_Tok] = []
     depth = 0
     drop_dot = False
+    side = None          # "left" or "right" just before: \left| opens, \right| closes
     for match in _LATEX_TOKEN.finditer(text):
         kind, value, pos = match.lastgroup, match.group(), match.start()
         if len(tokens) > limits.tokens:
@@ -517,15 +562,17 @@ def _latex_tokens(text: str, limits: Limits) -> list[_Tok]:
         if kind == "ws":
             continue
         if drop_dot and value == ".":
-            drop_dot = False
+            drop_dot = side = None
             continue
         drop_dot = False
+        sized, side, count = side, None, len(tokens)
         if kind == "text":
             tokens.append(_Tok("text", re.sub(r"[{}\s]", "", match.group("content")), pos))
         elif kind == "cmd":
             name = value[1:]
             if name in _LATEX_DROPPED:
                 drop_dot = name in ("left", "right") or name.startswith(("big", "Big"))
+                side = name if name in ("left", "right") else None
             elif name in _LATEX_OPS:
                 tokens.append(_Tok("op", _LATEX_OPS[name], pos))
             elif name in _LATEX_REFUSED:
@@ -564,6 +611,8 @@ def _latex_tokens(text: str, limits: Limits) -> list[_Tok]:
             tokens.append(_Tok("op", value, pos))
         else:
             raise ParseError(f"unexpected character {value!r} at position {pos}")
+        if sized and len(tokens) == count + 1 and tokens[-1][:2] == ("op", "|"):
+            tokens[-1] = _Tok("op", f"{sized}|", tokens[-1].pos)     # nests: |\left|x\right||
     return _merge_relations(tokens) + [_Tok("end", "", len(text))]
 
 
@@ -692,7 +741,12 @@ class _LatexParser:
             node = ast.UnaryOp(op=ast.USub(), operand=node)
         while self.peek().kind == "op" and self.peek().value in "+-":
             op = ast.Add() if self.take().value == "+" else ast.Sub()
-            node = _binop(node, op, self.parse_term())
+            negative = False                      # a - -b, a + -b, as plain text reads them
+            while self.peek().kind == "op" and self.peek().value in "+-":
+                negative ^= self.take().value == "-"
+            term = self.parse_term()
+            node = _binop(node, op, ast.UnaryOp(op=ast.USub(), operand=term) if negative
+                          else term)
         self.depth -= 1
         return node
 
@@ -727,7 +781,7 @@ class _LatexParser:
                 return functions
             return True
         if tok.kind == "op":
-            return tok.value in "([{" or (tok.value == "|" and not self.in_abs)
+            return tok.value in ("(", "[", "{", "left|") or (tok.value == "|" and not self.in_abs)
         return False
 
     def parse_factor(self) -> ast.AST:
@@ -745,6 +799,16 @@ class _LatexParser:
                  and isinstance(base, ast.Name) and base.id == "e")
         if euler or (start.kind == "text" and start.value == "e"):
             return _call("exp", exponent)
+        if isinstance(base, ast.Name) and self.at("{") and self.peek(1).kind == "op" \
+                and self.peek(1).value == "(":             # SymPy prints x(t)**2 as
+            save = self.i                                  # x^{2}{\left(t \right)}
+            self.take()
+            args = self.parse_arguments()
+            if self.at("}"):
+                self.take()
+                base = ast.Call(func=base, args=args, keywords=[])
+            else:
+                self.i = save
         return _binop(base, ast.Pow(), exponent)
 
     def parse_script(self) -> ast.AST:
@@ -771,6 +835,13 @@ class _LatexParser:
             closing = {"(": ")", "[": "]", "{": "}"}.get(tok.value)
             if closing:
                 return self.parse_group(closing)
+            if tok.value == "left|":
+                self.take()
+                outer, self.in_abs = self.in_abs, 0
+                node = self.parse_expr()
+                self.in_abs = outer
+                self.expect("right|")
+                return _call("Abs", node)
             if tok.value == "|" and not self.in_abs:
                 self.take()
                 self.in_abs += 1
@@ -1125,6 +1196,8 @@ class _Builder:
         self.time = time
         self.imaginary_unit = imaginary_unit
         self.limits = limits
+        self.magnitudes = _Magnitudes(limits)
+        self.deadline = monotonic() + limits.seconds
 
     # coordinates the text implies
     def infer_coordinates(self, tree: ast.Expression) -> None:
@@ -1141,7 +1214,7 @@ class _Builder:
                 base, _ = _decode(node.func.id)
                 args = node.args
                 at_instant = len(args) == 1 and (_is_time(args[0], self.time)
-                                                 or isinstance(args[0], ast.Constant))
+                                                 or _is_numeral(args[0]))
                 if at_instant and base not in _FUNCTIONS and base not in _SPECIAL:
                     implied.add(base)
                 if base in ("diff", "Derivative") and args and isinstance(args[0], ast.Name):
@@ -1178,6 +1251,9 @@ class _Builder:
 
     def expr(self, node: ast.AST) -> sp.Expr:
         """Build an expression (not a relation or a tuple)."""
+        if monotonic() > self.deadline:
+            raise ParseError(f"building the formula took more than {self.limits.seconds} s; "
+                             "it is too large")
         if isinstance(node, (ast.Compare, ast.Tuple)) or (
                 isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
                 and node.func.id == "Eq"):
@@ -1198,11 +1274,17 @@ class _Builder:
     def binop(self, node: ast.BinOp) -> sp.Expr:
         kind = _chain(node.op)
         if not kind:                                   # Pow
+            if isinstance(node.left, ast.Call) and self.is_product(node.left):
+                factor, group = node.left.func.id, node.left.args[0]    # m(g + a)^2
+                return self.checked(self.name(factor)
+                                    * self.power(self.expr(group), self.expr(node.right)))
             return self.power(self.expr(node.left), self.expr(node.right))
         operands = []
         while isinstance(node, ast.BinOp) and _chain(node.op) == kind:
             operands.append((node.op, node.right))
             node = node.left
+        if kind == "*":          # a/(b c) is a b^-1 c^-1: no b*(c + d) distributed first
+            operands = [pair for op, right in operands for pair in _factors(right, op)]
         result = [self.expr(node)]
         for op, right in reversed(operands):
             value = self.expr(right)
@@ -1211,8 +1293,9 @@ class _Builder:
             elif isinstance(op, ast.Div):
                 value = self.power(value, sp.Integer(-1))
             result.append(value)
-        built = sp.Add(*result) if kind == "+" else sp.Mul(*result)
-        return self.checked(built)
+        built = self.checked(sp.Add(*result) if kind == "+" else sp.Mul(*result))
+        self.magnitudes.value(built)       # sums and products never evaluate a sign
+        return built
 
     def number(self, literal: str) -> sp.Rational:
         mantissa, _, exponent = literal.lower().partition("e")
@@ -1220,6 +1303,7 @@ class _Builder:
         value = sp.Rational(int(whole + fraction or "0"), 10 ** len(fraction))
         if exponent:
             value *= sp.Rational(10) ** int(exponent)
+        self.magnitudes.literal(value, literal)
         return self.checked(value)
 
     def name(self, raw: str) -> sp.Expr:
@@ -1267,6 +1351,7 @@ class _Builder:
     def power(self, base: sp.Expr, exponent: sp.Expr) -> sp.Expr:
         """``base**exponent``, refused before SymPy computes it when it would be huge."""
         _check_power(base, exponent, self.limits)
+        self.magnitudes.apply(sp.Pow, (base, exponent))
         return self.checked(sp.Pow(base, exponent))
 
     def checked(self, value: sp.Expr) -> sp.Expr:
@@ -1302,10 +1387,17 @@ class _Builder:
             if argument.is_number or self.is_instant(argument):     # x(0), x'(t_1)
                 return value.subs(self.time, argument)
             return self.checked(value * argument)                    # \ddot{x} (M - m)
-        if (base in self.table or _SYMBOL_LIKE.match(base)) and len(node.args) == 1:
+        if self.is_product(node):
             return self.checked(self.name(raw) * self.expr(node.args[0]))   # m(g + a)
         known = ", ".join(sorted(set(_FUNCTIONS) | {"diff"}))
         raise ParseError(f"{base}() is not a known function; the known ones are {known}")
+
+    def is_product(self, node: ast.Call) -> bool:
+        """Whether a call ``m(g + a)`` is a product: a symbol's name, not a coordinate's."""
+        base, order = _decode(node.func.id)
+        return (not order and len(node.args) == 1 and base not in self.coordinates
+                and base not in _SPECIAL and (base in self.table or (
+                    base not in _FUNCTIONS and _SYMBOL_LIKE.match(base) is not None)))
 
     def is_instant(self, value: sp.Expr) -> bool:
         """Whether ``value`` names an instant, like t_0 or t_1."""
@@ -1323,6 +1415,7 @@ class _Builder:
             if not index.is_Integer or index == 0:
                 raise ParseError(f"the root index must be a nonzero integer, got {index}")
             return self.power(args[0], self.power(index, sp.Integer(-1)))
+        self.magnitudes.apply(function, args)
         return self.checked(function(*args))
 
     def derivative(self, node: ast.Call) -> sp.Expr:
@@ -1377,8 +1470,147 @@ def _decode(raw: str) -> tuple[str, int]:
     return match.group("base"), int(match.group("order") or 0)
 
 
+def _factors(node: ast.AST, op: ast.operator) -> list[tuple[ast.operator, ast.AST]]:
+    """The factors of ``op node`` in a product, right to left: ``/ (b*c)`` is ``/ c, / b``."""
+    if not (isinstance(node, ast.BinOp) and _chain(node.op) == "*"):
+        return [(op, node)]
+    inverse = isinstance(op, ast.Div)
+    right_op = node.op if not inverse else (ast.Mult() if isinstance(node.op, ast.Div)
+                                            else ast.Div())
+    return _factors(node.right, right_op) + _factors(node.left, op)
+
+
+def _is_numeral(node: ast.AST) -> bool:
+    """Whether ``node`` is a number written with digits and arithmetic: 0, 1/2, -0.5."""
+    return all(isinstance(part, (ast.Constant, ast.BinOp, ast.UnaryOp, ast.operator,
+                                 ast.unaryop)) for part in ast.walk(node))
+
+
 def _is_time(node: ast.AST, time: sp.Symbol) -> bool:
     return isinstance(node, ast.Name) and node.id == time.name
+
+
+# --------------------------------------------------------------------------- magnitudes
+
+#: A private mpmath context for the estimates, so that the global precision is untouched.
+_MP = mpmath.MPContext()
+_MP.prec = 128
+_REAL_PART_GROWS = frozenset({sp.exp, sp.sinh, sp.cosh, sp.tanh, sp.coth})
+_IMAGINARY_PART_GROWS = frozenset({sp.sin, sp.cos, sp.tan, sp.cot, sp.sec, sp.csc})
+_MPMATH = {
+    **{getattr(sp, name): getattr(_MP, name) for name in (
+        "sin", "cos", "tan", "cot", "sec", "csc", "asin", "acos", "atan", "acot",
+        "sinh", "cosh", "tanh", "coth", "asinh", "acosh", "atanh", "exp", "re", "im",
+        "arg", "floor")},
+    sp.log: lambda x, base=None: _MP.log(x) if base is None else _MP.log(x) / _MP.log(base),
+    sp.Abs: abs,
+    sp.conjugate: _MP.conj,
+    sp.sqrt: _MP.sqrt,
+    sp.ceiling: _MP.ceil,
+    sp.sign: lambda x: x / abs(x) if x else _MP.mpf(0),
+    sp.atan2: lambda y, x: _MP.atan2(y, x) if _real(y) and _real(x) else None,
+    sp.Max: lambda *xs: max(xs) if all(map(_real, xs)) else None,
+    sp.Min: lambda *xs: min(xs) if all(map(_real, xs)) else None,
+    sp.Add: lambda *xs: _MP.fsum(xs),
+    sp.Mul: lambda *xs: _MP.fprod(xs),
+    sp.Pow: _MP.power,
+}
+_UNKNOWN = object()
+
+
+class _Magnitudes:
+    """Estimates of the numbers in a formula, to refuse huge ones before SymPy evaluates.
+
+    SymPy decides the sign of a number it builds by evaluating it: ``Abs(sin(exp(10**7)))``
+    asks for the 4.3 million digits of ``exp(10**7)`` and hangs, ``sign(sin(exp(1e300)))``
+    overflows mpmath's recursion. Each operation is therefore first applied to 128-bit
+    mpmath estimates of its constant arguments, and refused when an argument or the
+    result is beyond :class:`Limits` (``magnitude``, ``exponent``, ``function_argument``;
+    the last keeps the estimates themselves cheap). The estimates are exact enough to
+    refuse what is plainly huge or tiny; a difference that cancels (``sqrt(2)**2 - 2``)
+    may read as anything up to 2^-128 of its terms, so a cancelling difference of numbers
+    below 1e-260 may be refused although SymPy would make it 0.
+    """
+
+    def __init__(self, limits: Limits) -> None:
+        self.limits = limits
+        self.largest = _MP.mpf(10) ** limits.magnitude
+        self.smallest = 1 / self.largest
+        self.values: dict[sp.Basic, object] = {}
+
+    def value(self, expr: sp.Basic):
+        """The estimate of a constant ``expr``, or None for a non-number or an unknown one."""
+        known = self.values.get(expr, _UNKNOWN)
+        if known is _UNKNOWN:
+            known = _atom_value(expr) if expr.is_Atom else self.apply(expr.func, expr.args)
+            self.values[expr] = known
+        return known
+
+    def apply(self, func, args) -> object:
+        """The estimate of ``func(*args)``, refused when it or an argument is beyond bounds."""
+        values = [self.value(arg) for arg in args]
+        if (func is sp.Pow and len(values) == 2 and values[1] is not None
+                and not args[1].is_Rational):      # rational ones: _check_power, _check_result
+            if abs(values[1]) > self.limits.exponent:
+                raise ParseError(f"the exponent of {_shown(func, args)} is about {_about(values[1])}; at "
+                                 f"most {self.limits.exponent} in size is accepted")
+        if func in _REAL_PART_GROWS and values and values[0] is not None:
+            self.bound_argument(func, args, "a real", _MP.re(values[0]))
+        if func in _IMAGINARY_PART_GROWS and values and values[0] is not None:
+            self.bound_argument(func, args, "an imaginary", _MP.im(values[0]))
+        compute = _MPMATH.get(func)
+        if compute is None or not values or any(v is None for v in values):
+            return None
+        try:
+            result = compute(*values)
+        except (ZeroDivisionError, ValueError, TypeError):
+            return None                    # an undefined value: SymPy makes it zoo or nan
+        if result is None or not _MP.isfinite(result):
+            return None
+        if result and not self.smallest <= abs(result) <= self.largest:
+            raise ParseError(f"{_shown(func, args)} is about {_about(result)}; numbers from "
+                             f"1e-{self.limits.magnitude} to 1e{self.limits.magnitude} in "
+                             "size (and 0) are accepted")
+        return result
+
+    def bound_argument(self, func, args, part: str, value) -> None:
+        if abs(value) > self.limits.function_argument:
+            raise ParseError(f"the argument of {_shown(func, args)} has {part} part of "
+                             f"about {_about(value)}; at most {self.limits.function_argument} "
+                             "in size is accepted")
+
+    def literal(self, value: sp.Rational, text: str) -> None:
+        """Refuse a literal number beyond 1e±magnitude (0 is fine)."""
+        if value and not sp.Rational(1, 10**self.limits.magnitude) <= abs(value) \
+                <= 10**self.limits.magnitude:
+            side = "above" if abs(value) > 1 else "below"
+            raise ParseError(f"the number {text[:30]} is {side} 1e{'-' * (side == 'below')}"
+                             f"{self.limits.magnitude} in size; numbers from "
+                             f"1e-{self.limits.magnitude} to 1e{self.limits.magnitude} "
+                             "(and 0) are accepted")
+
+
+def _real(value) -> bool:
+    return isinstance(value, _MP.mpf) or value.imag == 0
+
+
+def _atom_value(expr: sp.Basic):
+    if expr.is_Rational:
+        return _MP.mpf(expr.p) / expr.q
+    if expr.is_Float:
+        return _MP.mpf(expr._mpf_)
+    return {sp.pi: _MP.pi, sp.E: _MP.e, sp.EulerGamma: _MP.euler,
+            sp.I: _MP.mpc(0, 1)}.get(expr)
+
+
+def _about(value) -> str:
+    """``2.2e+4`` for 22026.5: ``value`` (or its size, if complex) to two digits."""
+    return _MP.nstr(value if _real(value) else abs(value), 2, min_fixed=0, max_fixed=0)
+
+
+def _shown(func, args) -> str:
+    text = f"{getattr(func, '__name__', func)}({', '.join(str(arg) for arg in args)})"
+    return text if len(text) <= 60 else text[:57] + "..."
 
 
 # --------------------------------------------------------------------------- result
@@ -1388,12 +1620,17 @@ def _check_result(result: sp.Basic, limits: Limits) -> None:
     if result.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
         raise ParseError(f"the formula is undefined or infinite ({result}); is there a "
                          "division by zero?")
+    _check_growth(result, limits, 20 * limits.nodes)
+
+
+def _check_growth(result: sp.Basic, limits: Limits, nodes: int) -> None:
+    """Refuse results of more than ``nodes`` parts, or whose expansion or powers would be huge."""
     order: list[sp.Basic] = []
     stack = [result]
     while stack:
         node = stack.pop()
         order.append(node)
-        if len(order) > 20 * limits.nodes:
+        if len(order) > nodes:
             raise ParseError("the formula grew too large while it was built")
         stack.extend(node.args)
     terms: dict[sp.Basic, float] = {}
