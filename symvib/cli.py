@@ -27,7 +27,7 @@ from fractions import Fraction
 from importlib import metadata
 from pathlib import Path
 
-from .checking import DEFAULT_TIMEOUT, QUANTITIES, check, check_steps
+from .checking import QUANTITIES, check, check_steps
 from .checking.candidate import read_text
 from .errors import SymvibError, SymvibTypeError
 from .modelfile import ModelFile, example_path, load_model
@@ -265,7 +265,7 @@ def _check(args) -> int:
 def _run_check_command(candidate: str | None, reference: str | None, *, model_path=None,
                       quantity: str | None = None, steps_path=None, fmt: str = "text",
                       x0: str | None = None, v0: str | None = None, case: str | None = None,
-                      timeout: float = DEFAULT_TIMEOUT) -> tuple[str, int]:
+                      timeout: float | None = None) -> tuple[str, int]:
     """Run ``symvib check`` and return ``(output, exit status)``.
 
     Parameters

@@ -33,3 +33,10 @@ def pdflatex():
             pytest.fail("pdflatex is required in CI (.ci/run installs TeX Live)")
         pytest.skip("pdflatex is not installed (Debian: texlive-latex-base, -recommended)")
     return found
+
+
+# The checker's time limit is the caller's wall time, and the stages inside a check count
+# CPU time (so a verdict does not depend on load). The suite runs its checks on a shared
+# machine, two test processes at once: give each check the wall time of a busy server.
+# The limit itself is tested with explicit timeouts (tests/test_sandbox.py, test_check.py).
+os.environ.setdefault("SYMVIB_CHECK_TIMEOUT", "60")

@@ -762,3 +762,16 @@ def test_command_refuses_a_huge_steps_file(tmp_path):
     path.write_text("x\n" * 140_000, encoding="utf-8")
     with pytest.raises(SymvibTypeError, match="larger than 256 KiB"):
         run_check_command(None, None, steps_path=path)
+
+
+def test_the_default_time_limit_comes_from_the_environment(monkeypatch):
+    """SYMVIB_CHECK_TIMEOUT sets the default limit (a busy course server); 5 s without it."""
+    from symvib.checking.checker import default_timeout
+
+    monkeypatch.delenv("SYMVIB_CHECK_TIMEOUT", raising=False)
+    assert default_timeout() == 5.0
+    monkeypatch.setenv("SYMVIB_CHECK_TIMEOUT", "12.5")
+    assert default_timeout() == 12.5
+    monkeypatch.setenv("SYMVIB_CHECK_TIMEOUT", "soon")
+    with pytest.raises(SymvibTypeError, match="SYMVIB_CHECK_TIMEOUT must be a positive number"):
+        check("x", "x")

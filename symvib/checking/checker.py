@@ -77,6 +77,7 @@ Examples
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from fractions import Fraction
@@ -105,8 +106,25 @@ from ..symbols import omega_d, omega_n, r, t, zeta
 
 __all__ = ["check", "check_steps", "reference_quantity", "QUANTITIES", "DEFAULT_TIMEOUT"]
 
-#: Seconds a check may take by default.
+#: Seconds a check may take by default (the environment variable ``SYMVIB_CHECK_TIMEOUT``
+#: overrides it, for a busy course server: the limit is wall time, the stages inside a check
+#: count CPU time, so under load a check needs more wall time for the same verdict).
 DEFAULT_TIMEOUT = 5.0
+
+
+def default_timeout() -> float:
+    """The default time limit of a check: ``SYMVIB_CHECK_TIMEOUT`` if set, else 5 s."""
+    text = os.environ.get("SYMVIB_CHECK_TIMEOUT")
+    if text is None:
+        return DEFAULT_TIMEOUT
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not (math.isfinite(value) and value > 0):
+        raise SymvibTypeError(f"SYMVIB_CHECK_TIMEOUT must be a positive number of seconds, "
+                              f"got {text!r}")
+    return value
 
 
 # --------------------------------------------------------------------------- options
@@ -381,7 +399,7 @@ def _reference(reference, quantity, x0, v0, case) -> _Reference:
 def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None, case=None,
           assumptions: Mapping | None = None, domain: Mapping | None = None,
           definitions: Mapping | None = None, ode=None, tolerance: float | None = None,
-          timeout: float = DEFAULT_TIMEOUT) -> Verdict:
+          timeout: float | None = None) -> Verdict:
     r"""Check a candidate result against a reference and say how it differs.
 
     Parameters
@@ -415,7 +433,8 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
     tolerance : float, optional
         A relative tolerance for numeric answers, replacing the rounding rule.
     timeout : float
-        Seconds the check may take (default :data:`DEFAULT_TIMEOUT`).
+        Seconds the check may take (default :func:`default_timeout`: 5 s, or
+        ``SYMVIB_CHECK_TIMEOUT``).
 
     Returns
     -------
@@ -448,7 +467,7 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
     >>> check("atan(2*zeta*r/(1 - r^2))", "atan2(2*zeta*r, 1 - r^2)").diagnosis
     'quadrant'
     """
-    timeout = _timeout(timeout)
+    timeout = _timeout(default_timeout() if timeout is None else timeout)
     tolerance = _tolerance(tolerance)
     assumed = _assumptions(assumptions)
     ref = _reference(reference, quantity, x0, v0, case)
