@@ -32,9 +32,11 @@ from .errors import (
 from .forces import Force
 from .free import case_model, _free_response, stable_free_response
 from .latex import relation_latex
+from .loads import decompose, is_switched
 from .sdof import SDOF
 from .symbols import coordinate as make_coordinate
 from .symbols import is_coordinate, t
+from .transient import response as transient_response
 
 __all__ = [
     "BaseExcitationResponse",
@@ -282,6 +284,7 @@ def step_response(model, magnitude=None, *, case=None) -> sp.Equality:
     """
     f0 = sp.Symbol("F_0", real=True) if magnitude is None else constant(magnitude,
                                                                          "step magnitude F0")
+    model._require_viscous("the step response")
     if model.stiffness.is_zero:
         raise ModelError("the step response needs a positive stiffness k, got k = 0")
     static = f0 / model.stiffness
@@ -324,6 +327,7 @@ def impulse_response(model, impulse=1, *, case=None) -> sp.Equality:
     >>> impulse_response(SDOF(1, 2, 1))
     Eq(x(t), t*exp(-t))
     """
+    model._require_viscous("the impulse response")
     impulse = sp.Integer(1) if impulse is None else constant(impulse, "impulse")
     v0 = impulse / model.mass
 
@@ -497,6 +501,21 @@ def _kernel(model, case: DampingCase) -> tuple:
     return h, SDOF(m, m * (slow + fast), m * slow * fast, coordinate=x), back
 
 
+def _impulse_at_zero(forcing: sp.Expr) -> tuple:
+    """``(I, rest)``: the impulse I struck at t = 0 and the forcing without it.
+
+    I is read by :func:`symvib.loads.decompose` (so ``DiracDelta(2*t)`` counts
+    1/2); ``rest`` is the forcing with each ``DiracDelta`` that strikes at
+    t = 0 removed.
+    """
+    strength = sp.Add(*(value for b, value in decompose(forcing).impulses if b == 0))
+
+    def strikes_at_zero(e) -> bool:
+        return isinstance(e, sp.DiracDelta) and sp.simplify(e.args[0].subs(t, 0)) == 0
+
+    return strength, forcing.replace(strikes_at_zero, lambda e: sp.Integer(0))
+
+
 def duhamel_response(model, forcing=None, x0=0, v0=0, *, case=None,
                      unevaluated: bool = False) -> sp.Equality:
     """Return x(t) = x_free(t) + ∫_0^t F(τ) h(t - τ) dτ, the convolution (Duhamel) integral.
@@ -512,14 +531,20 @@ def duhamel_response(model, forcing=None, x0=0, v0=0, *, case=None,
         As for :meth:`SDOF.free_response`.
     unevaluated : bool
         Return the integral as an unevaluated ``sympy.Integral`` (any forcing,
-        not verified) instead of evaluating it.
+        not verified) instead of evaluating it. An impulse I δ(t) at t = 0 is
+        taken out of the integral as I h(t), counted whole: SymPy's
+        ``Heaviside(0) = 1/2`` would count it by half at the lower limit.
 
     Returns
     -------
     Equality
         ``Eq(x(t), ...)``; h is :func:`impulse_response` with Î = 1. When
         evaluated, the result is verified in the equation of motion and the
-        initial conditions.
+        initial conditions. A switched forcing (``Heaviside``, ``DiracDelta``,
+        a ``Piecewise`` in t: the loads of :mod:`symvib.loads`) is evaluated
+        by :func:`symvib.transient.response`, the exact and verified Laplace
+        route, which is what the convolution integral equals; an impulse at
+        t = 0 counts whole there (x'(0+) = v0 + I/m).
 
     Raises
     ------
@@ -551,17 +576,25 @@ def duhamel_response(model, forcing=None, x0=0, v0=0, *, case=None,
             f"forcing must be a function of t only, got {forcing}, which depends on {x}"
         )
     x0, v0 = initial_conditions(x0, v0)
+    model._require_viscous("the convolution (Duhamel) response")
 
     if unevaluated:
+        at_zero, rest = _impulse_at_zero(forcing) if is_switched(forcing) else (0, forcing)
+
         def build(c: DampingCase, stable: bool) -> sp.Expr:
             tau = sp.Symbol("tau", real=True)
             if tau in forcing.free_symbols | model.free_symbols:
                 tau = sp.Dummy("tau", real=True)
             kernel = _free(model, 0, 1 / model.mass, c, stable)              # h(t)
             free = _free(model, x0, v0, c, stable) if (x0, v0) != (0, 0) else 0
-            return free + sp.Integral(forcing.subs(t, tau) * kernel.subs(t, t - tau), (tau, 0, t))
+            struck = at_zero * kernel                     # I δ(t) at t = 0, counted whole
+            return free + struck + sp.Integral(rest.subs(t, tau) * kernel.subs(t, t - tau),
+                                               (tau, 0, t))
 
         return sp.Eq(x, _per_case(model, case, build))
+
+    if is_switched(forcing):
+        return transient_response(model.replace(forcing=forcing), x0, v0, case=case)
 
     real = _real_symbols(forcing, x0, v0, model.mass, model.damping, model.stiffness)
     to_user = {d: s_ for s_, d in real.items()}

@@ -292,13 +292,30 @@ class SteadyState:
         return f"$\\displaystyle {body}$"
 
 
+def _loss_factor(model) -> sp.Expr:
+    """β, the model's hysteretic loss factor (0 for a model without one)."""
+    return getattr(model, "loss_factor", sp.Integer(0))
+
+
+def _quadrature(model, w: sp.Expr) -> sp.Expr:
+    """c ω + β k: the imaginary part of the dynamic stiffness k(1 + iβ) − m ω² + i c ω."""
+    return model.damping * w + _loss_factor(model) * model.stiffness
+
+
+def _undamped(model):
+    """Whether the model has neither a dashpot nor a loss factor (True, False or None)."""
+    beta = _loss_factor(model)
+    return model.damping.is_zero if beta.is_zero else (False if beta.is_positive else None)
+
+
 def _response_to(harmonic: _Harmonic, model) -> HarmonicResponse:
     m, c, k = model.mass, model.damping, model.stiffness
     F0, w, psi = harmonic.amplitude, harmonic.frequency, harmonic.phase
     detuning = k - m * w**2
-    amplitude = F0 / sp.sqrt(detuning**2 + (c * w) ** 2)              # Eq. 31
-    phase = sp.atan2(c * w, detuning)                                  # Eq. 32, in [0, π]
-    if c.is_zero and detuning.is_zero is None:                         # undamped, ω ≠ ωn
+    quadrature = _quadrature(model, w)                                 # c ω (+ β k, hysteretic)
+    amplitude = F0 / sp.sqrt(detuning**2 + quadrature**2)             # Eq. 31
+    phase = sp.atan2(quadrature, detuning)                             # Eq. 32, in [0, π]
+    if _undamped(model) and detuning.is_zero is None:                  # undamped, ω ≠ ωn
         expression = F0 / detuning * sp.sin(w * t + psi)
     else:
         expression = amplitude * sp.sin(w * t + psi - phase)          # Eq. 30
@@ -368,9 +385,23 @@ def _vanishes_as_trig_polynomial(expr: sp.Expr, *, half: bool = False) -> bool:
     return numerator == 0
 
 
-def _residual(model, expr: sp.Expr, force: sp.Expr) -> sp.Expr:
+def _residual(model, expr: sp.Expr, force: sp.Expr, frequency=None) -> sp.Expr:
+    """m x'' + c x' + k x − F; hysteretic at ``frequency`` ω: c + β k/ω for c."""
     m, c, k = model.mass, model.damping, model.stiffness
+    beta = _loss_factor(model)
+    if not beta.is_zero:
+        c = c + beta * k / frequency           # the loss per cycle π β k X² as a dashpot at ω
     return m * sp.diff(expr, t, 2) + c * sp.diff(expr, t) + k * expr - force
+
+
+def _check_complex_amplitude(model, part: HarmonicResponse) -> None:
+    """(k(1 + iβ) − m ω² + i c ω) X e^{−iφ} = F0: the phasor equation, exactly."""
+    m, c, k, w = model.mass, model.damping, model.stiffness, part.frequency
+    dynamic = k * (1 + sp.I * _loss_factor(model)) - m * w**2 + sp.I * c * w
+    residual = dynamic * part.amplitude * (sp.cos(part.phase) - sp.I * sp.sin(part.phase))
+    for piece in sp.expand_complex(residual - part.force_amplitude).as_real_imag():
+        _require_zero(piece, what=f"the complex amplitude {part.amplitude} at the lag "
+                                  f"{part.phase} in the phasor equation")
 
 
 def _check_decomposition(model, static, harmonics) -> None:
@@ -413,6 +444,13 @@ def _steady_state(model) -> SteadyState:
     ω ≠ ωn (see ``condition``) and ``expression`` is written
     F0 sin(ω t + ψ)/(k - m ω²).
 
+    Hysteretic damping (a loss factor β, the complex stiffness k(1 + iβ)):
+    X = F0 / sqrt((k - m ω²)² + (c ω + β k)²) and φ = atan2(c ω + β k, k - m ω²),
+    without a dashpot X = F0/(k sqrt((1 - r²)² + β²)), φ = atan2(β, 1 - r²);
+    verified in the phasor equation (k(1 + iβ) − m ω² + i c ω) X e^{−iφ} = F0
+    and in the equation of motion with the dashpot c + β k/ω of the same loss
+    per cycle.
+
     Examples
     --------
     >>> import sympy as sp
@@ -430,8 +468,9 @@ def _steady_state(model) -> SteadyState:
     _check_decomposition(model, static, harmonics)
     conditions = []
     parts = []
+    hysteretic = not _loss_factor(model).is_zero
     for h in harmonics:
-        undamped, detuned = model.damping.is_zero, _detuned(h, model)
+        undamped, detuned = _undamped(model), _detuned(h, model)
         if undamped and detuned is False:
             raise ResonanceError(
                 f"the undamped model is driven at its natural frequency omega = "
@@ -443,8 +482,10 @@ def _steady_state(model) -> SteadyState:
             cond = sp.Ne(h.frequency, model.natural_frequency)
             conditions.append(cond if undamped else sp.Or(sp.Ne(model.damping, 0), cond))
         part = _response_to(h, model)
-        _require_zero(_residual(model, part.expression, h.force()),
+        _require_zero(_residual(model, part.expression, h.force(), h.frequency),
                       what=f"the steady state {part.expression} in the equation of motion")
+        if hysteretic:
+            _check_complex_amplitude(model, part)
         parts.append(part)
     return SteadyState(model, tuple(parts), _static(static, model), sp.And(*conditions))
 
@@ -500,9 +541,16 @@ def _nondimensional(model, part: HarmonicResponse) -> NondimensionalForm:
     static = part.force_amplitude / k
     if isinstance(w, sp.Symbol):
         static = sp.simplify(static.xreplace({w: r_symbol * wn}))
-    magnification = magnification_factor(r_symbol, zeta_symbol)
-    return NondimensionalForm(static, magnification, static * magnification,
-                              phase_angle(r_symbol, zeta_symbol),
+    beta = _loss_factor(model)
+    if beta.is_zero:
+        magnification = magnification_factor(r_symbol, zeta_symbol)
+        phase = phase_angle(r_symbol, zeta_symbol)
+    else:                          # hysteretic: X k/F0 = 1/sqrt((1 - r²)² + (2ζr + β)²)
+        quadrature = beta if model.damping.is_zero else 2 * zeta_symbol * r_symbol + beta
+        detuning = (1 - r_symbol) * (1 + r_symbol)
+        magnification = 1 / sp.sqrt(detuning**2 + quadrature**2)
+        phase = sp.atan2(quadrature, detuning)
+    return NondimensionalForm(static, magnification, static * magnification, phase,
                               {r_symbol: w / wn, zeta_symbol: model.damping_ratio})
 
 

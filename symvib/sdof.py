@@ -83,6 +83,13 @@ class SDOF:
         F(t), the external force; 0 for free vibration.
     coordinate : applied function, optional
         The coordinate, ``x(t)`` by default.
+    loss_factor : expression, keyword-only
+        β >= 0, the loss factor of hysteretic (structural) damping: the
+        complex stiffness k(1 + iβ), defined for harmonic motion only. Its
+        steady state is :meth:`steady_state`; a time-domain response
+        (:meth:`free_response`, :meth:`response`) raises
+        :class:`~symvib.errors.ModelError` (see :meth:`equivalent_viscous`).
+        0 (viscous damping only) by default.
 
     Examples
     --------
@@ -102,6 +109,7 @@ class SDOF:
     stiffness: sp.Expr
     forcing: sp.Expr = sp.Integer(0)
     coordinate: sp.Expr | None = None
+    loss_factor: sp.Expr = dataclasses.field(default=sp.Integer(0), kw_only=True)
 
     def __post_init__(self) -> None:
         x = make_coordinate("x") if self.coordinate is None else self.coordinate
@@ -121,6 +129,15 @@ class SDOF:
                 "move that term to the left side of the equation"
             )
         object.__setattr__(self, "forcing", real(forcing, "forcing"))
+        object.__setattr__(self, "loss_factor",
+                           _coefficient(self.loss_factor, "loss factor beta", x,
+                                        sign="nonnegative"))
+
+    def __repr__(self) -> str:
+        """The fields as ``dataclasses`` writes them; the loss factor only when it is not 0."""
+        shown = ", ".join(f"{f.name}={getattr(self, f.name)!r}" for f in dataclasses.fields(self)
+                          if f.name != "loss_factor" or self.hysteretic)
+        return f"SDOF({shown})"
 
     # --- construction ---------------------------------------------------
 
@@ -227,14 +244,14 @@ class SDOF:
         mapping = _value_map(self, values)
         return self.replace(**{
             name: getattr(self, name).subs(mapping)
-            for name in ("mass", "damping", "stiffness", "forcing")
+            for name in ("mass", "damping", "stiffness", "forcing", "loss_factor")
         })
 
     @property
     def free_symbols(self) -> set:
         """The symbols of the model's parameters and forcing (not t)."""
         found = set()
-        for value in (self.mass, self.damping, self.stiffness, self.forcing):
+        for value in (self.mass, self.damping, self.stiffness, self.forcing, self.loss_factor):
             found |= value.free_symbols
         return found - {t}
 
@@ -272,6 +289,37 @@ class SDOF:
         """ωd = ωn sqrt(1 - ζ**2) (Eq. 25); real in the underdamped case."""
         self._require_stiffness("the damped frequency is undefined: the stiffness is zero")
         return self.natural_frequency * sp.sqrt(1 - self.damping_ratio**2)
+
+    @property
+    def hysteretic(self) -> bool:
+        """Whether the model has hysteretic damping (a loss factor not known to be 0)."""
+        return not self.loss_factor.is_zero
+
+    def equivalent_viscous(self, frequency) -> "SDOF":
+        """The viscous model that dissipates what the hysteretic one does at ``frequency``.
+
+        c_eq = c + β k/ω, the dashpot dissipating π β k X² per cycle of
+        X sin(ω t) (:func:`symvib.equivalent_viscous_damping`), and no loss
+        factor: a time-domain model valid near that one frequency only.
+
+        Examples
+        --------
+        >>> SDOF(1, 0, 400, loss_factor=0.05).equivalent_viscous(20)
+        SDOF(mass=1, damping=1, stiffness=400, forcing=0, coordinate=x(t))
+        """
+        w = constant(frequency, "frequency omega", sign="positive")
+        return self.replace(damping=self.damping + self.loss_factor * self.stiffness / w,
+                            loss_factor=sp.Integer(0))
+
+    def _require_viscous(self, what: str) -> None:
+        """Refuse a time-domain response of a hysteretic model."""
+        if self.hysteretic:
+            raise ModelError(
+                f"{what} of a hysteretic model (loss factor beta = {self.loss_factor}) is "
+                "ill-posed in the time domain: the complex stiffness k(1 + i beta) is defined "
+                "for harmonic motion only; use steady_state(), or "
+                "equivalent_viscous(omega) for the viscous model at a stated frequency"
+            )
 
     def _require_stiffness(self, message: str) -> None:
         if self.stiffness.is_zero:
@@ -379,7 +427,9 @@ class SDOF:
         ``method="characteristic"`` builds it from the roots of Eq. 18,
         ``"dsolve"`` through ``sympy.dsolve``; both are verified by substitution.
         With the case undecided, a ``Piecewise`` over the cases the assumptions
-        allow; ``form="amplitude_phase"`` gives Eq. 26 for the underdamped case."""
+        allow; ``form="amplitude_phase"`` gives Eq. 26 for the underdamped case.
+        A hysteretic model raises :class:`~symvib.errors.ModelError`."""
+        self._require_viscous("the free response")
         return _free_response(self, x0, v0, case=case, method=method, form=form)
 
     # --- forced response (symvib.forced) ---
@@ -396,8 +446,10 @@ class SDOF:
         in :mod:`symvib.forced`. Pulses, ramps, delayed loads and
         impulses (:mod:`symvib.loads`, any ``Heaviside``/``DiracDelta`` forcing):
         the Laplace route of :func:`symvib.transient.response`, an impulse at
-        t = 0 counted whole.
+        t = 0 counted whole. A hysteretic model raises
+        :class:`~symvib.errors.ModelError` (see :meth:`equivalent_viscous`).
         """
+        self._require_viscous("the total response")
         if is_switched(self.forcing):
             return transient_response(self, x0, v0, case=case)
         return _response(self, x0, v0, case=case)
@@ -425,6 +477,8 @@ class SDOF:
         the numbers of a numeric model become parameters with
         defaults, so the stable all-case form is evaluated (see :mod:`symvib.numeric`).
         """
+        if _response != "steady_state":
+            self._require_viscous(f"the {_response} response")
         return _model_evaluator(self, _response, args, x0=x0, v0=v0, modules=modules, cse=cse)
 
     # --- display ------------------------------------------------------------

@@ -489,8 +489,8 @@ def test_duhamel_unevaluated_keeps_the_free_response():
 @pytest.mark.parametrize("call, error, message", [
     (lambda: duhamel_response(SDOF(1, 2, 5), 1 / (1 + t)), UnsupportedForcingError,
      r"the forcing has the term 1/\(t \+ 1\), which is not of the form"),
-    (lambda: duhamel_response(SDOF(1, 2, 5), sp.Heaviside(t - 1)), UnsupportedForcingError,
-     "Heaviside"),
+    (lambda: duhamel_response(SDOF(1, 2, 5), sp.Heaviside(t**2 - 1)), UnsupportedForcingError,
+     r"the Heaviside argument t\*\*2 - 1 is not linear in t"),
     (lambda: duhamel_response(SDOF(1, 2, 5), sp.sin(t**2)), UnsupportedForcingError,
      "is not of the form"),
     (lambda: duhamel_response(SDOF(1, 0, 4), sp.sin(w * t)), ModelError,
@@ -509,3 +509,47 @@ def test_duhamel_bad_input_raises(call, error, message):
 def test_unsupported_forcing_error_is_a_model_error():
     assert issubclass(UnsupportedForcingError, ModelError)
     assert issubclass(UnsupportedForcingError, ValueError)
+
+
+# --- impulses in the convolution integral: the one at t = 0 counts whole ------------
+
+IMPULSES = 20 * sp.DiracDelta(t) + 10 * sp.DiracDelta(t - sp.Rational(1, 5))
+STRUCK = SDOF(5, 10, 2000, IMPULSES)
+X_AT_0_1 = 0.164947   # 20 N·s at t = 0 on m = 5, c = 10, k = 2000: x(0.1) = (20/5) h(0.1)
+
+
+@pytest.mark.parametrize("route", [
+    lambda: STRUCK.response(0, 0).rhs,
+    lambda: duhamel_response(STRUCK).rhs,
+    lambda: duhamel_response(SDOF(5, 10, 2000), IMPULSES).rhs,
+    lambda: duhamel_response(STRUCK, unevaluated=True).rhs.doit(),
+], ids=["SDOF.response", "duhamel", "duhamel forcing given", "unevaluated doit"])
+def test_an_impulse_at_t_zero_counts_whole_through_every_route(route):
+    """x(0.1) = 0.164947 for 20 N·s at 0 and 10 N·s at 0.2 s (the second not yet struck)."""
+    expr = route()
+    assert abs(float(expr.subs(t, sp.Rational(1, 10))) - X_AT_0_1) < 1e-6
+    # after both impulses: the sum of the two shifted impulse responses
+    h = impulse_response(SDOF(5, 10, 2000)).rhs
+    exact = 20 * h.subs(t, sp.Rational(3, 10)) + 10 * h.subs(t, sp.Rational(1, 10))
+    assert abs(float(expr.subs(t, sp.Rational(3, 10)) - exact)) < 1e-12
+
+
+def test_unevaluated_duhamel_takes_the_impulse_at_zero_out_of_the_integral():
+    """I δ(t) gives I h(t) outside the Integral; DiracDelta(2 t) strikes with 1/2."""
+    h = impulse_response(SDOF(5, 10, 2000)).rhs
+    got = duhamel_response(SDOF(5, 10, 2000), 20 * sp.DiracDelta(t), unevaluated=True).rhs
+    integrals = got.atoms(sp.Integral)
+    assert all(i.function == 0 for i in integrals)
+    assert sp.simplify(got.doit() - 20 * h) == 0
+    halved = duhamel_response(SDOF(5, 10, 2000), sp.DiracDelta(2 * t), unevaluated=True).rhs
+    assert sp.simplify(halved.doit() - h / 2) == 0
+
+
+def test_duhamel_of_a_pulse_is_the_laplace_response():
+    """A rectangular pulse: the switched forcing is evaluated exactly (the Laplace route)."""
+    from symvib.loads import rectangular_pulse
+    model = SDOF(1, 0, 4, rectangular_pulse(8, 1))
+    assert duhamel_response(model).rhs == model.response(0, 0).rhs
+    assert duhamel_response(model, x0=1, v0=2).rhs == model.response(1, 2).rhs
+    step = duhamel_response(SDOF(1, 2, 5), sp.Heaviside(t - 1)).rhs     # was refused before
+    assert step == SDOF(1, 2, 5, sp.Heaviside(t - 1)).response(0, 0).rhs
