@@ -69,6 +69,9 @@ from .excitation import (
 )
 from .transient import Peak, first_peak, overshoot, settling_time, shock_spectrum
 from .friction import CoulombDamped, HalfCycle, equivalent_viscous_damping
+from .support import (
+    AccelerationRecord, RecordResponse, ResponseSpectrum, response_spectrum, support_motion,
+)
 from .numeric import Evaluator, evaluator
 from . import loads, stiffness
 from .design import IndeterminateSolutionError, NoSolutionError, solve_design
@@ -99,6 +102,9 @@ __all__ = [
     "loads", "shock_spectrum", "first_peak", "overshoot", "settling_time", "Peak",
     # dry friction and equivalent damping
     "CoulombDamped", "HalfCycle", "equivalent_viscous_damping",
+    # support motion and earthquake records
+    "support_motion", "AccelerationRecord", "RecordResponse", "response_spectrum",
+    "ResponseSpectrum",
     # design and equivalent stiffness
     "stiffness", "solve_design", "NoSolutionError", "IndeterminateSolutionError",
     # numbers, derivations, text, checking
