@@ -498,6 +498,10 @@ class SDOF:
                     value = f"\\left({value}\\right)"
                 shown = f"{value} {shown}"
             terms.append(shown)
+        if self.hysteretic and not self.stiffness.is_zero:   # k x shown as k(1 + iβ) x
+            stiffness = sp.latex(self.stiffness) if self.stiffness != 1 else ""
+            beta = sp.latex(sp.I * self.loss_factor)
+            terms[-1] = f"{stiffness} \\left(1 + {beta}\\right) {relation_latex(x)}".lstrip()
         return f"$\\displaystyle {' + '.join(terms)} = {sp.latex(self.forcing)}$"
 
 

@@ -148,3 +148,18 @@ def test_equivalent_viscous_model_has_a_free_response():
     viscous = SDOF(1, 0, 400, loss_factor=sp.Rational(1, 20)).equivalent_viscous(20)
     assert viscous.damping == 1
     assert viscous.free_response(1, 0).rhs.subs(t, 0) == 1
+
+
+def test_latex_shows_the_complex_stiffness():
+    assert SDOF(1, 0, k, loss_factor=beta)._repr_latex_() == (
+        r"$\displaystyle \ddot{x} + k \left(1 + i \beta\right) x = 0$")
+    assert SDOF(2, 0, 400, loss_factor=0.05)._repr_latex_() == (
+        r"$\displaystyle 2 \ddot{x} + 400 \left(1 + \frac{i}{20}\right) x = 0$")
+
+
+def test_steady_state_evaluator_of_a_hysteretic_model():
+    """The evaluator of the steady state is X sin(ωt − φ) (1e-15)."""
+    model = SDOF(1, 0, 400, 3 * sp.sin(17 * t), loss_factor=sp.Rational(1, 20))
+    times = np.linspace(0, 1, 11)
+    expected = sp.lambdify(t, model.steady_state().expression, "numpy")(times)
+    assert_allclose(model.evaluator("steady_state")(times), expected, rtol=1e-15, atol=1e-17)
