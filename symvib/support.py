@@ -219,11 +219,21 @@ def _propagators(m: float, c, k, steps: np.ndarray) -> np.ndarray:
     return _expm(M[:, None] * steps[None, :, None, None])
 
 
+_MATRICES = 200_000        # at most this many 4 × 4 propagators at once (25 MB)
+
+
 def _march(m: float, c, k, record: AccelerationRecord, z0, v0) -> tuple:
     """z and z' at the samples, shape (len(c), len(times)): the exact recurrence."""
     times, u = record.times, -record.values                   # the load per unit mass, −a
     steps = np.diff(times)
     distinct, which = np.unique(steps, return_inverse=True)
+    c, k = np.broadcast_arrays(np.atleast_1d(np.asarray(c, float)),
+                               np.atleast_1d(np.asarray(k, float)))
+    chunk = max(1, _MATRICES // distinct.size)               # bound the memory of the E stack
+    if c.size > chunk:
+        parts = [_march(m, c[i:i + chunk], k[i:i + chunk], record, z0, v0)
+                 for i in range(0, c.size, chunk)]
+        return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
     E = _propagators(m, c, k, distinct)                         # (P, distinct, 4, 4)
     slopes = np.diff(u) / steps
     P = E.shape[0]

@@ -214,3 +214,15 @@ def test_response_spectrum_tends_to_the_peak_ground_acceleration_at_short_period
 def test_bad_support_input_raises(call, error, message):
     with pytest.raises(error, match=message):
         call()
+
+
+def test_spectrum_in_chunks_equals_the_spectrum_at_once(monkeypatch):
+    """A non-uniform record marched a few periods at a time gives the same numbers."""
+    import symvib.support as support
+
+    record = synthetic_record(60, seed=11)
+    periods = np.geomspace(0.05, 2, 7)
+    whole = response_spectrum(record, periods, zeta=0.02)
+    monkeypatch.setattr(support, "_MATRICES", 3 * 60)       # 3 periods per chunk
+    chunked = response_spectrum(record, periods, zeta=0.02)
+    assert np.array_equal(whole.displacement, chunked.displacement)
