@@ -309,7 +309,7 @@ def _undamped(model):
 
 
 def _response_to(harmonic: _Harmonic, model) -> HarmonicResponse:
-    m, c, k = model.mass, model.damping, model.stiffness
+    m, k = model.mass, model.stiffness
     F0, w, psi = harmonic.amplitude, harmonic.frequency, harmonic.phase
     detuning = k - m * w**2
     quadrature = _quadrature(model, w)                                 # c ω (+ β k, hysteretic)

@@ -115,7 +115,7 @@ class SupportMotion:
 
 
 def _array(values, name: str) -> np.ndarray:
-    if isinstance(values, (str, bytes)) or isinstance(values, sp.Basic):
+    if isinstance(values, (str, bytes, sp.Basic)):
         raise SymvibTypeError(f"{name} must be a 1-D array of numbers, got {values!r}")
     try:
         array = np.asarray(values, dtype=float)

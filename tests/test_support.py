@@ -31,6 +31,8 @@ def test_support_motion_is_the_relative_coordinate_model():
     """m z'' + c z' + k z = −m a(t) (Eq. 15 with the inertia load of the moving support)."""
     motion = support_motion(m, c, k, A * sp.sin(w * t))
     assert isinstance(motion, SupportMotion)
+    assert isinstance(support_motion(1, 0, 4, AccelerationRecord([0, 1], [0, 1])),
+                      RecordedSupportMotion)
     assert motion.model == SDOF(m, c, k, -m * A * sp.sin(w * t), coordinate=z)
     assert motion.acceleration == A * sp.sin(w * t)
     assert symvib.support_motion is support_motion
@@ -218,7 +220,7 @@ def test_bad_support_input_raises(call, error, message):
 
 def test_spectrum_in_chunks_equals_the_spectrum_at_once(monkeypatch):
     """A non-uniform record marched a few periods at a time gives the same numbers."""
-    import symvib.support as support
+    from symvib import support
 
     record = synthetic_record(60, seed=11)
     periods = np.geomspace(0.05, 2, 7)
