@@ -69,12 +69,12 @@ from .excitation import (
 )
 from .transient import Peak, first_peak, overshoot, settling_time, shock_spectrum
 from .friction import CoulombDamped, HalfCycle, equivalent_viscous_damping
-from .support import (
-    AccelerationRecord, RecordResponse, ResponseSpectrum, response_spectrum, support_motion,
-)
 from .numeric import Evaluator, evaluator
 from . import loads, stiffness
 from .design import IndeterminateSolutionError, NoSolutionError, solve_design
+from .support import (
+    AccelerationRecord, RecordResponse, ResponseSpectrum, response_spectrum, support_motion,
+)
 from .derivation import Derivation, Step, derive
 from .parsing import parse
 from .srepr import from_srepr
@@ -102,11 +102,11 @@ __all__ = [
     "loads", "shock_spectrum", "first_peak", "overshoot", "settling_time", "Peak",
     # dry friction and equivalent damping
     "CoulombDamped", "HalfCycle", "equivalent_viscous_damping",
+    # design and equivalent stiffness
+    "stiffness", "solve_design", "NoSolutionError", "IndeterminateSolutionError",
     # support motion and earthquake records
     "support_motion", "AccelerationRecord", "RecordResponse", "response_spectrum",
     "ResponseSpectrum",
-    # design and equivalent stiffness
-    "stiffness", "solve_design", "NoSolutionError", "IndeterminateSolutionError",
     # numbers, derivations, text, checking
     "evaluator", "Evaluator", "derive", "Derivation", "Step", "parse", "from_srepr",
     "load_model", "check", "check_steps", "Verdict", "StepsVerdict", "Counterexample",
