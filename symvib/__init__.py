@@ -74,6 +74,9 @@ from .system import System
 from .numeric import Evaluator, evaluator
 from . import loads, stiffness
 from .design import IndeterminateSolutionError, NoSolutionError, solve_design
+from .support import (
+    AccelerationRecord, RecordResponse, ResponseSpectrum, response_spectrum, support_motion,
+)
 from .derivation import Derivation, Step, derive
 from .parsing import parse
 from .srepr import from_srepr
@@ -105,6 +108,9 @@ __all__ = [
     "CoulombDamped", "HalfCycle", "equivalent_viscous_damping",
     # design and equivalent stiffness
     "stiffness", "solve_design", "NoSolutionError", "IndeterminateSolutionError",
+    # support motion and earthquake records
+    "support_motion", "AccelerationRecord", "RecordResponse", "response_spectrum",
+    "ResponseSpectrum",
     # numbers, derivations, text, checking
     "evaluator", "Evaluator", "derive", "Derivation", "Step", "parse", "from_srepr",
     "load_model", "check", "check_steps", "Verdict", "StepsVerdict", "Counterexample",
