@@ -76,7 +76,8 @@ from .derivation import Derivation, Step, derive
 from .parsing import parse
 from .srepr import from_srepr
 from .modelfile import load_model
-from .checking import Counterexample, StepsVerdict, Verdict, check, check_steps
+from .checking import (Counterexample, GradeReport, StepsVerdict, Verdict, check, check_steps,
+                       grade)
 
 __all__ = [
     # symbols and forces
@@ -103,7 +104,8 @@ __all__ = [
     "stiffness", "solve_design", "NoSolutionError", "IndeterminateSolutionError",
     # numbers, derivations, text, checking
     "evaluator", "Evaluator", "derive", "Derivation", "Step", "parse", "from_srepr",
-    "load_model", "check", "check_steps", "Verdict", "StepsVerdict", "Counterexample",
+    "load_model", "check", "check_steps", "grade", "GradeReport", "Verdict", "StepsVerdict",
+    "Counterexample",
     # errors
     "SymvibError", "SymvibTypeError", "ModelError", "NonlinearModelError",
     "TimeVaryingModelError", "NoEquilibriumError", "IndeterminateCaseError",

@@ -6,11 +6,14 @@ The pipeline, one module a stage: :mod:`.candidate` reads the student's answer
 :mod:`.compare` decides, exactly first and then numerically, under the time
 :mod:`.budget` of the worker process that :mod:`.sandbox` runs;
 :mod:`.diagnose` names the mistake; :mod:`.verdict` holds the answer;
-:mod:`.checker` is the public entry, :func:`check` and :func:`check_steps`.
+:mod:`.checker` is the public entry, :func:`check` and :func:`check_steps`;
+:mod:`.grading` checks a whole class in parallel, :func:`grade`.
 """
 
 from .checker import DEFAULT_TIMEOUT, QUANTITIES, check, check_steps, reference_quantity
+from .grading import GradeReport, GradedAnswer, QuestionSummary, grade
 from .verdict import Counterexample, StepsVerdict, Verdict
 
 __all__ = ["check", "check_steps", "reference_quantity", "Verdict", "StepsVerdict",
-           "Counterexample", "QUANTITIES", "DEFAULT_TIMEOUT"]
+           "Counterexample", "QUANTITIES", "DEFAULT_TIMEOUT", "grade", "GradeReport",
+           "GradedAnswer", "QuestionSummary"]

@@ -381,7 +381,7 @@ def _reference(reference, quantity, x0, v0, case) -> _Reference:
 def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None, case=None,
           assumptions: Mapping | None = None, domain: Mapping | None = None,
           definitions: Mapping | None = None, ode=None, tolerance: float | None = None,
-          timeout: float = DEFAULT_TIMEOUT) -> Verdict:
+          timeout: float = DEFAULT_TIMEOUT, pool: sandbox.Pool | None = None) -> Verdict:
     r"""Check a candidate result against a reference and say how it differs.
 
     Parameters
@@ -416,6 +416,9 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
         A relative tolerance for numeric answers, replacing the rounding rule.
     timeout : float
         Seconds the check may take (default :data:`DEFAULT_TIMEOUT`).
+    pool : symvib.checking.sandbox.Pool, optional
+        The worker processes that run the comparison (the shared pool of
+        ``os.cpu_count()`` workers by default); :func:`symvib.grade` passes its own.
 
     Returns
     -------
@@ -459,7 +462,7 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
     return _decide(expr, reference_value, decimals, latex, ref, timeout=timeout,
                    tolerance=tolerance, domain=_domain(domain),
                    case=ref.case or _case(case), definitions=ref.definitions +
-                   _definitions(definitions), ode=_ode(ode, ref))
+                   _definitions(definitions), ode=_ode(ode, ref), pool=pool)
 
 
 def _ode(value, ref: _Reference):
@@ -474,12 +477,12 @@ def _ode(value, ref: _Reference):
 
 
 def _decide(expr, reference, decimals, latex, ref, *, timeout, tolerance, domain, case,
-            definitions, ode) -> Verdict:
+            definitions, ode, pool=None) -> Verdict:
     placed, holders, unplaced = place_decimals(expr, decimals)
     job = Job(placed, reference, timeout, decimals=holders, unplaced=unplaced,
               tolerance=tolerance, domain=domain, case=case, definitions=definitions,
               ode=ode, initial=ref.initial)
-    outcome: Outcome = sandbox.run(compare, job, timeout=timeout)
+    outcome: Outcome = sandbox.run(compare, job, timeout=timeout, pool=pool)
     counterexample = None if outcome.point is None else Counterexample(
         outcome.point, outcome.candidate_value, outcome.reference_value)
     return Verdict(outcome.equivalent, outcome.method, outcome.explanation, counterexample,
