@@ -77,6 +77,7 @@ Examples
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from fractions import Fraction
@@ -96,14 +97,16 @@ from .._sympify import sympify_strict
 from .._validate import initial_conditions
 from ..body import FreeBody
 from ..damping import DampingCase, as_case, _damping_case
-from ..errors import CheckTimeout, IndeterminateCaseError, SymvibError, SymvibTypeError
+from ..errors import (
+    CheckTimeout, IndeterminateCaseError, ParseError, SymvibError, SymvibTypeError,
+)
 from ..free import case_model
 from ..models import StandardModel
 from ..parsing import NAME, parse
 from ..sdof import SDOF
 from ..symbols import omega_d, omega_n, r, t, zeta
 
-__all__ = ["check", "check_steps", "reference_quantity", "QUANTITIES", "DEFAULT_TIMEOUT"]
+__all__ = ["check", "check_steps", "read_steps", "reference_quantity", "QUANTITIES", "DEFAULT_TIMEOUT"]
 
 #: Seconds a check may take by default.
 DEFAULT_TIMEOUT = 5.0
@@ -491,14 +494,72 @@ def _decide(expr, reference, decimals, latex, ref, *, timeout, tolerance, domain
 
 # --------------------------------------------------------------------------- steps
 
-def check_steps(steps: Iterable, **options) -> StepsVerdict:
-    r"""Find the first step of a derivation that does not follow from the one before.
+def read_steps(text: str) -> dict:
+    r"""Read a derivation written one step per line, as ``{line number: step}``.
+
+    Blank lines and lines that start with ``#`` or ``%`` are skipped; a ``#``
+    after a step starts a comment (``\#`` does not). The result goes straight
+    to :func:`check_steps`, whose errors then name the line.
 
     Parameters
     ----------
-    steps : iterable of str or sympy objects
+    text : str
+        The file's text.
+
+    Returns
+    -------
+    dict
+        ``{line number (from 1): step text}``, in order.
+
+    Raises
+    ------
+    SymvibTypeError
+        If ``text`` is not a string, or holds no step.
+
+    Examples
+    --------
+    >>> read_steps("# the characteristic equation\nm*s^2 + c*s + k = 0\n\n"
+    ...            "s = -c/(2*m) +- sqrt(c^2/(4*m^2) - k/m)  # Eq. 19\n")
+    {2: 'm*s^2 + c*s + k = 0', 4: 's = -c/(2*m) +- sqrt(c^2/(4*m^2) - k/m)'}
+    """
+    if not isinstance(text, str):
+        raise SymvibTypeError(f"the steps must be given as text, got {type(text).__name__}")
+    steps = {}
+    for number, line in enumerate(text.splitlines(), start=1):
+        if line.lstrip().startswith(("#", "%")):
+            continue
+        line = _COMMENT.sub("", line).strip()
+        if line:
+            steps[number] = line
+    if not steps:
+        raise SymvibTypeError("the derivation has no step: every line is blank or a comment")
+    return steps
+
+
+_COMMENT = re.compile(r"(?<!\\)#.*$")
+_PLUS_MINUS_TEXT = re.compile(r"\+\s*-(?!/)")
+
+
+def _step_text(text: str) -> str:
+    """A step's text for the parser: its comment dropped, ``+-`` read as ``±``."""
+    return _PLUS_MINUS_TEXT.sub("±", _COMMENT.sub("", text)).strip()
+
+
+def check_steps(steps: Iterable, **options) -> StepsVerdict:
+    r"""Find the first step of a derivation that does not follow from the one before.
+
+    A step that solves an equation of the step before may give one of its
+    roots (``s = -c/(2*m) + sqrt(c^2/(4*m^2) - k/m)`` after ``m*s^2 + c*s + k = 0``,
+    Eq. 19), or both with ``±``, ``\pm``, ``+/-`` or ``+-``; a root is
+    accepted as one of the roots, a value that is not a root is not.
+
+    Parameters
+    ----------
+    steps : iterable of str or sympy objects, or dict
         The derivation, in order: expressions or equations, as text, LaTeX or
-        SymPy. Each is read with the symbols of the steps before it.
+        SymPy. Each is read with the symbols of the steps before it; a ``#``
+        starts a comment. A dict ``{line number: step}``, as
+        :func:`read_steps` returns, makes the errors name the lines.
     **options
         As for :func:`check` (``assumptions``, ``domain``, ``definitions``,
         ``case``, ``tolerance``, ``timeout`` -- the limit for each step).
@@ -514,7 +575,7 @@ def check_steps(steps: Iterable, **options) -> StepsVerdict:
     SymvibTypeError
         For fewer than two steps, or an option :func:`check` does not take.
     ParseError
-        For a step that is not a formula.
+        For a step that is not a formula (the message names the step, or its line).
     CheckTimeout
         When a step's comparison takes longer than the time limit.
 
@@ -525,6 +586,10 @@ def check_steps(steps: Iterable, **options) -> StepsVerdict:
     ...                       "X = (F_0/k)/sqrt((1 - m*omega^2/k)^2 + (c*omega)^2)"])
     >>> result.follows, result.index
     (False, 2)
+    >>> result = check_steps(["m*s^2 + c*s + k = 0",
+    ...                       "s = -c/(2*m) + sqrt(c^2/(4*m^2) - k/m)"])
+    >>> result.follows, result.verdicts[0].method
+    (True, 'root (solved for s)')
     """
     allowed = {"assumptions", "domain", "definitions", "case", "tolerance", "timeout", "ode"}
     unknown = set(options) - allowed
@@ -534,20 +599,27 @@ def check_steps(steps: Iterable, **options) -> StepsVerdict:
     if isinstance(steps, (str, bytes)) or not isinstance(steps, Iterable):
         raise SymvibTypeError("steps must be a list of steps (text or SymPy objects), got "
                               f"{type(steps).__name__}")
-    steps = list(steps)
+    if isinstance(steps, Mapping):
+        places = [f"line {number}" for number in steps]
+        steps = list(steps.values())
+    else:
+        steps = list(steps)
+        places = [f"step {number}" for number in range(1, len(steps) + 1)]
     if len(steps) < 2:
         raise SymvibTypeError(f"a derivation needs at least two steps, got {len(steps)}")
     read: list = []
     verdicts: list = []
     for index, step in enumerate(steps):
-        current = _read_step(step, read, options)
+        current = _read_step(step, read, options, places[index])
         read.append(current)
         if index == 0:
             continue
         try:
-            verdict = check(current, read[index - 1], **options)
+            verdict = _root_step(current, read[index - 1], index, options)
+            if verdict is None:
+                verdict = check(current, read[index - 1], **options)
         except CheckTimeout as error:
-            raise CheckTimeout(f"step {index + 1}: {error}") from None
+            raise CheckTimeout(f"{places[index]}: {error}") from None
         verdicts.append(verdict)
         if not verdict.equivalent:
             return StepsVerdict(False, tuple(read), tuple(verdicts), index, read[index - 1],
@@ -555,7 +627,7 @@ def check_steps(steps: Iterable, **options) -> StepsVerdict:
     return StepsVerdict(True, tuple(read), tuple(verdicts))
 
 
-def _read_step(step, previous: list, options: dict) -> sp.Basic:
+def _read_step(step, previous: list, options: dict, place: str) -> sp.Basic:
     symbols: dict = {}
     coordinates: set = set()
     for earlier in previous:
@@ -563,7 +635,79 @@ def _read_step(step, previous: list, options: dict) -> sp.Basic:
         symbols.update(more)
         coordinates |= set(coords)
     if isinstance(step, str):
-        expr, _ = read_text(step, symbols=symbols.values(),
-                             coordinate=sorted(coordinates) or None)
+        text = _step_text(step)
+        if not text:
+            raise ParseError(f"{place} is empty (only a comment)")
+        try:
+            expr, _ = read_text(text, symbols=symbols.values(),
+                                coordinate=sorted(coordinates) or None)
+        except ParseError as error:
+            raise ParseError(f"{place}: {error}") from None
         return match_names(expr, symbols, _assumptions(options.get("assumptions")))
     return match_names(as_basic(step, "step"), symbols, {})
+
+
+def _solutions(equation: sp.Equality, unknown: sp.Symbol) -> list:
+    """The solutions of ``equation`` for ``unknown`` (run in a worker: solve may be slow)."""
+    return list(dict.fromkeys(sp.solve(equation, unknown)))
+
+
+def _as_roots(step) -> tuple | None:
+    """``(unknown, (value, ...))`` for ``s = a`` or ``(s = a, s = b)``; None otherwise."""
+    parts = step.args if isinstance(step, sp.Tuple) else (step,)
+    if not parts or not all(isinstance(p, sp.Equality) and p.lhs.is_Symbol for p in parts):
+        return None
+    unknown = parts[0].lhs
+    if any(p.lhs != unknown or p.rhs.has(unknown) for p in parts):
+        return None
+    return unknown, tuple(p.rhs for p in parts)
+
+
+def _root_step(step, previous, index: int, options: dict) -> Verdict | None:
+    """The verdict on a step that gives roots of the previous equation; None if it does not.
+
+    ``previous`` must be a polynomial equation of degree two or more in the
+    unknown the step solves for (Eq. 18 solved in Eq. 19); each value is
+    checked against each solution.
+    """
+    found = _as_roots(step)
+    if found is None or not isinstance(previous, sp.Equality):
+        return None
+    unknown, values = found
+    poly = (previous.lhs - previous.rhs).as_poly(unknown)
+    if poly is None or poly.degree() < 2:
+        return None
+    timeout = _timeout(options.get("timeout", DEFAULT_TIMEOUT))
+    solutions = sandbox.run(_solutions, previous, unknown, timeout=timeout)
+    if len(values) > len(solutions) or not solutions:
+        return None
+    options = {k: v for k, v in options.items() if k != "ode"}
+    name = sp.sstr(unknown)
+    method = f"root (solved for {name})"
+    matched, last = [], None
+    for value in values:
+        for number, solution in enumerate(solutions):
+            last = check(value, solution, **options)
+            if last.equivalent:
+                matched.append(number)
+                break
+        else:
+            shown = " and ".join(f"{name} = {sp.sstr(s)}" for s in solutions)
+            which = "" if len(values) == 1 else f"your value {name} = {sp.sstr(value)} "
+            return Verdict(False, method,
+                           f"{which or f'{name} = {sp.sstr(value)} '}is not a root of step "
+                           f"{index}: it does not satisfy it. Its roots are {shown}.",
+                           last.counterexample, "not a root", step, previous)
+    others = [s for n, s in enumerate(solutions) if n not in matched]
+    if len(values) == 1:
+        rest = "" if not others else " The other " + ("is" if len(others) == 1 else "are") \
+            + " " + " and ".join(f"{name} = {sp.sstr(s)}" for s in others) + "."
+        return Verdict(True, method, f"{name} = {sp.sstr(values[0])} is one of the roots of "
+                                     f"step {index}.{rest}", None, None, step, previous)
+    if others:
+        shown = " and ".join(f"{name} = {sp.sstr(s)}" for s in others)
+        return Verdict(False, method, f"your values are roots of step {index}, but not all "
+                                      f"of them: {shown} is missing.", None, "missing root",
+                       step, previous)
+    return Verdict(True, method, f"these are the {len(values)} roots of step {index}.", None,
+                   None, step, previous)
