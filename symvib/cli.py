@@ -14,6 +14,7 @@ command, write such a function and list it in :data:`COMMANDS`.
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import os
 import shutil
@@ -25,7 +26,12 @@ from fractions import Fraction
 from importlib import metadata
 from pathlib import Path
 
-from .checking import DEFAULT_TIMEOUT, QUANTITIES, check, check_steps
+if sys.version_info >= (3, 11):
+    import tomllib
+else:                                   # pragma: no cover
+    import tomli as tomllib
+
+from .checking import DEFAULT_TIMEOUT, QUANTITIES, check, check_steps, grade
 from .checking.candidate import read_text
 from .errors import SymvibError, SymvibTypeError
 from .modelfile import ModelFile, example_path, load_model
@@ -340,6 +346,113 @@ def _written(candidate: str, model: ModelFile) -> set[str]:
     return {symbol.name for symbol in expr.free_symbols} & valued
 
 
+# --------------------------------------------------------------------------- grade
+
+def _add_grade(commands) -> None:
+    g = commands.add_parser(
+        "grade", help="check a class's answers against a key",
+        description="Check every student's answer to every question against the key, in "
+                    "parallel. KEY.toml has a table per question: [questions.q1] with "
+                    "reference = \"sqrt(k/m)\", or model = \"damped\" (a shipped example or "
+                    "a model file) and quantity = \"natural_frequency\". SUBMISSIONS.csv has "
+                    "a 'student' column and a column per question.")
+    g.add_argument("key", metavar="KEY.toml", help="the questions and their references")
+    g.add_argument("submissions", metavar="SUBMISSIONS.csv",
+                   help="one row per student: a 'student' column, a column per question")
+    g.add_argument("--format", choices=("text", "csv", "json"), default="text")
+    g.add_argument("-o", "--output", metavar="FILE", help="write the report to FILE")
+    g.add_argument("--workers", type=int, default=None, metavar="N",
+                   help="worker processes (default: the number of cores)")
+    g.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT, metavar="SECONDS",
+                   help=f"time limit per answer (default {DEFAULT_TIMEOUT:g})")
+    g.add_argument("--resume", metavar="REPORT", help="an earlier JSON or CSV report: its "
+                   "answers are not checked again")
+    g.set_defaults(run=_grade)
+
+
+_KEY_OPTIONS = ("reference", "model", "quantity", "x0", "v0", "case", "tolerance")
+
+
+def _read_key(path: str) -> dict:
+    """The key of a KEY.toml, as :func:`symvib.grade` takes it."""
+    try:
+        with open(path, "rb") as handle:
+            data = tomllib.load(handle)
+    except OSError as error:
+        raise SymvibTypeError(f"cannot read the key {path!r}: {error.strerror or error}") \
+            from None
+    except tomllib.TOMLDecodeError as error:
+        raise SymvibTypeError(f"the key {path!r} is not TOML: {error}") from None
+    questions = data.get("questions")
+    if not isinstance(questions, dict) or not questions or set(data) != {"questions"}:
+        raise SymvibTypeError(f"the key {path!r} must hold only [questions.<id>] tables, "
+                              "each with reference = \"...\" or model = and quantity =")
+    key = {}
+    for question, entry in questions.items():
+        where = f"{path}: [questions.{question}]"
+        if not isinstance(entry, dict) or set(entry) - set(_KEY_OPTIONS) \
+                or ("reference" in entry) == ("model" in entry):
+            raise SymvibTypeError(f"{where} must give reference = \"...\" or model = with "
+                                  f"quantity =, and only {', '.join(_KEY_OPTIONS)}")
+        if not all(isinstance(v, (str, int, float)) and not isinstance(v, bool)
+                   for v in entry.values()):
+            raise SymvibTypeError(f"{where}: every value must be text or a number")
+        entry = dict(entry)
+        if "model" in entry:
+            model = str(entry["model"])
+            if not os.path.isabs(model) and model.endswith(".toml"):
+                model = os.path.join(os.path.dirname(path), model)
+            try:
+                entry["model"] = _model(model)
+            except SymvibError as error:
+                raise type(error)(f"{where}: {error}") from None
+        key[question] = entry
+    return key
+
+
+def _read_submissions(path: str) -> dict:
+    """``{student: {question: answer}}`` from a CSV with a 'student' column."""
+    try:
+        with open(path, encoding="utf-8-sig", newline="") as handle:
+            rows = list(csv.reader(handle))
+    except OSError as error:
+        raise SymvibTypeError(f"cannot read the submissions {path!r}: "
+                              f"{error.strerror or error}") from None
+    except (UnicodeDecodeError, csv.Error) as error:
+        raise SymvibTypeError(f"the submissions {path!r} are not a CSV file: {error}") from None
+    if not rows or "student" not in rows[0]:
+        raise SymvibTypeError(f"the submissions {path!r} need a header row with a 'student' "
+                              "column and a column per question")
+    header = rows[0]
+    submissions: dict = {}
+    for line, row in enumerate(rows[1:], start=2):
+        if not any(cell.strip() for cell in row):
+            continue
+        if len(row) != len(header):
+            raise SymvibTypeError(f"{path}, line {line}: {len(row)} cells, the header has "
+                                  f"{len(header)}")
+        answers = dict(zip(header, row))
+        student = answers.pop("student").strip()
+        if not student or student in submissions:
+            raise SymvibTypeError(f"{path}, line {line}: "
+                                  + ("no student id" if not student else
+                                     f"student {student!r} appears twice"))
+        submissions[student] = answers
+    return submissions
+
+
+def _grade(args) -> int:
+    if args.workers is not None and args.workers < 1:
+        raise SymvibTypeError(f"--workers must be at least 1, got {args.workers}")
+    key = _read_key(args.key)
+    report = grade(_read_submissions(args.submissions), key, workers=args.workers,
+                   timeout=args.timeout, previous=args.resume)
+    text = {"text": report.summary, "csv": report.to_csv, "json": report.to_json}[
+        args.format]()
+    _write(text.rstrip("\n"), args.output)
+    return 0
+
+
 # --------------------------------------------------------------------------- plot
 
 def _add_plot(commands) -> None:
@@ -370,7 +483,7 @@ def _plot(args) -> int:
 # --------------------------------------------------------------------------- main
 
 #: The subcommands, each a function that adds its subparser (and its ``run``).
-COMMANDS: list[Callable] = [_add_derive, _add_models, _add_check, _add_plot]
+COMMANDS: list[Callable] = [_add_derive, _add_models, _add_check, _add_plot, _add_grade]
 
 
 def _parser() -> argparse.ArgumentParser:

@@ -10,10 +10,12 @@ The pipeline, one module a stage: :mod:`.candidate` reads the student's answer
 :mod:`.grading` checks a whole class in parallel, :func:`grade`.
 """
 
-from .checker import DEFAULT_TIMEOUT, QUANTITIES, check, check_steps, reference_quantity
+from .checker import (
+    DEFAULT_TIMEOUT, QUANTITIES, check, check_steps, read_steps, reference_quantity,
+)
 from .grading import GradeReport, GradedAnswer, QuestionSummary, grade
 from .verdict import Counterexample, StepsVerdict, Verdict
 
-__all__ = ["check", "check_steps", "reference_quantity", "Verdict", "StepsVerdict",
+__all__ = ["check", "check_steps", "read_steps", "reference_quantity", "Verdict", "StepsVerdict",
            "Counterexample", "QUANTITIES", "DEFAULT_TIMEOUT", "grade", "GradeReport",
            "GradedAnswer", "QuestionSummary"]

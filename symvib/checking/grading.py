@@ -209,10 +209,11 @@ class GradeReport:
         writer.writeheader()
         for a in self.answers:
             v = a.verdict
+            none = v is None
             writer.writerow({"student": a.student, "question": a.question, "answer": a.answer,
-                             "status": a.status, "method": v.method if v else "",
-                             "diagnosis": (v.diagnosis or "") if v else "",
-                             "explanation": v.explanation if v else "",
+                             "status": a.status, "method": "" if none else v.method,
+                             "diagnosis": "" if none else v.diagnosis or "",
+                             "explanation": "" if none else v.explanation,
                              "error": a.error or ""})
         return out.getvalue()
 
