@@ -60,7 +60,8 @@ def test_a_pair_with_a_wrong_root_is_rejected():
 
 def test_after_one_root_the_next_step_is_checked_against_that_root():
     result = check_steps([CHARACTERISTIC, f"s = -c/(2*m) + {ROOT}",
-                          "s = (-c + sqrt(c^2 - 4*k*m))/(2*m)", "s = (-c - sqrt(c^2 - 4*k*m))/(2*m)"])
+                          "s = (-c + sqrt(c^2 - 4*k*m))/(2*m)",
+                          "s = (-c - sqrt(c^2 - 4*k*m))/(2*m)"])
     assert not result.follows and result.index == 3
 
 

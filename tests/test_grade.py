@@ -83,7 +83,8 @@ def test_csv_has_a_row_per_answer(report):
     assert rows[4] == {"student": "bob", "question": "cc", "answer": "-2*sqrt(k*m)",
                        "status": "wrong", "method": report["bob", "cc"].verdict.method,
                        "diagnosis": "sign",
-                       "explanation": report["bob", "cc"].verdict.explanation, "error": ""}
+                       "explanation": report["bob", "cc"].verdict.explanation, "error": "",
+                       "reference": "2*sqrt(k*m)"}
 
 
 def test_json_round_trip(report):
@@ -122,9 +123,18 @@ def test_resuming_checks_only_the_new_or_changed_answers(report, tmp_path):
         assert [a.status for a in resumed.answers] == [a.status for a in report.answers]
 
 
+def test_a_changed_reference_is_graded_again_on_resume(report):
+    fixed = dict(KEY, cc="sqrt(k*m)")
+    again = grade(SUBMISSIONS, fixed, workers=1, timeout=20, previous=report)
+    assert again.reused == 8
+    assert [again[s, "cc"].status for s in SUBMISSIONS] == ["wrong", "wrong", "right", "wrong"]
+    assert again["ann", "wn"].reference == "sqrt(k)/sqrt(m)"
+
+
 def test_a_timed_out_answer_is_checked_again_on_resume():
     earlier = GradeReport((GradedAnswer("ann", "cc", "2*sqrt(k*m)", error="too slow",
-                                        timed_out=True),), ("cc",))
+                                        timed_out=True, reference="2*sqrt(k*m)"),),
+                          ("cc",))
     again = grade({"ann": {"cc": "2*sqrt(k*m)"}}, {"cc": "2*sqrt(k*m)"}, workers=1,
                   previous=earlier)
     assert again.reused == 0 and again["ann", "cc"].status == "right"

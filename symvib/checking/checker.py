@@ -106,7 +106,8 @@ from ..parsing import NAME, parse
 from ..sdof import SDOF
 from ..symbols import omega_d, omega_n, r, t, zeta
 
-__all__ = ["check", "check_steps", "read_steps", "reference_quantity", "QUANTITIES", "DEFAULT_TIMEOUT"]
+__all__ = ["check", "check_steps", "read_steps", "reference_quantity", "QUANTITIES",
+           "DEFAULT_TIMEOUT"]
 
 #: Seconds a check may take by default.
 DEFAULT_TIMEOUT = 5.0

@@ -20,8 +20,9 @@ the dask worker's machine (``pip install symvib[grade]``).
 recorded with its error message; it never stops the rest of the class.
 
 *Resuming.* ``previous=`` takes an earlier report (or the path of the JSON or
-CSV file it wrote): the answers it graded with the same text are taken from it,
-not checked again (a timed-out answer is checked again).
+CSV file it wrote): the answers it graded with the same text against the same
+reference are taken from it, not checked again (a timed-out answer is checked
+again).
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ import json
 import os
 from collections.abc import Mapping
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import sympy as sp
@@ -54,7 +55,7 @@ _OPTIONS = ("quantity", "x0", "v0", "case", "assumptions", "domain", "definition
             "tolerance")
 
 _CSV_FIELDS = ("student", "question", "answer", "status", "method", "diagnosis",
-               "explanation", "error")
+               "explanation", "error", "reference")
 
 
 @dataclass(frozen=True)
@@ -72,6 +73,9 @@ class GradedAnswer:
     timed_out : bool
         True when the error is the time limit (such an answer is checked again
         when grading resumes).
+    reference : str
+        The key's reference for the question as SymPy text (with the key's
+        options): grading resumes from this answer only under the same key.
     """
 
     student: str
@@ -80,6 +84,7 @@ class GradedAnswer:
     verdict: Verdict | None = None
     error: str | None = None
     timed_out: bool = False
+    reference: str = ""
 
     @property
     def status(self) -> str:
@@ -92,6 +97,7 @@ class GradedAnswer:
         """JSON-ready: the fields, the status, and the verdict as its ``to_dict()``."""
         return {"student": self.student, "question": self.question, "answer": self.answer,
                 "status": self.status, "error": self.error, "timed_out": self.timed_out,
+                "reference": self.reference,
                 "verdict": None if self.verdict is None else self.verdict.to_dict()}
 
     @classmethod
@@ -106,7 +112,8 @@ class GradedAnswer:
             return cls(str(data["student"]), str(data["question"]), str(data["answer"]),
                        None if verdict is None else _verdict(verdict),
                        data.get("error") or None,
-                       data.get("timed_out") in (True, "true", "True"))
+                       data.get("timed_out") in (True, "true", "True"),
+                       str(data.get("reference") or ""))
         except (KeyError, TypeError, AttributeError, ValueError, sp.SympifyError) as error:
             raise SymvibTypeError(f"a graded answer of an earlier report cannot be read: "
                                   f"{type(error).__name__}: {error}") from None
@@ -214,7 +221,7 @@ class GradeReport:
                              "status": a.status, "method": "" if none else v.method,
                              "diagnosis": "" if none else v.diagnosis or "",
                              "explanation": "" if none else v.explanation,
-                             "error": a.error or ""})
+                             "error": a.error or "", "reference": a.reference})
         return out.getvalue()
 
     def to_json(self) -> str:
@@ -224,8 +231,8 @@ class GradeReport:
 
     def summary(self) -> str:
         """Readable text: a line per question, then each student's score."""
-        lines = [f"{_count(len(self.students), 'student')}, "
-                 f"{_count(len(self.questions), 'question')}"]
+        lines = [", ".join((_count(len(self.students), "student"),
+                            _count(len(self.questions), "question")))]
         for q in self.per_question():
             line = (f"{q.question}: {q.right} right, {q.wrong} wrong, "
                     f"{q.unreadable} unreadable")
@@ -297,13 +304,17 @@ def _question(question, entry) -> tuple:
         if _is_model(reference):
             if "quantity" not in options:
                 raise SymvibTypeError(f"key[{question!r}]: a model needs a 'quantity'")
-            reference_quantity(reference, options["quantity"], x0=options.get("x0"),
-                               v0=options.get("v0"), case=options.get("case"))
+            value = reference_quantity(reference, options["quantity"], x0=options.get("x0"),
+                                       v0=options.get("v0"), case=options.get("case"))
         elif isinstance(reference, str):
-            reference = read_text(reference)[0]
+            value = reference = read_text(reference)[0]
+        else:
+            value = reference
     except SymvibError as error:
         raise type(error)(f"key[{question!r}]: {error}") from None
-    return reference, options
+    shown = sp.sstr(value) if isinstance(value, sp.Basic) else repr(value)
+    extra = ", ".join(f"{k}={v!r}" for k, v in sorted(options.items()) if k != "quantity")
+    return reference, options, shown + (f" ({extra})" if extra else "")
 
 
 def _submissions(submissions, questions) -> list:
@@ -356,7 +367,8 @@ def _previous(value) -> dict:
     if value is None:
         return {}
     report = value if isinstance(value, GradeReport) else GradeReport.load(value)
-    return {(a.student, a.question, a.answer): a for a in report.answers if not a.timed_out}
+    return {(a.student, a.question, a.answer, a.reference): a for a in report.answers
+            if not a.timed_out}
 
 
 def grade(submissions: Mapping, key: Mapping, *, workers: int | None = None,
@@ -379,7 +391,8 @@ def grade(submissions: Mapping, key: Mapping, *, workers: int | None = None,
         Seconds each answer's check may take.
     previous : GradeReport or path, optional
         An earlier report, or the JSON or CSV file it was written to: its
-        answers with the same text are reused, not checked again.
+        answers with the same text, graded against the same reference, are
+        reused, not checked again (timed-out ones are checked again).
     scheduler : str or dask.distributed.Client, optional
         Run the checks on a dask cluster (``"tcp://host:port"`` or a client).
 
@@ -416,13 +429,15 @@ def grade(submissions: Mapping, key: Mapping, *, workers: int | None = None,
     prepared = {str(q): _question(q, entry) for q, entry in key.items()}
     jobs = _submissions(submissions, questions)
     done = _previous(previous)
-    todo = [job for job in jobs if job not in done]
+    shown = {q: prepared[q][2] for q in questions}
+    todo = [job for job in jobs if (*job, shown[job[1]]) not in done]
     if scheduler is not None:
         results = _on_dask(scheduler, todo, prepared, timeout)
     else:
         results = _on_threads(size, todo, prepared, timeout)
-    graded = dict(zip(todo, results))
-    answers = tuple(graded[job] if job in graded else done[job] for job in jobs)
+    graded = {job: replace(result, reference=shown[job[1]]) for job, result in zip(todo, results)}
+    answers = tuple(graded[job] if job in graded else done[(*job, shown[job[1]])]
+                    for job in jobs)
     return GradeReport(answers, questions, reused=len(jobs) - len(todo))
 
 
@@ -433,7 +448,7 @@ def _on_threads(size: int, todo: list, prepared: dict, timeout: float) -> list:
         pool.start()                 # all workers import SymPy at once, before the clock runs
         with ThreadPoolExecutor(max_workers=size, thread_name_prefix="symvib-grade") as threads:
             futures = [threads.submit(_grade_one, student, question, answer,
-                                      *prepared[question], timeout, pool)
+                                      *prepared[question][:2], timeout, pool)
                        for student, question, answer in todo]
             return [future.result() for future in futures]
 
@@ -452,7 +467,7 @@ def _on_dask(scheduler, todo: list, prepared: dict, timeout: float) -> list:
         client = Client(scheduler)
     try:
         futures = [client.submit(_grade_one, student, question, answer,
-                                 *prepared[question], timeout, pure=False)
+                                 *prepared[question][:2], timeout, pure=False)
                    for student, question, answer in todo]
         return client.gather(futures)
     finally:
