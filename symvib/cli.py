@@ -494,8 +494,8 @@ def _add_plot(commands) -> None:
 
     listing = "; ".join(f"{name}: {spec.description}" for name, spec in FIGURES.items())
     p = commands.add_parser(
-        "plot", help="draw a figure of the seed note",
-        description=f"Draw a figure of the seed note and write it to a file. Figures: {listing}.")
+        "plot", help="draw a figure of the lecture note",
+        description=f"Draw a figure of the lecture note and write it to a file. Figures: {listing}.")
     p.add_argument("name", choices=list(FIGURES), metavar="NAME",
                    help=f"the figure: {', '.join(FIGURES)}")
     p.add_argument("-o", "--output", metavar="FILE",

@@ -85,7 +85,7 @@ def magnification_factor(r, zeta) -> sp.Expr:
 
     Notes
     -----
-    The steady amplitude over the static deflection F0/k, seed Eq. 35.
+    The steady amplitude over the static deflection F0/k, Eq. 35.
     Written with (1 - r)(1 + r) for 1 - r², so that an evaluator keeps every
     digit near resonance (1 - r is exact in floating point there, 1 - r**2
     is not: it would lose ε/(4ζ) relatively at r ≈ 1). At r = 1, ζ = 0 an
@@ -130,8 +130,8 @@ def phase_angle(r, zeta) -> sp.Expr:
 
     Notes
     -----
-    Seed Eq. 36 reads tan φ = 2ζr/(1 - r²); the two-argument arctangent keeps
-    φ in [0, π], as the seed's Fig. 9 draws it. (1 - r)(1 + r) keeps an
+    Eq. 36 reads tan φ = 2ζr/(1 - r²); the two-argument arctangent keeps
+    φ in [0, π], as Fig. 9 of the lecture note draws it. (1 - r)(1 + r) keeps an
     evaluator exact near r = 1. At r = 1, ζ = 0, where φ is undefined, an
     evaluator gives atan2(0, 0) = 0.
 
@@ -174,7 +174,7 @@ def unbalance_ratio(r, zeta) -> sp.Expr:
 
     Notes
     -----
-    The phase is that of Eq. 36 (seed Eq. 41): :func:`phase_angle`.
+    The phase is that of Eq. 36 (Eq. 41): :func:`phase_angle`.
 
     Examples
     --------
@@ -279,7 +279,7 @@ def unbalance_peak(zeta) -> ResonancePeak:
 
     Notes
     -----
-    The peak lies above r = 1 (seed, worked example of Fig. 11).
+    The peak lies above r = 1 (the worked example of Fig. 11).
 
     Examples
     --------

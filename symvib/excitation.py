@@ -1,4 +1,4 @@
-"""Excitations beyond the seed's harmonic force: base motion, steps, impulses, any F(t).
+"""Excitations beyond the lecture note's harmonic force: base motion, steps, impulses, any F(t).
 
 * Base excitation y(t) = Y sin ωt, the spring and damper acting on x - y:
   absolute and relative motion, displacement and force transmissibility.

@@ -438,7 +438,7 @@ def _steady_state(model) -> SteadyState:
     Notes
     -----
     X = F0 / sqrt((k - m ω²)² + (c ω)²) (Eq. 31), φ = atan2(c ω, k - m ω²)
-    (Eq. 32, the seed's tan φ = c ω/(k - m ω²) read in [0, π]), and
+    (Eq. 32, the lecture note's tan φ = c ω/(k - m ω²) read in [0, π]), and
     x_p = X sin(ω t + ψ - φ) (Eq. 30). A negative F0 becomes F0 > 0 with ψ
     shifted by π. With an undamped model and a symbolic ω, the result holds for
     ω ≠ ωn (see ``condition``) and ``expression`` is written

@@ -1,7 +1,7 @@
 """Forces on a body and the elements that produce them.
 
 Convention, stated once for all of symvib: a force is the force *on the body*,
-positive along the coordinate ``x`` (the seed takes x positive downward, so the
+positive along the coordinate ``x`` (the lecture note takes x positive downward, so the
 weight is ``+m g`` and a stretched spring pulls back with ``-k x``).
 """
 

@@ -87,7 +87,7 @@ class HarmonicMotion:
         return 1 / self.period
 
     def shifted(self, lead) -> sp.Expr:
-        """``A sin(ωt + lead)``, unevaluated, as the seed writes Eqs. 3-4."""
+        """``A sin(ωt + lead)``, unevaluated, as Eqs. 3-4 write it."""
         lead = sympify_strict(lead, what="phase lead")
         return self.amplitude * sp.sin(sp.Add(self.omega * t, lead, evaluate=False), evaluate=False)
 

@@ -1,7 +1,7 @@
 """The damping ratio from what engineers measure.
 
 Three readings: the resonant and high-speed amplitudes of a rotating
-unbalance (seed Fig. 11, Eq. 40), the logarithmic decrement of a free decay
+unbalance (the lecture note's Fig. 11, Eq. 40), the logarithmic decrement of a free decay
 (Eq. 26), and the half-power bandwidth of the magnification curve (Eq. 35);
 with the quality factor Q. Every formula is exact for exact input; floats are
 taken as the rationals of their decimal form.
@@ -45,23 +45,23 @@ def _require_greater(big: sp.Expr, small: sp.Expr, message: str) -> None:
 
 @dataclass(frozen=True)
 class UnbalancePeakReading:
-    """ζ read from the true peak of Eq. 40, beside the seed's reading at r = 1.
+    """ζ read from the true peak of Eq. 40, beside the lecture note's reading at r = 1.
 
     Attributes
     ----------
     zeta : Expr
         The damping ratio for which the peak of M X/(m e) equals the measured
         ratio X_res/X_high (the physical root, ζ < 1/√2).
-    seed_reading : Expr
-        ζ = X_high/(2 X_res), the seed's reading (resonance taken at r = 1).
+    reading_at_resonance : Expr
+        ζ = X_high/(2 X_res), the lecture note's reading (resonance taken at r = 1).
     relative_change : Expr
-        ``zeta/seed_reading - 1``: how much the exact reading changes ζ.
+        ``zeta/reading_at_resonance - 1``: how much the exact reading changes ζ.
     peak_ratio : Expr
         The frequency ratio r = 1/sqrt(1 - 2ζ²) of the peak.
     """
 
     zeta: sp.Expr
-    seed_reading: sp.Expr
+    reading_at_resonance: sp.Expr
     relative_change: sp.Expr
     peak_ratio: sp.Expr
 
@@ -73,8 +73,8 @@ class UnbalancePeakReading:
             return text
 
         return (f"$\\displaystyle \\zeta = {shown(self.zeta)},\\quad "
-                f"\\zeta_{{\\text{{seed}}}} = {shown(self.seed_reading)},\\quad "
-                f"\\frac{{\\zeta}}{{\\zeta_{{\\text{{seed}}}}}} - 1 = "
+                f"\\zeta_{{r = 1}} = {shown(self.reading_at_resonance)},\\quad "
+                f"\\frac{{\\zeta}}{{\\zeta_{{r = 1}}}} - 1 = "
                 f"{shown(self.relative_change)},\\quad "
                 f"r_{{\\text{{peak}}}} = {shown(self.peak_ratio)}$")
 
@@ -86,14 +86,14 @@ def damping_ratio_from_unbalance(resonant_amplitude, high_speed_amplitude, *,
     Parameters
     ----------
     resonant_amplitude : expression
-        X_res, the amplitude at resonance (0.60 cm in the seed's Fig. 11).
+        X_res, the amplitude at resonance (0.60 cm in the lecture note's Fig. 11).
     high_speed_amplitude : expression
         X_high, the amplitude the response tends to far above resonance, which
         by Eq. 40 is m e/M (0.08 cm in Fig. 11). Any unit, the same for both.
     exact_peak : bool
-        False (default): read the resonance at ω = ωn as the seed does and
+        False (default): read the resonance at ω = ωn as the lecture note does and
         return ζ. True: read it as the true peak of Eq. 40 and return an
-        :class:`UnbalancePeakReading` that also holds the seed's reading and
+        :class:`UnbalancePeakReading` that also holds the lecture note's reading and
         the relative change.
 
     Returns
@@ -109,7 +109,7 @@ def damping_ratio_from_unbalance(resonant_amplitude, high_speed_amplitude, *,
     Notes
     -----
     With a = X_high/X_res: at r = 1 Eq. 40 gives M X/(m e) = 1/(2ζ), so the
-    seed's reading is ζ = a/2. The true peak lies at r = 1/sqrt(1 - 2ζ²) with
+    lecture note's reading is ζ = a/2. The true peak lies at r = 1/sqrt(1 - 2ζ²) with
     value 1/(2ζ sqrt(1 - ζ²)); setting it to 1/a gives 4ζ⁴ - 4ζ² + a² = 0, a
     quadratic in ζ² whose root with ζ < 1/√2 is
     ζ = (sqrt(1 + a) - sqrt(1 - a))/2 = a/2 (1 + a²/8 + ...); the exact
@@ -117,7 +117,7 @@ def damping_ratio_from_unbalance(resonant_amplitude, high_speed_amplitude, *,
 
     Examples
     --------
-    The seed's worked example (Fig. 11): 0.60 cm at resonance, 0.08 cm far above.
+    The lecture note's worked example (Fig. 11): 0.60 cm at resonance, 0.08 cm far above.
 
     >>> damping_ratio_from_unbalance(0.60, 0.08)
     1/15
@@ -137,9 +137,9 @@ def damping_ratio_from_unbalance(resonant_amplitude, high_speed_amplitude, *,
         "Eq. 40 rises above its high-speed limit m e/M at resonance only when ζ < 1/√2",
     )
     a = x_high / x_res
-    seed = a / 2
+    at_resonance = a / 2
     if not exact_peak:
-        return seed
+        return at_resonance
     tidy = sp.radsimp if a.is_number else (lambda expr: expr)
     z = tidy((sp.sqrt(1 + a) - sp.sqrt(1 - a)) / 2)
     peak_ratio = tidy(1 / (1 - a**2) ** sp.Rational(1, 4))       # 1/sqrt(1 - 2ζ²)
@@ -148,8 +148,8 @@ def damping_ratio_from_unbalance(resonant_amplitude, high_speed_amplitude, *,
     require_zero(peak_ratio**4 * (1 - 2 * z**2) ** 2 - 1, what="peak frequency of Eq. 40")
     return UnbalancePeakReading(
         zeta=z,
-        seed_reading=seed,
-        relative_change=tidy(z / seed - 1),
+        reading_at_resonance=at_resonance,
+        relative_change=tidy(z / at_resonance - 1),
         peak_ratio=peak_ratio,
     )
 

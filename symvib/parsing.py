@@ -195,7 +195,7 @@ def parse(
         LaTeX when it holds a backslash, a brace or a ``$``.
     imaginary_unit : str or None, default "i"
         The name read as the imaginary unit (SymPy prints ``I`` as ``i``; the
-        seed writes ``s = -zeta*omega_n ± i*omega_d``); ``"j"`` for electrical
+        lecture note writes ``s = -zeta*omega_n ± i*omega_d``); ``"j"`` for electrical
         habits, ``None`` to make every name a symbol. LaTeX ``\mathrm{i}`` is
         always the imaginary unit.
     limits : Limits, optional

@@ -1,4 +1,4 @@
-"""Figures of the seed note: Figs. 1, 4-6, 9 and the rotating-unbalance curve.
+"""Figures of the lecture note: Figs. 1, 4-6, 9 and the rotating-unbalance curve.
 
 Every function draws one textbook figure and returns the matplotlib
 ``Figure``; nothing is shown, so the figures work headless (Agg) and in

@@ -2,7 +2,7 @@
 the textbook's named quantities.
 
 Convention, stated once: ``t`` is time; the coordinate ``x(t)`` is measured
-positive in the direction the user chooses (the seed: downward, from the static
+positive in the direction the user chooses (the lecture note: downward, from the static
 equilibrium position).
 """
 

@@ -59,7 +59,7 @@ def test_fig11_exact_for_every_exact_input_type(resonant, high):
 
 @pytest.mark.parametrize("zeta", [sp.Rational(1, 15), sp.Rational(1, 10), sp.Rational(1, 4),
                                   sp.Rational(2, 5)])
-def test_seed_reading_inverts_eq40_at_r_equal_1(zeta):
+def test_reading_at_resonance_inverts_eq40_at_r_equal_1(zeta):
     """Eq. 40 at r = 1 is 1/(2ζ); the seed's reading gives ζ back exactly."""
     high = sp.Rational(2, 25)
     resonant = eq40(1, zeta) * high
@@ -77,14 +77,14 @@ def test_exact_peak_inverts_the_true_peak_of_eq40(zeta):
     assert isinstance(reading, UnbalancePeakReading)
     assert sp.simplify(reading.zeta - zeta) == 0
     assert sp.simplify(reading.peak_ratio - peak_r) == 0
-    assert sp.simplify(reading.seed_reading - 1 / (2 * eq40(peak_r, zeta))) == 0
+    assert sp.simplify(reading.reading_at_resonance - 1 / (2 * eq40(peak_r, zeta))) == 0
 
 
 def test_fig11_exact_peak_changes_zeta_by_a_fifth_of_a_percent():
     """Fig. 11 read at the true peak of Eq. 40: ζ = (√255 - √195)/30, 0.224 % above 1/15."""
     reading = damping_ratio_from_unbalance(0.60, 0.08, exact_peak=True)
     assert sp.expand(reading.zeta - (sp.sqrt(255) - sp.sqrt(195)) / 30) == 0
-    assert reading.seed_reading == sp.Rational(1, 15)
+    assert reading.reading_at_resonance == sp.Rational(1, 15)
     assert sp.simplify(reading.relative_change - (15 * reading.zeta - 1)) == 0
     a = sp.Rational(2, 15)                               # X_high / X_res
     change = float(reading.relative_change)

@@ -1,7 +1,7 @@
 # %% [markdown]
 # # 1. Harmonic motion
 #
-# *Lesson 1 of the symvib course on the seed note "Theory of Vibrations" (Eqs. 1–4, Fig. 1).*
+# *Lesson 1 of the symvib course on the lecture note "Theory of Vibrations" ([theory page](../docs/theory.md)) (Eqs. 1–4, Fig. 1).*
 #
 # Oscillatory motion may repeat itself regularly, like the balance wheel of a watch, or
 # irregularly, like an earthquake. Motion that repeats itself in equal intervals of time
@@ -27,7 +27,7 @@ mpl.rcParams["figure.dpi"] = 80
 
 
 def show(relation, eq=None):
-    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its seed equation."""
+    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its equation number (docs/theory.md)."""
     tag = rf"\qquad\text{{(Eq. {eq})}}" if eq else ""
     display(Math(relation_latex(relation) + tag))
 

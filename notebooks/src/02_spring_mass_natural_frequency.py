@@ -1,7 +1,7 @@
 # %% [markdown]
 # # 2. The spring–mass system: static equilibrium and natural frequency
 #
-# *Lesson 2 of the symvib course on the seed note "Theory of Vibrations" (Eqs. 5–13, Fig. 2).*
+# *Lesson 2 of the symvib course on the lecture note "Theory of Vibrations" ([theory page](../docs/theory.md)) (Eqs. 5–13, Fig. 2).*
 #
 # The basic vibration model is a mass, a massless spring and a damper. The spring obeys
 # Hooke's law, F = kx with the stiffness k in N/m; the viscous damper, F = cẋ with c in
@@ -28,7 +28,7 @@ mpl.rcParams["figure.dpi"] = 80
 
 
 def show(relation, eq=None):
-    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its seed equation."""
+    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its equation number (docs/theory.md)."""
     tag = rf"\qquad\text{{(Eq. {eq})}}" if eq else ""
     display(Math(relation_latex(relation) + tag))
 
@@ -141,7 +141,7 @@ plots.damping_cases(zetas=[0])
 # ## The whole derivation
 #
 # `derive` performs every step above in order, each checked, with its justification and
-# the seed's equation number.
+# the lecture note's equation number (docs/theory.md).
 
 # %%
 derivation = derive(body, x0=x0, v0=v0)

@@ -1,7 +1,7 @@
 # %% [markdown]
 # # 3. Viscously damped free vibration: the three cases
 #
-# *Lesson 3 of the symvib course on the seed note "Theory of Vibrations" (Eqs. 14–28,
+# *Lesson 3 of the symvib course on the lecture note "Theory of Vibrations" ([theory page](../docs/theory.md)) (Eqs. 14–28,
 # Figs. 3–6).*
 #
 # Every real system loses energy to friction and other resistances. The simplest model
@@ -28,7 +28,7 @@ mpl.rcParams["figure.dpi"] = 80
 
 
 def show(relation, eq=None):
-    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its seed equation."""
+    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its equation number (docs/theory.md)."""
     tag = rf"\qquad\text{{(Eq. {eq})}}" if eq else ""
     display(Math(relation_latex(relation) + tag))
 

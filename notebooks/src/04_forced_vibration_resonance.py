@@ -1,7 +1,7 @@
 # %% [markdown]
 # # 4. Forced harmonic vibration and resonance
 #
-# *Lesson 4 of the symvib course on the seed note "Theory of Vibrations" (Eqs. 29–36,
+# *Lesson 4 of the symvib course on the lecture note "Theory of Vibrations" ([theory page](../docs/theory.md)) (Eqs. 29–36,
 # Figs. 7–9).*
 #
 # Harmonic excitation is common in engineering — rotating machinery is the classic
@@ -30,7 +30,7 @@ mpl.rcParams["figure.dpi"] = 80
 
 
 def show(relation, eq=None):
-    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its seed equation."""
+    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its equation number (docs/theory.md)."""
     tag = rf"\qquad\text{{(Eq. {eq})}}" if eq else ""
     display(Math(relation_latex(relation) + tag))
 

@@ -1,7 +1,7 @@
 # %% [markdown]
 # # 5. Rotating unbalance and the worked example
 #
-# *Lesson 5 of the symvib course on the seed note "Theory of Vibrations" (Eqs. 37–41,
+# *Lesson 5 of the symvib course on the lecture note "Theory of Vibrations" ([theory page](../docs/theory.md)) (Eqs. 37–41,
 # Figs. 10–11).*
 #
 # Unbalance in rotating machines is a common source of vibration. A machine of total
@@ -9,7 +9,7 @@
 # eccentric mass m at eccentricity e turning at ω (Fig. 10). With x the displacement of
 # the non-rotating mass M − m from the static equilibrium, the eccentric mass is at
 # x + e sin ωt. This lesson derives the equation of motion from that free body, finds
-# that it is the forced vibration of lesson 4 with F₀ = meω², and solves the seed's
+# that it is the forced vibration of lesson 4 with F₀ = meω², and solves the lecture note's
 # worked example: finding the damping factor from two amplitude readings (Fig. 11).
 
 # %%
@@ -26,7 +26,7 @@ mpl.rcParams["figure.dpi"] = 80
 
 
 def show(relation, eq=None):
-    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its seed equation."""
+    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its equation number (docs/theory.md)."""
     tag = rf"\qquad\text{{(Eq. {eq})}}" if eq else ""
     display(Math(relation_latex(relation) + tag))
 
@@ -97,7 +97,7 @@ symvib.unbalance_peak(zeta)          # the true peak lies a little above r = 1
 # frequency, the amplitude appeared to approach a fixed value of 0.08 cm. Determine the
 # damping factor of the system.*
 #
-# The seed reads both numbers from Eq. 40: at resonance (taken at ω = ωn) the amplitude
+# The lecture note reads both numbers from Eq. 40: at resonance (taken at ω = ωn) the amplitude
 # is X_res = (me/M)/(2ζ); far above it, X_high = me/M. Two equations, two unknowns.
 
 # %%
@@ -108,8 +108,8 @@ for equation in equations:
     show(equation, eq=40)
 solution, = sp.solve(equations, [z, e], dict=True)
 show(sp.Eq(zeta, solution[z]))
-zeta_seed = solution[z].subs({X_res: sp.Rational(60, 100), X_high: sp.Rational(8, 100)})
-print(f"zeta = {zeta_seed} = {float(zeta_seed):.4f}")
+zeta_note = solution[z].subs({X_res: sp.Rational(60, 100), X_high: sp.Rational(8, 100)})
+print(f"zeta = {zeta_note} = {float(zeta_note):.4f}")
 
 # %% [markdown]
 # `symvib.damping_ratio_from_unbalance` does the same from the two readings:
@@ -118,12 +118,12 @@ print(f"zeta = {zeta_seed} = {float(zeta_seed):.4f}")
 symvib.damping_ratio_from_unbalance(0.60, 0.08)
 
 # %% [markdown]
-# ### How much does the seed's shortcut matter?
+# ### How much does the lecture note's shortcut matter?
 #
 # The largest amplitude of Eq. 40 is not at r = 1 but at r = 1/√(1 − 2ζ²), where it is
 # 1/(2ζ√(1 − ζ²)). A resonant amplitude read at the true peak gives a slightly larger ζ.
 # With `exact_peak=True` symvib solves that equation exactly and reports both readings:
-# here the difference is about 0.2 % — the seed's reading is well within the accuracy of
+# here the difference is about 0.2 % — the lecture note's reading is well within the accuracy of
 # the measurement.
 
 # %%
@@ -132,7 +132,7 @@ reading
 
 # %%
 print(f"exact peak: zeta = {float(reading.zeta):.5f} at r = {float(reading.peak_ratio):.4f}; "
-      f"seed: zeta = {float(reading.seed_reading):.5f}; "
+      f"lecture note: zeta = {float(reading.reading_at_resonance):.5f}; "
       f"change {100 * float(reading.relative_change):.2f} %")
 plots.unbalance(zetas=[float(reading.zeta)], ratio=(0, 4))
 

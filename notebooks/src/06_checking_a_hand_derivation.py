@@ -1,7 +1,7 @@
 # %% [markdown]
 # # 6. Checking a hand derivation
 #
-# *Lesson 6 of the symvib course on the seed note "Theory of Vibrations".*
+# *Lesson 6 of the symvib course on the lecture note "Theory of Vibrations" ([theory page](../docs/theory.md)).*
 #
 # The earlier lessons let symvib derive; this one turns it round. A student derives a
 # result by hand, and symvib says whether it is right, how it decided, and — when it is
@@ -27,14 +27,14 @@ from symvib.latex import relation_latex
 
 
 def show(relation, eq=None):
-    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its seed equation."""
+    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its equation number (docs/theory.md)."""
     tag = rf"\qquad\text{{(Eq. {eq})}}" if eq else ""
     display(Math(relation_latex(relation) + tag))
 
 # %% [markdown]
 # ## One answer, four ways to write it
 #
-# The reference is the natural frequency of the seed's damped system, ωn = √(k/m)
+# The reference is the natural frequency of the lecture note's damped system, ωn = √(k/m)
 # (Eq. 7). A student may type it as plain text, as LaTeX, build it in SymPy, or write a
 # Python function; names in the answer take the reference's symbols.
 

@@ -1,7 +1,7 @@
 # %% [markdown]
 # # 7. From symbols to numbers: evaluators, sweeps and speed
 #
-# *Lesson 7 of the symvib course on the seed note "Theory of Vibrations".*
+# *Lesson 7 of the symvib course on the lecture note "Theory of Vibrations" ([theory page](../docs/theory.md)).*
 #
 # A closed-form response is also the fastest and most accurate way to compute numbers.
 # `symvib.evaluator(expr, args)` turns any symvib expression into a numpy function (built
@@ -37,7 +37,7 @@ mpl.rcParams["figure.dpi"] = 80
 
 
 def show(relation, eq=None):
-    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its seed equation."""
+    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its equation number (docs/theory.md)."""
     tag = rf"\qquad\text{{(Eq. {eq})}}" if eq else ""
     display(Math(relation_latex(relation) + tag))
 
