@@ -7,13 +7,15 @@ removes the weight and the static spring force (seed Eqs. 5-6).
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import sympy as sp
 
+from ._sympify import sympify_strict
 from ._validate import constant, real
-from .errors import ModelError, NoEquilibriumError, SymvibTypeError
-from .forces import Force, Spring, as_force
+from .energy import _real_roots
+from .errors import ModelError, NoEquilibriumError, SymvibError, SymvibTypeError
+from .forces import Damper, Force, Spring, as_force
 from .latex import relation_latex
 from .sdof import SDOF
 from .symbols import is_coordinate, t
@@ -32,6 +34,26 @@ def _shift(expr: sp.Expr, x: sp.Expr, value: sp.Expr) -> sp.Expr:
     """``expr`` with ``x -> x + value`` for a constant ``value``; ``x'``, ``x''`` unchanged."""
     keep = {d: d for d in expr.atoms(sp.Derivative) if d.expr == x}
     return expr.xreplace({**keep, x: x + value})
+
+
+def _first_order(expr: sp.Expr, x: sp.Expr, about: sp.Expr) -> sp.Expr:
+    """Taylor polynomial of first order of ``expr`` in (x − x_e, x'), x measured from x_e.
+
+    The coefficients may depend on t (a time-varying load stays as it is).
+    """
+    u, v = sp.Dummy("u", real=True), sp.Dummy("v", real=True)
+    velocity = x.diff(t)
+    derivatives = [d for d in expr.atoms(sp.Derivative) if d.expr == x and d != velocity]
+    if derivatives:
+        raise ModelError(
+            f"a force holds {derivatives[0]}; forces may hold the coordinate and its velocity "
+            "only (an acceleration belongs to the inertia)"
+        )
+    plain = expr.xreplace({velocity: v}).xreplace({x: about + u})
+    origin = {u: 0, v: 0}
+    terms = [sp.simplify(plain.subs(origin))]
+    terms += [sp.simplify(sp.diff(plain, w).subs(origin)) * w for w in (u, v)]
+    return sp.Add(*terms).xreplace({u: x, v: velocity})
 
 
 def _constant_part(expr: sp.Expr, x: sp.Expr) -> sp.Expr:
@@ -251,6 +273,112 @@ class FreeBody:
             else:
                 forces.append(Force(force.label, remaining))
         attached = [(m, move(p)) for m, p in self.attached]
+        return FreeBody(self.mass, x, forces, attached)
+
+    def equilibria(self) -> list:
+        """Return the equilibrium positions of the coordinate, exact and sorted.
+
+        An equilibrium x_e keeps the body at rest: the forces balance with
+        x = x_e, x' = x'' = 0 and the time-varying loads left out. For a
+        periodic balance the positions in one period, -P/2 < x ≤ P/2, are
+        listed (a pendulum: 0 and π). The polynomial balances solved exactly
+        are bounded in degree as for :meth:`symvib.EnergyModel.equilibria`.
+
+        Raises
+        ------
+        NoEquilibriumError
+            If there is no equilibrium, every position is one, or SymPy cannot
+            list them exactly (the condition is named).
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symvib import coordinate, spring, weight
+        >>> m, g, l, k = sp.symbols("m g l k", positive=True)
+        >>> theta = coordinate("theta", angular=True)
+        >>> FreeBody(m * l**2, theta, [-m * g * l * sp.sin(theta)]).equilibria()
+        [0, pi]
+        >>> x = coordinate("x")
+        >>> FreeBody(m, x, [weight(m, g), spring(k, x)]).equilibria()
+        [g*m/k]
+        """
+        x = self.x
+        u = sp.Dummy(str(x.func), real=True)
+        balance = sp.expand(self._static_balance(u))
+        shown = sp.sstr(balance.xreplace({u: x}))
+        if not balance.has(u):
+            if balance.is_zero:
+                raise NoEquilibriumError(
+                    f"every position is an equilibrium: no force restores {x} (neutral "
+                    "equilibrium)"
+                )
+            raise NoEquilibriumError(
+                f"no equilibrium: the constant load {balance} is not balanced by any force "
+                f"that depends on {x}"
+            )
+        roots = _real_roots(balance, u, shown)
+        if not roots:
+            raise NoEquilibriumError(
+                f"no equilibrium: the balance at rest {shown} = 0 has no real solution"
+            )
+        return roots
+
+    def linearized(self, about=0) -> "FreeBody":
+        """Return the body linearized about the equilibrium x = x_e, measured from it.
+
+        Every force is replaced by its Taylor polynomial of first order in
+        (x − x_e) and x', and the coordinate's origin is moved to x_e: the new
+        x is the displacement from the equilibrium. A spring keeps its kind,
+        its offset grown by x_e. The pendulum's ``-m g l sin θ`` becomes
+        ``-m g l θ`` about 0 (ωn² = g/l, Eq. 7 with k = m g l, J = m l²) and
+        ``+m g l θ`` about π, an unstable model.
+
+        Raises
+        ------
+        NoEquilibriumError
+            If ``about`` is not an equilibrium (the equilibria are listed).
+        ModelError
+            If ``about`` is not a constant position.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symvib import coordinate
+        >>> m, g, l = sp.symbols("m g l", positive=True)
+        >>> theta = coordinate("theta", angular=True)
+        >>> pendulum = FreeBody(m * l**2, theta, [-m * g * l * sp.sin(theta)])
+        >>> pendulum.linearized().equation_of_motion()
+        Eq(l**2*m*Derivative(theta(t), (t, 2)), -g*l*m*theta(t))
+        >>> pendulum.linearized().sdof().natural_frequency
+        sqrt(g)/sqrt(l)
+        >>> pendulum.linearized(about=sp.pi).sdof().stiffness
+        -g*l*m
+        """
+        x = self.x
+        x_e = sympify_strict(about, what="the equilibrium to linearize about")
+        if x_e.has(t) or x_e.has(x.func) or x_e.atoms(sp.core.function.AppliedUndef):
+            raise ModelError(f"about must be a constant position, got {x_e}")
+        residual = sp.simplify(self._static_balance(x_e))
+        if residual != 0:
+            try:
+                known = f"; the equilibria are {self.equilibria()}"
+            except SymvibError:
+                known = ""
+            raise NoEquilibriumError(
+                f"{x} = {x_e} is not an equilibrium: the forces at rest there sum to "
+                f"{residual}, not 0{known}"
+            )
+        forces = []
+        for force in self.forces:
+            expr = _first_order(force.expr, x, x_e)
+            shifted = _shift(force.expr, x, x_e)
+            if isinstance(force, Damper) and expr == force.expr:
+                forces.append(force)
+            elif isinstance(force, Spring) and sp.expand(expr - shifted) == 0:
+                forces.append(replace(force, expr=shifted, offset=force.offset + x_e))
+            elif expr != 0:
+                forces.append(Force(force.label, expr))
+        attached = [(m, _shift(p, x, x_e)) for m, p in self.attached]
         return FreeBody(self.mass, x, forces, attached)
 
     def has_constant_loads(self) -> bool:
