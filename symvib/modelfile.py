@@ -36,7 +36,41 @@ Eq(m*Derivative(x(t), (t, 2)), -100*x(t))
 ...            '[[forces]]\nkind = "sprung"', source="bad.toml")
 Traceback (most recent call last):
 ...
-symvib.errors.ModelFileError: bad.toml: [[forces]] #1: unknown kind 'sprung' (did you mean 'spring'?); the kinds are spring, damper, weight, harmonic_force, unbalance, base_motion, force
+symvib.errors.ModelFileError: bad.toml: [[forces]] #1: unknown kind 'sprung' (did you mean 'spring'?); the kinds are spring, damper, weight, harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, pendulum_gravity, moment
+
+A body on an angle reads as the figure does: ``angular = true`` (the coordinate
+is ``theta`` unless named), the mass moment of inertia as ``inertia``, the
+moments of torsional elements and of gravity on a pendulum, and the
+linearization about an equilibrium asked for under ``[derive]``:
+
+>>> model = read_model('''
+... [model]
+... coordinate = "theta"
+... angular = true
+... inertia = "m*l**2"
+...
+... [symbols]
+... m = "positive"
+... l = "positive"
+... g = "positive"
+...
+... [[forces]]
+... kind = "pendulum_gravity"
+... mass = "m"
+... length = "l"
+...
+... [derive]
+... linearize_about = 0
+... ''')
+>>> model.body.equation_of_motion()
+Eq(l**2*m*Derivative(theta(t), (t, 2)), -g*l*m*sin(theta(t)))
+>>> model.free_body().sdof().natural_frequency
+sqrt(g)/sqrt(l)
+
+An equivalent stiffness is written as a table, built by :mod:`symvib.stiffness`:
+``stiffness = { series = ["k_1", "k_2"] }``, ``{ parallel = [...] }`` (whose
+entries may be tables again), or one of the beams, rods, shafts and coils,
+``{ cantilever = { E = "E", I = "I", l = "l" } }`` (see :data:`STIFFNESSES`).
 """
 
 from __future__ import annotations
@@ -62,14 +96,16 @@ from .body import FreeBody
 from .derivation import Derivation, derive
 from .errors import ModelFileError, ParseError, SymvibError
 from .excitation import BaseExcitation
-from .forces import Force, damper, harmonic_force, spring, weight
+from . import stiffness as equivalent
+from .forces import (Force, damper, harmonic_force, spring, torsional_damper, torsional_spring,
+                     weight)
 from .latex import text_latex
 from .parsing import _FUNCTIONS, _SPECIAL, NAME, parse
 from .symbols import coordinate as make_coordinate
-from .symbols import t
+from .symbols import is_angular, t
 
 __all__ = ["ModelFile", "Parameter", "load_model", "read_model", "examples", "example_path",
-           "ASSUMPTIONS", "KINDS"]
+           "ASSUMPTIONS", "KINDS", "STIFFNESSES"]
 
 #: The assumptions a parameter symbol may take, and what each means to SymPy.
 ASSUMPTIONS: dict[str, dict[str, bool]] = {
@@ -82,6 +118,7 @@ _EXAMPLES = Path(__file__).with_name("examples")
 _MAX_BYTES = 256 * 1024        # a model file is a page of text, not a data set
 _MAX_ITEMS = 100               # symbols, forces, attached masses, masses
 _MAX_TEXT = 200                # characters of a title, label, unit or description
+_MAX_DEPTH = 4                 # nesting of equivalent-stiffness tables
 _RESERVED = {"t": "t is time", "s": "s is the variable of the characteristic equation",
              "pi": "pi is the number π"}
 
@@ -146,6 +183,10 @@ class ModelFile:
     substitute : bool
         Whether :meth:`derive` substitutes the numeric values by default
         ([derive] substitute, true unless the file says otherwise).
+    linearize_about : Expr or None
+        The equilibrium about which :meth:`free_body` linearizes the body
+        ([derive] linearize_about), if the file asks for it; ``body`` and
+        ``numeric_body`` stay as written.
     """
 
     title: str
@@ -157,6 +198,7 @@ class ModelFile:
     x0: sp.Expr | None = None
     v0: sp.Expr | None = None
     substitute: bool = True
+    linearize_about: sp.Expr | None = None
     _assemble: Callable[[Mapping], FreeBody] | None = field(default=None, repr=False,
                                                              compare=False)
 
@@ -189,7 +231,8 @@ class ModelFile:
         return {symbol: value for symbol, value in self.values.items()
                 if substitute and symbol.name not in kept}
 
-    def free_body(self, *, substitute: bool | None = None, keep=()) -> FreeBody:
+    def free_body(self, *, substitute: bool | None = None, keep=(),
+                  linearized: bool = True) -> FreeBody:
         """Return the free body, with the numeric values substituted or not.
 
         Parameters
@@ -199,6 +242,10 @@ class ModelFile:
         keep : iterable of str or Symbol
             Parameters left as symbols while the others take their values: the
             body a symbolic answer written in those parameters is compared with.
+        linearized : bool
+            Linearize about the file's [derive] linearize_about, if it gives one
+            (:meth:`FreeBody.linearized <symvib.FreeBody.linearized>`); false
+            gives the body as written.
 
         Examples
         --------
@@ -210,10 +257,14 @@ class ModelFile:
         """
         values = self.substituted(substitute=substitute, keep=keep)
         if len(values) == len(self.values) and values:
-            return self.numeric_body
-        if not values or self._assemble is None:
-            return self.body
-        return self._assemble(values)
+            body = self.numeric_body
+        elif not values or self._assemble is None:
+            body = self.body
+        else:
+            body = self._assemble(values)
+        if linearized and self.linearize_about is not None:
+            body = body.linearized(about=self.linearize_about.xreplace(values))
+        return body
 
     def initial_conditions(self, *, substitute: bool | None = None, keep=()) -> tuple:
         """Return ``(x0, v0)`` from [initial] (None where not given), with the values as for
@@ -337,6 +388,35 @@ def _force(x, v):
     return [Force("force", v["expr"])], []
 
 
+def _torsional_spring(x, v):
+    _require_angular(x, "torsional_spring")
+    return [torsional_spring(v["stiffness"], x, offset=v.get("offset", 0))], []
+
+
+def _torsional_damper(x, v):
+    _require_angular(x, "torsional_damper")
+    return [torsional_damper(v["coefficient"], x)], []
+
+
+def _pendulum_gravity(x, v):
+    """The restoring moment of gravity on a pendulum, -m g l sin θ (θ from the downward vertical)."""
+    _require_angular(x, "pendulum_gravity")
+    return [Force("gravity", -v["mass"] * v["g"] * v["length"] * sp.sin(x))], []
+
+
+def _moment(x, v):
+    _require_angular(x, "moment")
+    return [Force("moment", v["expr"])], []
+
+
+def _require_angular(x, kind: str) -> None:
+    if not is_angular(x):
+        raise ModelFileError(
+            f"a {kind} acts on an angle, but the coordinate {x} is not angular; write "
+            "angular = true under [model]"
+        )
+
+
 #: The element kinds of ``[[forces]]``: kind -> (required keys, optional keys).
 KINDS: dict[str, _Kind] = {
     "spring": _Kind(("stiffness",), ("offset",), _spring, moving=("offset",)),
@@ -347,6 +427,28 @@ KINDS: dict[str, _Kind] = {
     "base_motion": _Kind(("amplitude", "frequency", "stiffness"), ("damping",), _base_motion,
                          labelled=False),
     "force": _Kind(("expr",), (), _force, moving=("expr",)),
+    "torsional_spring": _Kind(("stiffness",), ("offset",), _torsional_spring, moving=("offset",)),
+    "torsional_damper": _Kind(("coefficient",), (), _torsional_damper),
+    "pendulum_gravity": _Kind(("mass", "length"), ("g",), _pendulum_gravity,
+                              defaults={"g": "g"}),
+    "moment": _Kind(("expr",), (), _moment, moving=("expr",)),
+}
+
+#: The kinds whose ``stiffness`` may be an equivalent-stiffness table.
+_STIFFNESS_KEY = {"spring": "stiffness", "torsional_spring": "stiffness"}
+
+#: The equivalent stiffnesses a table may name: name -> (function, required, optional keys);
+#: ``series`` and ``parallel`` take an array of stiffnesses instead.
+STIFFNESSES: dict[str, tuple[Callable, tuple[str, ...], tuple[str, ...]]] = {
+    "series": (equivalent.series, (), ()),
+    "parallel": (equivalent.parallel, (), ()),
+    "cut_spring": (equivalent.cut_spring, ("k", "fraction"), ()),
+    "cantilever": (equivalent.cantilever, ("E", "I", "l"), ()),
+    "simply_supported": (equivalent.simply_supported, ("E", "I", "l"), ("a",)),
+    "fixed_fixed": (equivalent.fixed_fixed, ("E", "I", "l"), ()),
+    "axial_rod": (equivalent.axial_rod, ("E", "A", "l"), ()),
+    "shaft": (equivalent.shaft, ("G", "J", "l"), ()),
+    "helical_spring": (equivalent.helical_spring, ("G", "d", "D", "n"), ()),
 }
 
 
@@ -412,7 +514,7 @@ def read_model(text: str, *, source: str = "<model>") -> ModelFile:
     >>> read_model('[model]\\nmass = "m"\\nk = 1', source="m.toml")
     Traceback (most recent call last):
     ...
-    symvib.errors.ModelFileError: m.toml: [model]: unknown key 'k'; the keys of [model] are mass, coordinate, title, figure
+    symvib.errors.ModelFileError: m.toml: [model]: unknown key 'k'; the keys of [model] are mass, coordinate, title, figure, angular, inertia
     >>> read_model('[model]\\nmass = m\\n', source="m.toml")
     Traceback (most recent call last):
     ...
@@ -446,11 +548,11 @@ def _toml(text: str, source: str) -> dict:
 
 
 _TOP = ("model", "symbols", "forces", "attached", "initial", "derive")
-_MODEL_KEYS = (("mass",), ("coordinate", "title", "figure"))
+_MODEL_KEYS = ((), ("mass", "coordinate", "title", "figure", "angular", "inertia"))
 _SYMBOL_KEYS = ("assume", "value", "unit", "description")
 _ATTACHED_KEYS = (("mass", "position"), ())
 _INITIAL_KEYS = ((), ("x0", "v0"))
-_DERIVE_KEYS = ((), ("substitute",))
+_DERIVE_KEYS = ((), ("substitute", "linearize_about"))
 _TOML_TYPES = {bool: "a boolean", int: "an integer", float: "a number", str: "a string",
                list: "an array", dict: "a table"}
 
@@ -579,32 +681,58 @@ class _Reader:
             self.fail("[model]", "missing the table [model] (with at least mass = \"m\")")
         model = data["model"]
         self.keys(model, "[model]", *_MODEL_KEYS)
+        angular = model.get("angular", False)
+        if not isinstance(angular, bool):
+            self.fail("[model] angular", f"expected true or false, got {_kind_of(angular)}")
+        name = "theta" if angular else "x"
         if "coordinate" in model:
             name = self.text(model["coordinate"], "[model] coordinate", limit=40)
             if not NAME.match(name) or name in _RESERVED or keyword.iskeyword(name):
                 self.fail("[model] coordinate", f"expected a name like x or theta, got {name!r}")
-            self.x = make_coordinate(name)
+        self.x = make_coordinate(name, angular=angular)
+        inertia = self.inertia_key(model, angular)
         title = self.text(model.get("title", f"Model {Path(self.source).name}"), "[model] title")
         figure = self.text(model["figure"], "[model] figure", limit=40) \
             if "figure" in model else None
         parameters = self.symbols(data.get("symbols", {}))
         values = {p.symbol: p.value for p in parameters if p.value is not None}
 
-        raw_mass = model["mass"]
+        raw_mass = model[inertia]
         masses = raw_mass if isinstance(raw_mass, list) else [raw_mass]
         if not masses or len(masses) > _MAX_ITEMS:
-            self.fail("[model] mass", "expected one mass or a list of 1 to 100 masses")
-        mass = [self.expression(m, "[model] mass") for m in masses]
+            self.fail(f"[model] {inertia}", f"expected one {inertia} or a list of 1 to 100 "
+                      + ("masses" if inertia == "mass" else "inertias"))
+        mass = [self.expression(m, f"[model] {inertia}") for m in masses]
         elements = [self.element(i, raw) for i, raw in enumerate(self.items(data, "forces"), 1)]
         attached = [self.attached(i, raw) for i, raw in enumerate(self.items(data, "attached"), 1)]
         x0, v0 = self.initial(data.get("initial", {}))
-        substitute = self.derive_options(data.get("derive", {}))
+        substitute, about = self.derive_options(data.get("derive", {}))
 
         assemble = partial(self.assemble, mass, elements, attached)
         body = assemble({})
         numeric = assemble(values) if values else body
+        if about is not None:
+            for each, given in ((body, {}), (numeric, values)):
+                try:
+                    each.linearized(about=about.xreplace(given))
+                except SymvibError as exc:
+                    self.fail("[derive] linearize_about", _with_values(exc, given))
         return ModelFile(title, figure, self.source, body, numeric, parameters, x0, v0,
-                         substitute, assemble)
+                         substitute, about, assemble)
+
+    def inertia_key(self, model: dict, angular: bool) -> str:
+        """``"mass"`` or ``"inertia"``: the one of them [model] gives."""
+        given = [key for key in ("mass", "inertia") if key in model]
+        if not given:
+            self.fail("[model]", "missing the required key 'mass'"
+                      + (" (or 'inertia', the mass moment of inertia about the axis)"
+                         if angular else ""))
+        if len(given) == 2:
+            self.fail("[model] inertia", "give either mass or inertia, not both")
+        if given == ["inertia"] and not angular:
+            self.fail("[model] inertia", "a mass moment of inertia needs an angular coordinate; "
+                                         "write angular = true, or mass for a translation")
+        return given[0]
 
     def symbols(self, data) -> tuple[Parameter, ...]:
         if not isinstance(data, dict):
@@ -681,13 +809,52 @@ class _Reader:
         label = self.text(raw["label"], f"{where} label") if "label" in raw else None
         values = {}
         for key in (*spec.required, *spec.optional):
-            if key in raw:
+            if key in raw and isinstance(raw[key], dict) and _STIFFNESS_KEY.get(kind) == key:
+                values[key] = self.stiffness(raw[key], f"{where} {key}")
+            elif key in raw:
                 values[key] = self.expression(raw[key], f"{where} {key}",
                                               moving=key in spec.moving)
             elif key in spec.defaults:
                 values[key] = self.expression(spec.defaults[key],
                                               f"{where} {key} (by default {spec.defaults[key]})")
         return where, spec, label, values
+
+    def stiffness(self, raw, where: str, depth: int = 1) -> sp.Expr:
+        """An equivalent stiffness: a constant expression, or a table naming one of
+        :data:`STIFFNESSES` and its parts, built by :mod:`symvib.stiffness`."""
+        if not isinstance(raw, dict):
+            return self.expression(raw, where)
+        if depth > _MAX_DEPTH:
+            self.fail(where, f"stiffness tables nested deeper than {_MAX_DEPTH} levels")
+        if len(raw) != 1:
+            self.fail(where, "expected a table of one equivalent stiffness such as "
+                             "{ series = [\"k_1\", \"k_2\"] }, got "
+                             + (f"the keys {', '.join(raw)}" if raw else "an empty table")
+                             + f"; the stiffnesses are {', '.join(STIFFNESSES)}")
+        (name, parts), = raw.items()
+        if name not in STIFFNESSES:
+            close = difflib.get_close_matches(name, STIFFNESSES, n=1)
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            self.fail(where, f"unknown equivalent stiffness {name!r}{hint}; the stiffnesses are "
+                             f"{', '.join(STIFFNESSES)}")
+        build, required, optional = STIFFNESSES[name]
+        where = f"{where} {name}"
+        if not required:
+            if not isinstance(parts, list) or len(parts) < 2 or len(parts) > _MAX_ITEMS:
+                self.fail(where, f"expected an array of 2 to {_MAX_ITEMS} stiffnesses such as "
+                                 f"[\"k_1\", \"k_2\"], got {_kind_of(parts)}")
+            args = [self.stiffness(part, f"{where} #{i}", depth + 1)
+                    for i, part in enumerate(parts, 1)]
+            values = {}
+        else:
+            self.keys(parts, where, required, optional, what=f"a {name}")
+            values = {key: self.expression(parts[key], f"{where} {key}")
+                      for key in (*required, *optional) if key in parts}
+            args = []
+        try:
+            return build(*args, **values)
+        except SymvibError as exc:
+            self.fail(where, str(exc))
 
     def attached(self, index: int, raw: dict):
         where = f"[[attached]] #{index}"
@@ -700,12 +867,14 @@ class _Reader:
         return tuple(self.expression(data[key], f"[initial] {key}") if key in data else None
                      for key in ("x0", "v0"))
 
-    def derive_options(self, data) -> bool:
+    def derive_options(self, data) -> tuple:
         self.keys(data, "[derive]", *_DERIVE_KEYS)
         substitute = data.get("substitute", True)
         if not isinstance(substitute, bool):
             self.fail("[derive] substitute", f"expected true or false, got {_kind_of(substitute)}")
-        return substitute
+        about = self.expression(data["linearize_about"], "[derive] linearize_about") \
+            if "linearize_about" in data else None
+        return substitute, about
 
     # building
     def assemble(self, mass, elements, attached, values) -> FreeBody:

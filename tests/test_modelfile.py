@@ -252,9 +252,10 @@ BAD = [
     (HEAD + '[[forces]]\nkind = "base_motion"\nlabel = "base"\n', r"unknown key 'label'"),
     (HEAD + '[[forces]]\nkind = "sprung"\n', r"\[\[forces\]\] #1: unknown kind 'sprung' \(did "
      r"you mean 'spring'\?\); the kinds are spring, damper, weight, harmonic_force, unbalance, "
-     r"base_motion, force$"),
+     r"base_motion, force, torsional_spring, torsional_damper, pendulum_gravity, moment$"),
     (HEAD + '[[forces]]\nkind = 3\n', r"\[\[forces\]\] #1 kind: expected one of spring, damper, "
-     r"weight, harmonic_force, unbalance, base_motion, force \(a string\), got an integer 3$"),
+     r"weight, harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, "
+     r"pendulum_gravity, moment \(a string\), got an integer 3$"),
     (HEAD + '[[forces]]\nstiffness = "k"\n', r"#1: missing the required key 'kind' \(one of "),
     (HEAD + '[[forces]]\nkind = "damper"\n', r"\(damper\): missing the required key "
      r"'coefficient'$"),

@@ -178,13 +178,16 @@ def test_a_value_of_any_type_anywhere_is_read_or_refused_naming_the_key(name, ki
      r"such as \{ assume = \"positive\", value = 2 \}, got a date or time 1979-05-27$"),
     ('[model]\nmass = "m"\n[symbols]\nm = "positive"\n[[forces]]\nkind = []\n',
      r"^bad\.toml: \[\[forces\]\] #1 kind: expected one of spring, damper, weight, "
-     r"harmonic_force, unbalance, base_motion, force \(a string\), got an array$"),
+     r"harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, "
+     r"pendulum_gravity, moment \(a string\), got an array$"),
     ('[model]\nmass = "m"\n[symbols]\nm = "positive"\n[[forces]]\nkind = {}\n',
      r"^bad\.toml: \[\[forces\]\] #1 kind: expected one of spring, damper, weight, "
-     r"harmonic_force, unbalance, base_motion, force \(a string\), got a table$"),
+     r"harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, "
+     r"pendulum_gravity, moment \(a string\), got a table$"),
     ('[model]\nmass = "m"\n[symbols]\nm = "positive"\n[[forces]]\nkind = 3\n',
      r"^bad\.toml: \[\[forces\]\] #1 kind: expected one of spring, damper, weight, "
-     r"harmonic_force, unbalance, base_motion, force \(a string\), got an integer 3$"),
+     r"harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, "
+     r"pendulum_gravity, moment \(a string\), got an integer 3$"),
     ('[model]\nmass = "m"\n[symbols]\nm = "positive"\n[derive]\nsubstitute = "yes"\n',
      r"^bad\.toml: \[derive\] substitute: expected true or false, got a string 'yes'$"),
     ('[model]\nmass = "m"\n[symbols]\nm = "positiv"\n',
