@@ -574,6 +574,7 @@ class _Reader:
         self.source = source
         self.table: dict[str, sp.Symbol] = {}
         self.x: sp.Expr = make_coordinate("x")
+        self.inertia = "mass"
 
     def fail(self, where: str, problem: str):
         raise ModelFileError(f"{self.source}: {where}: {problem}")
@@ -633,7 +634,9 @@ class _Reader:
                              f"{names} {'is' if len(undeclared) == 1 else 'are'} not declared; "
                              f"declare {'it' if len(undeclared) == 1 else 'them'} under "
                              f"[symbols], e.g. {undeclared[0]} = \"positive\" "
-                             f"(declared: {declared})")
+                             f"(declared: {declared})"
+                             + (f"; the coordinate ([model] coordinate) is {self.x.func.__name__}"
+                                if self.x.func.__name__ != "x" else ""))
         applied = value.atoms(sp.core.function.AppliedUndef)
         others = sorted({str(f) for f in applied} - {str(self.x)})
         if others:
@@ -691,6 +694,7 @@ class _Reader:
                 self.fail("[model] coordinate", f"expected a name like x or theta, got {name!r}")
         self.x = make_coordinate(name, angular=angular)
         inertia = self.inertia_key(model, angular)
+        self.inertia = inertia
         title = self.text(model.get("title", f"Model {Path(self.source).name}"), "[model] title")
         figure = self.text(model["figure"], "[model] figure", limit=40) \
             if "figure" in model else None
@@ -716,9 +720,23 @@ class _Reader:
                 try:
                     each.linearized(about=about.xreplace(given))
                 except SymvibError as exc:
-                    self.fail("[derive] linearize_about", _with_values(exc, given))
+                    self.fail("[derive] linearize_about", _with_values(exc, given)
+                              + self.unbalanced(elements, about.xreplace(given), given))
         return ModelFile(title, figure, self.source, body, numeric, parameters, x0, v0,
                          substitute, about, assemble)
+
+    def unbalanced(self, elements, about: sp.Expr, values: Mapping) -> str:
+        """The elements whose loads do not vanish at rest at ``about``, with their keys."""
+        x, named = self.x, []
+        for where, spec, _, parts in elements:
+            try:
+                built, _ = spec.build(x, {k: v.xreplace(values) for k, v in parts.items()})
+            except SymvibError:
+                continue
+            rest = sp.Add(*(f.expr for f in built)).subs(x.diff(t), 0).subs(x, about)
+            if sp.simplify(sp.expand(rest).as_independent(t, as_Add=True)[0]) != 0:
+                named.append(f"{where} from its {', '.join(parts)}")
+        return f"; the loads at rest there come from {'; '.join(named)}" if named else ""
 
     def inertia_key(self, model: dict, angular: bool) -> str:
         """``"mass"`` or ``"inertia"``: the one of them [model] gives."""
@@ -897,7 +915,8 @@ class _Reader:
             return FreeBody([m.xreplace(values) for m in mass] if len(mass) > 1
                             else mass[0].xreplace(values), x, forces, pairs)
         except SymvibError as exc:
-            self.fail("[model]", _with_values(exc, values))
+            self.fail("[model]" if self.inertia == "mass" else "[model] inertia",
+                      _with_values(exc, values))
 
 
 def _with_values(exc: Exception, values: Mapping) -> str:
@@ -911,7 +930,7 @@ def examples() -> dict[str, Path]:
 
     Examples
     --------
-    >>> list(examples())
+    >>> list(examples())[:5]
     ['undamped', 'damped', 'forced', 'harmonic', 'unbalance']
     """
     def order(path: Path):
@@ -936,7 +955,7 @@ def example_path(name: str) -> Path:
     >>> example_path("nope")
     Traceback (most recent call last):
     ...
-    symvib.errors.ModelFileError: no model file or shipped example named 'nope'; the examples are undamped, damped, forced, harmonic, unbalance (see symvib models)
+    symvib.errors.ModelFileError: no model file or shipped example named 'nope'; the examples are undamped, damped, forced, harmonic, unbalance, compound_pendulum, inverted_pendulum, pendulum_spring, simple_pendulum, springs_series, torsional (see symvib models)
     """
     found = examples()
     if not isinstance(name, str) or name not in found:

@@ -14,12 +14,17 @@ what a user copies to write a model of their own. (So, against the layout's
 sketch, this module comes after :mod:`symvib.modelfile` and imports it.)
 
 Each body is the lecture note's, with positive symbols (x positive downward,
-measured as the figure states); ``harmonic`` is Fig. 7 with numbers.
+measured as the figure states); ``harmonic`` is Fig. 7 with numbers. The course
+goes on with the pendulums (simple, compound, with a spring, inverted), a disc
+on a shaft and springs in series, beyond the lecture note's figures: their
+files ask for the linearization about an equilibrium ([derive]
+linearize_about), so :meth:`StandardModel.build` gives the linear body, and
+``linearized=False`` the body as written.
 
 Examples
 --------
 >>> list(MODELS)
-['undamped', 'damped', 'forced', 'harmonic', 'unbalance']
+['undamped', 'damped', 'forced', 'harmonic', 'unbalance', 'compound_pendulum', 'inverted_pendulum', 'pendulum_spring', 'simple_pendulum', 'springs_series', 'torsional']
 >>> damped().equation_of_motion()
 Eq(m*Derivative(x(t), (t, 2)), -c*Derivative(x(t), t) + g*m - k*(Delta + x(t)))
 """
@@ -39,15 +44,19 @@ from .modelfile import ModelFile, examples, load_model
 from .symbols import coordinate, g, omega
 
 __all__ = ["StandardModel", "MODELS", "get_model", "undamped", "damped", "forced", "harmonic",
-           "unbalance", "m", "c", "k", "g", "Delta", "F0", "M", "e", "omega", "x"]
+           "unbalance", "simple_pendulum", "compound_pendulum", "pendulum_spring",
+           "inverted_pendulum", "torsional", "springs_series",
+           "m", "c", "k", "g", "Delta", "F0", "M", "e", "omega", "x", "theta"]
 
 #: The symbols the standard model files declare (all positive), for building on them.
 m, c, k = sp.symbols("m c k", positive=True)
 Delta = sp.Symbol("Delta", positive=True)
 F0 = sp.Symbol("F_0", positive=True)
 M, e = sp.symbols("M e", positive=True)
-#: The coordinate of every standard model.
+#: The coordinate of the translational standard models.
 x = coordinate("x")
+#: The coordinate of the pendulums and the disc on a shaft.
+theta = coordinate("theta", angular=True)
 
 
 @cache
@@ -92,13 +101,19 @@ class StandardModel:
         """The lecture note's figure ("Fig. 3")."""
         return self.model_file.figure
 
-    def build(self) -> FreeBody:
-        """Return the free body as the file derives it (its numbers substituted, if any)."""
-        return self.model_file.free_body()
+    def build(self, *, linearized: bool = True) -> FreeBody:
+        """Return the free body as the file derives it (its numbers substituted, if any).
 
-    def free_body(self, *, substitute: bool | None = None, keep=()) -> FreeBody:
+        A file that asks for a linearization ([derive] linearize_about) gives
+        the linearized body; ``linearized=False`` the body as written.
+        """
+        return self.model_file.free_body(linearized=linearized)
+
+    def free_body(self, *, substitute: bool | None = None, keep=(),
+                  linearized: bool = True) -> FreeBody:
         """Return :meth:`ModelFile.free_body <symvib.modelfile.ModelFile.free_body>`."""
-        return self.model_file.free_body(substitute=substitute, keep=keep)
+        return self.model_file.free_body(substitute=substitute, keep=keep,
+                                         linearized=linearized)
 
 
 #: The standard models, ``{name: StandardModel}``, in the lecture note's figure order.
@@ -123,7 +138,7 @@ def get_model(name: str) -> StandardModel:
     >>> get_model("dampd")
     Traceback (most recent call last):
     ...
-    symvib.errors.ModelError: no standard model named 'dampd' (did you mean 'damped'?); the standard models are undamped, damped, forced, harmonic, unbalance (see symvib models)
+    symvib.errors.ModelError: no standard model named 'dampd' (did you mean 'damped'?); the standard models are undamped, damped, forced, harmonic, unbalance, compound_pendulum, inverted_pendulum, pendulum_spring, simple_pendulum, springs_series, torsional (see symvib models)
     """
     if not isinstance(name, str):
         raise SymvibTypeError(f"a model name must be a string, got {type(name).__name__} {name!r}")
@@ -174,3 +189,75 @@ def unbalance() -> FreeBody:
     The non-rotating mass M - m sits at x, the eccentric mass at x + e sin ωt.
     """
     return MODELS["unbalance"].build()
+
+
+def simple_pendulum(*, linearized: bool = True) -> FreeBody:
+    """The simple pendulum, J = m l², moment -m g l sin θ; linearized about θ = 0.
+
+    Examples
+    --------
+    >>> simple_pendulum(linearized=False).equation_of_motion()
+    Eq(l**2*m*Derivative(theta(t), (t, 2)), -g*l*m*sin(theta(t)))
+    >>> simple_pendulum().sdof().natural_frequency
+    sqrt(g)/sqrt(l)
+    """
+    return MODELS["simple_pendulum"].build(linearized=linearized)
+
+
+def compound_pendulum(*, linearized: bool = True) -> FreeBody:
+    """A rigid body on a pivot, J_O = J_G + m d² (parallel axes); linearized about θ = 0.
+
+    Examples
+    --------
+    >>> compound_pendulum().sdof().natural_frequency
+    sqrt(d)*sqrt(g)*sqrt(m)/sqrt(J_G + d**2*m)
+    """
+    return MODELS["compound_pendulum"].build(linearized=linearized)
+
+
+def pendulum_spring(*, linearized: bool = True) -> FreeBody:
+    """The simple pendulum with a horizontal spring k at a from the pivot; about θ = 0.
+
+    Examples
+    --------
+    >>> pendulum_spring().sdof().stiffness
+    a**2*k + g*l*m
+    """
+    return MODELS["pendulum_spring"].build(linearized=linearized)
+
+
+def inverted_pendulum(*, linearized: bool = True) -> FreeBody:
+    """The pendulum upright, linearized about θ = π: a negative stiffness, unstable.
+
+    Examples
+    --------
+    >>> inverted_pendulum().sdof().stability()
+    <Stability.UNSTABLE: 'unstable'>
+    """
+    return MODELS["inverted_pendulum"].build(linearized=linearized)
+
+
+def torsional() -> FreeBody:
+    """A disc (J = m R²/2) on a shaft of torsional stiffness G J_p / l.
+
+    Examples
+    --------
+    >>> torsional().forces[0].stiffness
+    G*J_p/l
+    >>> torsional().sdof().natural_frequency
+    sqrt(2)*sqrt(G)*sqrt(J_p)/(R*sqrt(l)*sqrt(m))
+    """
+    return MODELS["torsional"].build()
+
+
+def springs_series() -> FreeBody:
+    """A mass on two springs in series, k = k_1 k_2 / (k_1 + k_2).
+
+    Examples
+    --------
+    >>> springs_series().forces[0].stiffness
+    k_1*k_2/(k_1 + k_2)
+    >>> springs_series().sdof().natural_frequency
+    sqrt(k_1)*sqrt(k_2)/(sqrt(m)*sqrt(k_1 + k_2))
+    """
+    return MODELS["springs_series"].build()

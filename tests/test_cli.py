@@ -8,7 +8,7 @@ import sys
 import pytest
 import sympy as sp
 
-from symvib import models
+from symvib import Stability, models
 from symvib.cli import main
 from symvib.derivation import derive
 from symvib.modelfile import example_path
@@ -150,7 +150,10 @@ def test_models_lists_the_shipped_examples():
     done = run("models")
     assert done.returncode == 0, done.stderr
     rows = [line.split() for line in done.stdout.splitlines()]
-    assert [row[0] for row in rows] == ["undamped", "damped", "forced", "harmonic", "unbalance"]
+    assert [row[0] for row in rows] == ["undamped", "damped", "forced", "harmonic", "unbalance",
+                                        "compound_pendulum", "inverted_pendulum",
+                                        "pendulum_spring", "simple_pendulum", "springs_series",
+                                        "torsional"]
     assert rows[1][1:3] == ["Fig.", "3"]
     assert "Viscously damped spring-mass system" in done.stdout.splitlines()[1]
     assert [row[-1] for row in rows] == [str(example_path(row[0])) for row in rows]
@@ -173,8 +176,14 @@ def test_every_listed_model_works_in_every_subcommand(capsys):
         entry = models.get_model(name)
         status, out, err = _in_process(capsys, "derive", name)
         assert (status, err) == (0, ""), name
-        assert out.startswith(f"{entry.title} ({entry.figure})\n\n")
-        omega_n = sp.sstr(entry.build().sdof().natural_frequency)           # Eq. 7
+        assert out.startswith(f"{entry.model_file.heading()}\n\n")
+        linear = entry.build().sdof()
+        omega_n = sp.sstr(linear.natural_frequency)                         # Eq. 7
+        if linear.stability() is Stability.UNSTABLE:    # the inverted pendulum: no ωn to check
+            status, out, err = _in_process(capsys, "check", omega_n, "--model", name,
+                                           "--quantity", "natural_frequency")
+            assert status == 2 and "the model is unstable" in err, (name, err)
+            continue
         for candidate, verdict in ((omega_n, 0), (f"2*({omega_n})", 1)):
             status, out, err = _in_process(capsys, "check", candidate, "--model", name,
                                            "--quantity", "natural_frequency")
@@ -244,11 +253,13 @@ def test_check_the_harmonic_example_symbolically_and_with_numbers(candidate, sta
 
 @pytest.mark.parametrize("args, message", [
     (("derive", "harmonik"), "symvib: error: no model file or shipped example named "
-     "'harmonik'; the examples are undamped, damped, forced, harmonic, unbalance "
-     "(see symvib models)\n"),
+     "'harmonik'; the examples are undamped, damped, forced, harmonic, unbalance, "
+     "compound_pendulum, inverted_pendulum, pendulum_spring, simple_pendulum, springs_series, "
+     "torsional (see symvib models)\n"),
     (("check", "1", "--model", "harmonik", "--quantity", "period"),
      "symvib: error: no model file or shipped example named 'harmonik'; the examples are "
-     "undamped, damped, forced, harmonic, unbalance (see symvib models)\n"),
+     "undamped, damped, forced, harmonic, unbalance, compound_pendulum, inverted_pendulum, "
+     "pendulum_spring, simple_pendulum, springs_series, torsional (see symvib models)\n"),
     (("check", "1", "--model", "no/such.toml", "--quantity", "period"),
      "symvib: error: cannot read the model file 'no/such.toml': No such file or directory\n"),
 ])

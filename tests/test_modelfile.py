@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from symvib import (BaseExcitation, Force, FreeBody, ModelError, NonlinearModelError,
+from symvib import (SDOF, BaseExcitation, Force, FreeBody, ModelError, NonlinearModelError,
                     SymvibError, coordinate, damper, harmonic_force, models, spring, t, weight)
 from symvib.errors import ModelFileError
 from symvib.latex import relation_latex
@@ -14,6 +14,7 @@ from symvib.modelfile import (ModelFile, Parameter, example_path, examples, load
                               read_model)
 from symvib.parsing import parse
 from symvib.srepr import from_srepr
+from symvib.symbols import is_angular
 
 x = coordinate("x")
 m, c, k, g, F0, w, Y, e, M, Delta = sp.symbols("m c k g F_0 omega Y e M Delta", positive=True)
@@ -72,13 +73,23 @@ def test_harmonic_example_is_a_numeric_spring_mass_damper():
 
 def test_examples_are_listed_in_figure_order_and_installed_as_package_data():
     found = examples()
-    assert list(found) == ["undamped", "damped", "forced", "harmonic", "unbalance"]
+    assert list(found) == ["undamped", "damped", "forced", "harmonic", "unbalance",
+                           "compound_pendulum", "inverted_pendulum", "pendulum_spring",
+                           "simple_pendulum", "springs_series", "torsional"]
     assert all(path.is_file() and path.parent.name == "examples" for path in found.values())
 
 
 @pytest.fixture(scope="module")
 def shipped_derivations():
     return [(name, load_model(path).derive()) for name, path in examples().items()]
+
+
+def _coordinate(derivation):
+    """The coordinate the derivation's relations hold, angular or not."""
+    for step in derivation:
+        for f in step.relation.atoms(sp.core.function.AppliedUndef):
+            return f
+    return coordinate("x")  # pragma: no cover
 
 
 def test_latex_round_trip_holds_for_every_step_of_every_shipped_model(shipped_derivations):
@@ -88,7 +99,8 @@ def test_latex_round_trip_holds_for_every_step_of_every_shipped_model(shipped_de
         for step in derivation:
             relation = step.relation
             latex = relation_latex(relation)
-            assert parse(latex, symbols=relation.free_symbols, coordinate="x") == relation, \
+            assert parse(latex, symbols=relation.free_symbols,
+                         coordinate=_coordinate(derivation)) == relation, \
                 (name, step.title, latex)
             count += 1
     assert count > 80
@@ -99,8 +111,11 @@ def test_json_reloads_to_equal_relations_for_every_shipped_model(shipped_derivat
     for name, derivation in shipped_derivations:
         saved = json.loads(derivation.to_json())["steps"]
         assert len(saved) == len(derivation)
+        q = _coordinate(derivation)
+        # srepr does not carry an angular coordinate's flag: theta(t) reads back plain
+        plain = {q: coordinate(q.func.__name__)} if is_angular(q) else {}
         for step, entry in zip(derivation, saved):
-            assert from_srepr(entry["srepr"]) == step.relation, (name, step.title)
+            assert from_srepr(entry["srepr"]) == step.relation.xreplace(plain), (name, step.title)
 
 
 # --------------------------------------------------------------------------- good files
@@ -362,7 +377,8 @@ def test_load_model_errors(content, message, tmp_path):
 
 def test_an_unknown_example_is_named():
     with pytest.raises(ModelFileError, match=r"no model file or shipped example named 'nope'; "
-                       r"the examples are undamped, damped, forced, harmonic, unbalance"):
+                       r"the examples are undamped, damped, forced, harmonic, unbalance, "
+                       r"compound_pendulum, "):
         example_path("nope")
 
 
@@ -374,3 +390,147 @@ def test_the_readme_example_is_the_shipped_harmonic_example():
     shown, shipped = read_model(text), load_model(example_path("harmonic"))
     assert (shown.body, shown.numeric_body, shown.values, shown.x0, shown.v0) == \
         (shipped.body, shipped.numeric_body, shipped.values, shipped.x0, shipped.v0)
+
+
+# --------------------------------------------------------------------------- angles, stiffness tables
+
+ANGLE = """
+[model]
+coordinate = "theta"
+angular = true
+inertia = "J"
+
+[symbols]
+J = "positive"
+m = "positive"
+l = "positive"
+g = "positive"
+k = "positive"
+k_2 = "positive"
+E = "positive"
+I = "positive"
+c = "positive"
+"""
+th = coordinate("theta", angular=True)
+J, l, k2, E, I = sp.symbols("J l k_2 E I", positive=True)
+
+
+def test_an_angular_model_reads_as_the_figure_with_moments_and_torsional_elements():
+    """angular = true, inertia, torsional spring and damper, gravity on a pendulum, a moment."""
+    loaded = model(ANGLE + '[[forces]]\nkind = "pendulum_gravity"\nmass = "m"\nlength = "l"\n'
+                   '[[forces]]\nkind = "torsional_spring"\nstiffness = "k"\noffset = "0"\n'
+                   '[[forces]]\nkind = "torsional_damper"\ncoefficient = "c"\n'
+                   '[[forces]]\nkind = "moment"\nexpr = "-k_2*theta**3"\n'
+                   '[derive]\nlinearize_about = 0\n')
+    body = loaded.body
+    assert body.x == th and body.mass == J
+    assert [type(f).__name__ for f in body.forces] == ["Force", "TorsionalSpring",
+                                                       "TorsionalDamper", "Force"]
+    assert [f.label for f in body.forces] == ["gravity", "torsional spring", "torsional damper",
+                                              "moment"]
+    assert body.net_force() == -m * g * l * sp.sin(th) - k * th - c * th.diff(t) - k2 * th**3
+    assert loaded.linearize_about == 0
+    assert loaded.free_body(linearized=False) == body
+    assert loaded.free_body().sdof() == SDOF(J, c, m * g * l + k, coordinate=th)
+
+
+def test_angular_without_a_name_is_theta_and_mass_still_reads():
+    loaded = model('[model]\nangular = true\nmass = "m"\n[symbols]\nm = "positive"\n')
+    assert loaded.body.x == th
+
+
+@pytest.mark.parametrize("stiffness, expected", [
+    ('{ series = ["k", "k_2"] }', k * k2 / (k + k2)),
+    ('{ parallel = ["k", "k_2", 3] }', k + k2 + 3),
+    ('{ cantilever = { E = "E", I = "I", l = "l" } }', 3 * E * I / l**3),
+    ('{ simply_supported = { E = "E", I = "I", l = "l" } }', 48 * E * I / l**3),
+    ('{ fixed_fixed = { E = "E", I = "I", l = "l" } }', 192 * E * I / l**3),
+    ('{ series = [{ cantilever = { E = "E", I = "I", l = "l" } }, "k"] }',
+     sp.simplify(1 / (l**3 / (3 * E * I) + 1 / k))),
+    ('{ cut_spring = { k = "k", fraction = "1/2" } }', 2 * k),
+])
+def test_an_equivalent_stiffness_table_builds_through_symvib_stiffness(stiffness, expected):
+    loaded = model(ANGLE.replace('angular = true\ninertia = "J"', 'mass = "m"')
+                   .replace('coordinate = "theta"', 'coordinate = "x"')
+                   + f'[[forces]]\nkind = "spring"\nstiffness = {stiffness}\n')
+    assert sp.simplify(loaded.body.forces[0].stiffness - expected) == 0
+    assert sp.simplify(loaded.body.sdof().natural_frequency**2 - expected / m) == 0
+
+
+def test_a_shaft_is_a_torsional_spring_table():
+    G, Jp = sp.symbols("G J_p", positive=True)
+    loaded = model(ANGLE + 'G = "positive"\nJ_p = "positive"\n'
+                   '[[forces]]\nkind = "torsional_spring"\n'
+                   'stiffness = { shaft = { G = "G", J = "J_p", l = "l" } }\n')
+    assert loaded.body.forces[0].stiffness == G * Jp / l
+
+
+SPRING_X = ANGLE.replace('angular = true\ninertia = "J"', 'mass = "m"').replace(
+    'coordinate = "theta"', 'coordinate = "x"') + '[[forces]]\nkind = "spring"\n'
+
+BAD_ANGULAR = [
+    (ANGLE.replace("angular = true", 'angular = "yes"'),
+     r"^m\.toml: \[model\] angular: expected true or false, got a string 'yes'$"),
+    (ANGLE.replace('inertia = "J"', 'inertia = "J"\nmass = "m"'),
+     r"^m\.toml: \[model\] inertia: give either mass or inertia, not both$"),
+    (ANGLE.replace("angular = true\n", ""),
+     r"^m\.toml: \[model\] inertia: a mass moment of inertia needs an angular coordinate"),
+    (ANGLE.replace('inertia = "J"\n', ""),
+     r"^m\.toml: \[model\]: missing the required key 'mass' \(or 'inertia', the mass moment"),
+    (ANGLE.replace('inertia = "J"', 'inertia = []'),
+     r"^m\.toml: \[model\] inertia: expected one inertia or a list of 1 to 100 inertias$"),
+    (ANGLE.replace('inertia = "J"', 'inertia = 0'),
+     r"^m\.toml: \[model\] inertia: mass must be positive, got 0$"),
+    (SPRING_X.replace('kind = "spring"', 'kind = "torsional_spring"') + 'stiffness = "k"\n',
+     r"^m\.toml: \[\[forces\]\] #1 \(torsional_spring\): a torsional_spring acts on an angle, "
+     r"but the coordinate x\(t\) is not angular; write angular = true under \[model\]$"),
+    (SPRING_X.replace('kind = "spring"', 'kind = "pendulum_gravity"\nmass = "m"\nlength = "l"'),
+     r"\(pendulum_gravity\): a pendulum_gravity acts on an angle"),
+    (SPRING_X.replace('kind = "spring"', 'kind = "moment"\nexpr = "1"'),
+     r"\(moment\): a moment acts on an angle"),
+    (SPRING_X.replace('kind = "spring"', 'kind = "torsional_damper"\ncoefficient = "c"'),
+     r"\(torsional_damper\): a torsional_damper acts on an angle"),
+    (ANGLE + '[[forces]]\nkind = "pendulum_gravity"\nmass = "m"\nlength = "l"\n'
+             '[derive]\nlinearize_about = 1\n',
+     r"^m\.toml: \[derive\] linearize_about: theta\(t\) = 1 is not an equilibrium: the forces "
+     r"at rest there sum to -g\*l\*m\*sin\(1\), not 0; the equilibria are \[0, pi\]; the loads "
+     r"at rest there come from \[\[forces\]\] #1 \(pendulum_gravity\) from its mass, length, g$"),
+    (ANGLE + '[derive]\nlinearize_about = "t"\n',
+     r"^m\.toml: \[derive\] linearize_about: expected a constant, got t"),
+    (SPRING_X + 'stiffness = { serie = ["k", "k_2"] }\n',
+     r"^m\.toml: \[\[forces\]\] #1 \(spring\) stiffness: unknown equivalent stiffness 'serie' "
+     r"\(did you mean 'series'\?\); the stiffnesses are series, parallel, cut_spring, "
+     r"cantilever, simply_supported, fixed_fixed, axial_rod, shaft, helical_spring$"),
+    (SPRING_X + 'stiffness = {}\n',
+     r"stiffness: expected a table of one equivalent stiffness such as \{ series = "
+     r"\[\"k_1\", \"k_2\"\] \}, got an empty table"),
+    (SPRING_X + 'stiffness = { series = ["k"], parallel = ["k"] }\n',
+     r"stiffness: expected a table of one equivalent stiffness .*, got the keys series, "
+     r"parallel"),
+    (SPRING_X + 'stiffness = { series = ["k"] }\n',
+     r"stiffness series: expected an array of 2 to 100 stiffnesses such as \[\"k_1\", "
+     r"\"k_2\"\], got an array$"),
+    (SPRING_X + 'stiffness = { series = "k" }\n',
+     r"stiffness series: expected an array of 2 to 100 stiffnesses"),
+    (SPRING_X + 'stiffness = { series = ["k", "kk"] }\n',
+     r"stiffness series #2: the symbol 'kk' is not declared"),
+    (SPRING_X + 'stiffness = { cantilever = { E = "E", I = "I" } }\n',
+     r"stiffness cantilever: missing the required key 'l'$"),
+    (SPRING_X + 'stiffness = { cantilever = { E = "E", I = "I", l = "l", L = 1 } }\n',
+     r"stiffness cantilever: unknown key 'L'; the keys of a "
+     r"cantilever are E, I, l$"),
+    (SPRING_X + 'stiffness = { cantilever = { E = "E", I = "I", l = "x" } }\n',
+     r"stiffness cantilever l: expected a constant, got x\(t\)"),
+    (SPRING_X + 'stiffness = { cantilever = { E = "E", I = "I", l = "-1" } }\n',
+     r"^m\.toml: \[\[forces\]\] #1 \(spring\) stiffness cantilever: "),
+    (SPRING_X + 'stiffness = ' + '{ series = [' * 5 + '"k", "k"' + '] }, "k"' * 4 + '] }\n',
+     r"stiffness tables nested deeper than 4 levels"),
+]
+
+
+@pytest.mark.parametrize("text, message", BAD_ANGULAR,
+                         ids=[f"bad-angular-{i}" for i in range(len(BAD_ANGULAR))])
+def test_a_bad_angular_or_stiffness_entry_is_refused_naming_the_key(text, message):
+    with pytest.raises(ModelFileError, match=message) as raised:
+        model(text)
+    assert "\n" not in str(raised.value)

@@ -138,8 +138,11 @@ def test_the_walk_reaches_every_key_of_every_table():
               for name, data in SHIPPED.items() for path in _places(data)}
     assert {"damped:symbols.m.assume", "damped:forces.2.coefficient", "damped:forces.0",
             "harmonic:initial.x0", "harmonic:derive.substitute", "unbalance:model.mass",
-            "damped:model", "harmonic:symbols.k.value"} <= places
-    assert len(places) == 195
+            "damped:model", "harmonic:symbols.k.value", "simple_pendulum:model.angular",
+            "simple_pendulum:model.inertia", "simple_pendulum:derive.linearize_about",
+            "torsional:forces.0.stiffness.shaft.G", "springs_series:forces.0.stiffness.series",
+            "pendulum_spring:forces.1.expr"} <= places
+    assert len(places) == 369
 
 
 def _outcome(data, path) -> str | None:

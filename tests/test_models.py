@@ -2,15 +2,17 @@
 files; each builds the FreeBody whose linear model is the lecture note's equation
 (Eqs. 6, 16, 29, 37)."""
 
+from dataclasses import replace
+
 import pytest
 import sympy as sp
 
-from symvib import (SDOF, FreeBody, ModelError, SymvibTypeError, coordinate, damper,
-                    harmonic_force, models, spring, t, weight)
+from symvib import (SDOF, FreeBody, Force, Stability, ModelError, SymvibTypeError, coordinate, damper,
+                    harmonic_force, models, spring, t, torsional_spring, weight)
 from symvib.forces import g as forces_g
 from symvib.modelfile import examples, load_model
 from symvib.models import MODELS, StandardModel, get_model
-from symvib.symbols import STANDARD_GRAVITY, g
+from symvib.symbols import STANDARD_GRAVITY, g, is_angular
 
 x = coordinate("x")
 m, c, k, Delta, F0, w, M, e = sp.symbols("m c k Delta F_0 omega M e", positive=True)
@@ -23,6 +25,28 @@ SEED = [
     ("forced", "Fig. 7", m * xdd + c * xd + k * x, F0 * sp.sin(w * t)),          # Eq. 29
     ("harmonic", "Fig. 7", 4 * xdd + 32 * xd + 400 * x, 34 * sp.sin(5 * t)),     # Eq. 29
     ("unbalance", "Fig. 10", M * xdd + c * xd + k * x, m * e * w**2 * sp.sin(w * t)),  # Eq. 37
+]
+
+theta = coordinate("theta", angular=True)
+l, a, d, J_G, R, G, J_p, L, k1, k2 = sp.symbols("l a d J_G R G J_p l k_1 k_2", positive=True)
+
+#: The course's models beyond the lecture note's figures: name, the body as written, the
+#: equilibrium the file linearizes about, and the linear model there (ωn² = k/m, Eq. 7).
+COURSE = [
+    ("compound_pendulum", FreeBody(J_G + m * d**2, theta, [Force("gravity", -m * g * d * sp.sin(theta))]), 0,
+     SDOF(J_G + m * d**2, 0, m * g * d)),
+    ("inverted_pendulum", FreeBody(m * l**2, theta, [Force("gravity", -m * g * l * sp.sin(theta))]), sp.pi,
+     SDOF(m * l**2, 0, -m * g * l)),
+    ("pendulum_spring", FreeBody(m * l**2, theta, [
+        Force("gravity", -m * g * l * sp.sin(theta)),
+        Force("spring", -k * a**2 * sp.sin(theta) * sp.cos(theta))]),
+     0, SDOF(m * l**2, 0, m * g * l + k * a**2)),
+    ("simple_pendulum", FreeBody(m * l**2, theta, [Force("gravity", -m * g * l * sp.sin(theta))]), 0,
+     SDOF(m * l**2, 0, m * g * l)),
+    ("springs_series", FreeBody(m, x, [replace(spring(k1 * k2 / (k1 + k2), x), label="springs in series")]), None,
+     SDOF(m, 0, k1 * k2 / (k1 + k2))),
+    ("torsional", FreeBody(m * R**2 / 2, theta, [replace(torsional_spring(G * J_p / l, theta), label="shaft")]), None,
+     SDOF(m * R**2 / 2, 0, G * J_p / l)),
 ]
 
 #: The bodies as symvib.models built them in Python before the files became the source.
@@ -38,10 +62,11 @@ BODIES = {
 
 def test_models_are_the_shipped_model_files_in_figure_order():
     """Figs. 2, 3, 7, 10: one registry -- MODELS is the shipped examples, name for name."""
-    assert list(MODELS) == [name for name, *_ in SEED] == list(examples())
+    assert list(MODELS)[:len(SEED)] == [name for name, *_ in SEED]
+    assert list(MODELS) == list(examples())
     assert {name: entry.path for name, entry in MODELS.items()} == examples()
     assert {name: entry.figure for name, entry in MODELS.items()} == \
-        {name: figure for name, figure, *_ in SEED}
+        {name: figure for name, figure, *_ in SEED} | {name: None for name, *_ in COURSE}
 
 
 @pytest.mark.parametrize("name, figure, lhs, rhs", SEED)
@@ -115,7 +140,7 @@ def test_eq37_unbalance_model_masses():
 
 def test_the_module_symbols_are_the_ones_the_files_declare():
     """models.m, c, k, g, Delta, F0, M, e, omega, x are the symbols of the model files."""
-    declared = {p.symbol for entry in MODELS.values() for p in entry.model_file.parameters}
+    declared = {p.symbol for name, *_ in SEED for p in MODELS[name].model_file.parameters}
     ours = {models.m, models.c, models.k, models.g, models.Delta, models.F0, models.M,
             models.e, models.omega}
     assert ours == declared
@@ -150,7 +175,8 @@ def test_get_model_returns_the_table_entry():
     [
         ("nope", ModelError,
          r"^no standard model named 'nope'; the standard models are undamped, damped, forced, "
-         r"harmonic, unbalance \(see symvib models\)$"),
+         r"harmonic, unbalance, compound_pendulum, inverted_pendulum, pendulum_spring, "
+         r"simple_pendulum, springs_series, torsional \(see symvib models\)$"),
         ("Damped", ModelError, r"^no standard model named 'Damped' \(did you mean 'damped'\?\)"),
         ("harmonik", ModelError, r"named 'harmonik' \(did you mean 'harmonic'\?\)"),
         ("", ModelError, r"^no standard model named ''; "),
@@ -163,3 +189,44 @@ def test_get_model_errors(name, error, match):
     """An unknown name lists the choices; a non-string is a type error."""
     with pytest.raises(error, match=match):
         get_model(name)
+
+
+@pytest.mark.parametrize("name, body, about, linear", COURSE, ids=[c[0] for c in COURSE])
+def test_the_course_models_are_the_bodies_of_their_figures_linearized_as_the_file_says(
+        name, body, about, linear):
+    """Each file's body as written, and its linear model about the file's equilibrium (Eq. 7)."""
+    entry = get_model(name)
+    assert entry.figure is None
+    assert entry.build(linearized=False) == body
+    assert entry.model_file.linearize_about == about
+    expected = body if about is None else body.linearized(about=about)
+    assert entry.build() == expected
+    got = entry.build().sdof()
+    assert sp.simplify(got.natural_frequency**2 - linear.stiffness / linear.mass) == 0
+    assert getattr(models, name)() == expected
+
+
+@pytest.mark.parametrize("name, omega_n_squared", [
+    ("simple_pendulum", g / l),
+    ("compound_pendulum", m * g * d / (J_G + m * d**2)),
+    ("pendulum_spring", (m * g * l + k * a**2) / (m * l**2)),
+    ("torsional", 2 * G * J_p / (l * m * R**2)),
+    ("springs_series", k1 * k2 / (m * (k1 + k2))),
+])
+def test_eq7_natural_frequencies_of_the_course_models(name, omega_n_squared):
+    """Eq. 7, ωn² = k/m with the model's k_eff and J: exactly."""
+    assert sp.simplify(getattr(models, name)().sdof().natural_frequency**2
+                       - omega_n_squared) == 0
+
+
+def test_the_inverted_pendulum_is_unstable_and_the_hanging_one_marginally_stable():
+    assert models.inverted_pendulum().sdof().stability() is Stability.UNSTABLE
+    assert models.simple_pendulum().sdof().stability() is Stability.MARGINALLY_STABLE
+    assert models.inverted_pendulum(linearized=False) == models.simple_pendulum(linearized=False)
+    assert models.simple_pendulum(linearized=False).equilibria() == [0, sp.pi]
+
+
+def test_the_angular_models_are_on_an_angle():
+    for name in ("compound_pendulum", "inverted_pendulum", "pendulum_spring", "simple_pendulum",
+                 "torsional"):
+        assert is_angular(getattr(models, name)().x) and models.theta == theta
