@@ -230,17 +230,17 @@ def test_latex_detection_and_override():
 
 @pytest.fixture(scope="module")
 def derivation_steps():
-    return [(name, step) for name in models.MODELS
-            for step in derive(models.get_model(name).build())]
+    return [(name, step, body.x) for name in models.MODELS
+            for body in [models.get_model(name).build()] for step in derive(body)]
 
 
 def test_every_derivation_step_parses_back_from_its_latex(derivation_steps):
     """The LaTeX of each relation symvib derives reads back to the same relation."""
     assert len(derivation_steps) > 40
-    for name, step in derivation_steps:
+    for name, step, coordinate in derivation_steps:
         relation = step.relation
         latex = relation_latex(relation)
-        parsed = parse(latex, symbols=relation.free_symbols, coordinate="x")
+        parsed = parse(latex, symbols=relation.free_symbols, coordinate=coordinate)
         assert parsed == relation, (name, step.title, latex)
 
 
