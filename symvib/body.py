@@ -6,6 +6,7 @@ removes the weight and the static spring force (seed Eqs. 5-6).
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
@@ -316,7 +317,11 @@ class FreeBody:
                 f"no equilibrium: the constant load {balance} is not balanced by any force "
                 f"that depends on {x}"
             )
-        roots = _real_roots(balance, u, shown)
+        try:
+            roots = _real_roots(balance, u, shown)
+        except NoEquilibriumError as exc:      # the solver's messages speak of the dummy
+            dummy = re.compile(rf"(?<![\w.]){re.escape(sp.sstr(u))}(?!\w)")
+            raise NoEquilibriumError(dummy.sub(sp.sstr(x), str(exc))) from None
         if not roots:
             raise NoEquilibriumError(
                 f"no equilibrium: the balance at rest {shown} = 0 has no real solution"

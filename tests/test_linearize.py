@@ -6,8 +6,10 @@ against SymPy's series expansion, and the linear model's ωn² = k/m (Eq. 7)
 against the energy route's.
 """
 
+import numpy as np
 import pytest
 import sympy as sp
+from scipy.integrate import solve_ivp
 
 from symvib import (EnergyModel, FreeBody, Stability, coordinate, damper, spring, t,
                     torsional_spring, weight)
@@ -134,7 +136,8 @@ def test_a_non_constant_point_is_refused():
     ([-k * x**2 - 1], r"^no equilibrium: the balance at rest -k\*x\(t\)\*\*2 - 1 = 0 has no "
                       r"real solution$"),
     ([-k * x**7 + a * x], r"degree 7 with symbolic coefficients, above the 4 solved exactly"),
-    ([-k * x - sp.exp(x)], r"cannot list the equilibria exactly"),
+    ([-k * x - sp.exp(x)], r"cannot list the equilibria exactly: for x\(t\)\*k \+ exp\(x\(t\)\) = 0, "
+                           r"SymPy finds ConditionSet"),
     ([-3 * x - x**30], r"degree 30, above the 24 solved exactly"),
 ])
 def test_no_equilibrium_or_an_undecidable_one_is_refused_naming_the_condition(forces, match):
@@ -146,3 +149,20 @@ def test_an_acceleration_in_a_force_is_refused():
     body = FreeBody(m, x, [-k * x - a * x.diff(t, 2)])
     with pytest.raises(ModelError, match=r"forces may hold the coordinate and its velocity only"):
         body.linearized()
+
+
+def test_small_oscillations_of_the_nonlinear_pendulum_follow_the_linearized_one():
+    """θ0 = 10⁻³ rad: solve_ivp of θ'' = -(g/l) sin θ against Eq. 10 at ωn = √(g/l).
+
+    The difference is of order θ0³ (the cubic term of sin), so |Δθ| < 10⁻⁸ over five periods.
+    """
+    values = {m: 2, g: sp.Rational(981, 100), l: sp.Rational(1, 2)}
+    body = FreeBody(m * l**2, theta, [-m * g * l * sp.sin(theta)])
+    linear = body.linearized().sdof()
+    theta0 = sp.Rational(1, 1000)
+    response = linear.free_response(theta0, 0).rhs.subs(values)
+    times = np.linspace(0, 5 * float(linear.period.subs(values)), 200)
+    exact = solve_ivp(lambda _, y: [y[1], -9.81 / 0.5 * np.sin(y[0])], (0, times[-1]),
+                      [1e-3, 0], t_eval=times, rtol=1e-12, atol=1e-15)
+    expected = sp.lambdify(t, response, "numpy")(times)
+    assert np.max(np.abs(exact.y[0] - expected)) < 1e-8
