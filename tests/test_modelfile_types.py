@@ -138,8 +138,11 @@ def test_the_walk_reaches_every_key_of_every_table():
               for name, data in SHIPPED.items() for path in _places(data)}
     assert {"damped:symbols.m.assume", "damped:forces.2.coefficient", "damped:forces.0",
             "harmonic:initial.x0", "harmonic:derive.substitute", "unbalance:model.mass",
-            "damped:model", "harmonic:symbols.k.value"} <= places
-    assert len(places) == 195
+            "damped:model", "harmonic:symbols.k.value", "simple_pendulum:model.angular",
+            "simple_pendulum:model.inertia", "simple_pendulum:derive.linearize_about",
+            "torsional:forces.0.stiffness.shaft.G", "springs_series:forces.0.stiffness.series",
+            "pendulum_spring:forces.1.expr"} <= places
+    assert len(places) == 369
 
 
 def _outcome(data, path) -> str | None:
@@ -178,13 +181,16 @@ def test_a_value_of_any_type_anywhere_is_read_or_refused_naming_the_key(name, ki
      r"such as \{ assume = \"positive\", value = 2 \}, got a date or time 1979-05-27$"),
     ('[model]\nmass = "m"\n[symbols]\nm = "positive"\n[[forces]]\nkind = []\n',
      r"^bad\.toml: \[\[forces\]\] #1 kind: expected one of spring, damper, weight, "
-     r"harmonic_force, unbalance, base_motion, force \(a string\), got an array$"),
+     r"harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, "
+     r"pendulum_gravity, moment \(a string\), got an array$"),
     ('[model]\nmass = "m"\n[symbols]\nm = "positive"\n[[forces]]\nkind = {}\n',
      r"^bad\.toml: \[\[forces\]\] #1 kind: expected one of spring, damper, weight, "
-     r"harmonic_force, unbalance, base_motion, force \(a string\), got a table$"),
+     r"harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, "
+     r"pendulum_gravity, moment \(a string\), got a table$"),
     ('[model]\nmass = "m"\n[symbols]\nm = "positive"\n[[forces]]\nkind = 3\n',
      r"^bad\.toml: \[\[forces\]\] #1 kind: expected one of spring, damper, weight, "
-     r"harmonic_force, unbalance, base_motion, force \(a string\), got an integer 3$"),
+     r"harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, "
+     r"pendulum_gravity, moment \(a string\), got an integer 3$"),
     ('[model]\nmass = "m"\n[symbols]\nm = "positive"\n[derive]\nsubstitute = "yes"\n',
      r"^bad\.toml: \[derive\] substitute: expected true or false, got a string 'yes'$"),
     ('[model]\nmass = "m"\n[symbols]\nm = "positiv"\n',
