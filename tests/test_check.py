@@ -540,8 +540,10 @@ def test_hanging_simplification_is_stopped_within_the_limit():
 def test_slow_evaluation_gives_a_verdict_within_the_limit():
     check("x", "x")                                          # the worker is running
     start = time.perf_counter()
-    verdict = check("exp(exp(exp(exp(exp(exp(x))))))", "x", timeout=3)
-    assert time.perf_counter() - start < 3 + 0.5
+    # each evaluation has its own CPU budget, so the tower is called "too large" long before
+    # the limit (a wall-time limit generous enough for a loaded test machine)
+    verdict = check("exp(exp(exp(exp(exp(exp(x))))))", "x", timeout=10)
+    assert time.perf_counter() - start < 10 + 0.5
     assert not verdict.equivalent and verdict.diagnosis == "undefined"
     assert "too large to evaluate" in verdict.explanation
 

@@ -43,10 +43,11 @@ def test_harmonic_motion_shows_displacement_and_period():
 
 
 def test_unbalance_reading_shows_both_readings_with_decimals():
-    """The worked example (Fig. 11): exact ζ with its decimal value beside the seed's 1/15."""
+    """The worked example (Fig. 11): exact ζ with its decimal value beside the reading at
+    r = 1 of the lecture note, 1/15."""
     shown = symvib.damping_ratio_from_unbalance(0.60, 0.08, exact_peak=True)._repr_latex_()
     assert shown.startswith(r"$\displaystyle \zeta = \frac{- \sqrt{195} + \sqrt{255}}{30}"
-                            r" \approx 0.06682,\quad \zeta_{\text{seed}} = \frac{1}{15},")
+                            r" \approx 0.06682,\quad \zeta_{r = 1} = \frac{1}{15},")
     assert r"\approx 0.00224" in shown and r"r_{\text{peak}} = " in shown
 
 

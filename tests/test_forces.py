@@ -24,8 +24,17 @@ NOT_COORDINATES = [
     sp.Function("x")(sp.Symbol("t")),  # a different t (no real assumption)
     sp.Function("x")(2 * t),
     x.diff(t),
-    2 * x,
+    x**2,                               # a deformation is linear in the coordinates
 ]
+
+
+def test_a_spring_or_damper_acts_on_a_linear_deformation():
+    """2x (a lever arm) and x_1 - x_2 (a coupling) are deformations as well as x itself."""
+    x1, x2 = coordinate("x_1"), coordinate("x_2")
+    k_, c_ = sp.symbols("k c", positive=True)
+    assert spring(k_, 2 * x).expr == -2 * k_ * x
+    assert spring(k_, x1 - x2).expr == -k_ * (x1 - x2)
+    assert damper(c_, x1 - x2).expr == -c_ * (x1.diff(t) - x2.diff(t))
 
 
 # --- Force ---------------------------------------------------------------

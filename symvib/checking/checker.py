@@ -697,7 +697,8 @@ def _root_step(step, previous, index: int, options: dict) -> Verdict | None:
     poly = (previous.lhs - previous.rhs).as_poly(unknown)
     if poly is None or poly.degree() < 2:
         return None
-    timeout = _timeout(options.get("timeout", DEFAULT_TIMEOUT))
+    timeout = options.get("timeout")
+    timeout = _timeout(default_timeout() if timeout is None else timeout)
     solutions = sandbox.run(_solutions, previous, unknown, timeout=timeout)
     if len(values) > len(solutions) or not solutions:
         return None

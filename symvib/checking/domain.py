@@ -192,7 +192,8 @@ def numbers_text(va, vb, digits: int = 4) -> tuple[str, str]:
 
     Examples
     --------
-    >>> numbers_text(mpmath.mpf(10)**40 + 1, mpmath.mpf(10)**40)
+    >>> with mpmath.workdps(15):
+    ...     numbers_text(mpmath.mpf(10)**40 + 1, mpmath.mpf(10)**40)
     ('1.0e+40', '1.0e+40')
     >>> with mpmath.workdps(60):
     ...     numbers_text(mpmath.mpf(10)**40 + 1, mpmath.mpf(10)**40)
