@@ -1,14 +1,18 @@
 """A derivation as numbered, verified steps, from the free body to the response.
 
-Each step holds a title, the SymPy relation, a one-line justification and the
-seed equation it corresponds to. :func:`derive` builds the steps the seed note
-takes; renderings live in :mod:`symvib.latex`.
+Each step holds a title, the SymPy relation, a justification (a sentence
+written from the model: its symbols, its coordinate, force or moment) and the
+equation of the lecture note it corresponds to ("Eq. 26", numbered as in
+docs/theory.md). :func:`derive` builds the steps the lecture note takes;
+renderings live in :mod:`symvib.latex`.
 """
 
 from __future__ import annotations
 
 import json
 import re
+import shutil
+import textwrap
 from dataclasses import dataclass, field
 
 import sympy as sp
@@ -20,15 +24,18 @@ from .curves import unbalance_ratio
 from .damping import DampingCase, Stability, cases_to_build
 from .errors import IndeterminateStabilityError, SymvibTypeError, VerificationError
 from .forces import is_torsional
+from .identification import damping_ratio_from_decrement, quality_factor
 from .latex import (
+    Prose,
     derivation_document,
     derivation_latex,
     derivation_markdown,
-    display,
     relation_latex,
+    relation_text,
+    text_latex,
 )
 from .sdof import SDOF
-from .symbols import is_angular, omega_n, s, t, zeta
+from .symbols import is_angular, omega, omega_d, omega_n, s, t, zeta
 from .symbols import r as r_symbol
 from .symbols import zeta as zeta_symbol
 
@@ -37,6 +44,8 @@ __all__ = ["Step", "Derivation", "derive"]
 c_c = sp.Symbol("c_c", positive=True)
 f_n = sp.Symbol("f_n", positive=True)
 tau_n = sp.Symbol("tau_n", positive=True)
+delta = sp.Symbol("delta", positive=True)
+Q = sp.Symbol("Q", positive=True)
 
 
 @dataclass(frozen=True)
@@ -46,7 +55,21 @@ class Step:
     title: str
     relation: sp.Basic
     justification: str
-    equation: str | None = None   # the seed's equation number(s), e.g. "Eq. 18"
+    equation: str | None = None   # the lecture note's equation number(s), e.g. "Eq. 18"
+    justification_latex: str | None = field(default=None, compare=False)
+
+    @classmethod
+    def said(cls, title: str, relation: sp.Basic, prose: Prose,
+             equation: str | None = None) -> "Step":
+        """Return the step whose justification is ``prose``, in text and in LaTeX."""
+        return cls(title, relation, prose.text, equation, prose.latex)
+
+    @property
+    def justification_tex(self) -> str:
+        """The justification as LaTeX text, its mathematics in math mode."""
+        if self.justification_latex is not None:
+            return self.justification_latex
+        return text_latex(self.justification)
 
     def _repr_latex_(self) -> str:
         return f"$\\displaystyle {relation_latex(self.relation)}$"
@@ -69,14 +92,17 @@ class Derivation:
     def __getitem__(self, index: int) -> Step:
         return self.steps[index]
 
-    def to_text(self) -> str:
-        """Readable terminal text, with SymPy's pretty printer."""
+    def to_text(self, *, width: int | None = None) -> str:
+        """Readable terminal text, wrapped to ``width`` columns (default: the terminal's)."""
+        width = max(width or shutil.get_terminal_size((80, 24)).columns, 40)
         lines = [self.title, "=" * len(self.title), ""]
         for number, step in enumerate(self.steps, 1):
-            cite = f"  [{step.equation}]" if step.equation else ""
-            lines.append(f"{number}. {step.title}{cite}")
-            lines.append(f"   {step.justification}")
-            pretty = sp.pretty(display(step.relation), use_unicode=True, wrap_line=False)
+            cite = f"  ({step.equation})" if step.equation else ""
+            lines += textwrap.wrap(f"{number}. {step.title}{cite}", width,
+                                   subsequent_indent="   ")
+            lines += textwrap.wrap(step.justification, width, initial_indent="   ",
+                                   subsequent_indent="   ")
+            pretty = relation_text(step.relation, width=width - 5)
             lines.extend("     " + line for line in pretty.splitlines())
             lines.append("")
         return "\n".join(lines)
@@ -99,7 +125,7 @@ class Derivation:
             "title": self.title,
             "steps": [
                 {"number": i, "title": st.title, "justification": st.justification,
-                 "equation": st.equation, "latex": relation_latex(st.relation),
+                 "justification_latex": st.justification_tex, "equation": st.equation, "latex": relation_latex(st.relation),
                  "srepr": sp.srepr(st.relation)}
                 for i, st in enumerate(self.steps, 1)
             ],
@@ -118,12 +144,53 @@ class Derivation:
         return self.to_text()
 
 
+_ZETA = {     # each case's condition on ζ, as (text, LaTeX) for prose
+    DampingCase.UNDAMPED: ("\u03b6 = 0", r"\zeta = 0"),
+    DampingCase.UNDERDAMPED: ("0 < \u03b6 < 1", r"0 < \zeta < 1"),
+    DampingCase.CRITICALLY_DAMPED: ("\u03b6 = 1", r"\zeta = 1"),
+    DampingCase.OVERDAMPED: ("\u03b6 > 1", r"\zeta > 1"),
+}
+_AGAINST = {DampingCase.UNDAMPED: "zero", DampingCase.UNDERDAMPED: "below",
+            DampingCase.CRITICALLY_DAMPED: "equal to", DampingCase.OVERDAMPED: "above"}
 _ZETA_TEXT = {
     DampingCase.UNDAMPED: "\u03b6 = 0",
     DampingCase.UNDERDAMPED: "0 < \u03b6 < 1",
     DampingCase.CRITICALLY_DAMPED: "\u03b6 = 1",
     DampingCase.OVERDAMPED: "\u03b6 > 1",
 }
+_SHAPE = {
+    DampingCase.UNDAMPED: "a harmonic oscillation at the natural frequency",
+    DampingCase.UNDERDAMPED: "an oscillation at the damped frequency inside a decaying envelope",
+    DampingCase.CRITICALLY_DAMPED: "the fastest return without overshoot",
+    DampingCase.OVERDAMPED: "two decaying exponentials, without oscillation",
+}
+
+
+@dataclass(frozen=True)
+class _Words:
+    """The words a textbook uses for a body that moves or turns."""
+
+    rotational: bool
+
+    @property
+    def load(self) -> str:
+        return "moment" if self.rotational else "force"
+
+    @property
+    def inertia(self) -> str:
+        return "mass moment of inertia" if self.rotational else "mass"
+
+    @property
+    def kind(self) -> str:
+        return "torsional" if self.rotational else "translational"
+
+    @property
+    def damping(self) -> str:
+        return "torsional damping" if self.rotational else "damping"
+
+    @property
+    def stiffness(self) -> str:
+        return "torsional stiffness" if self.rotational else "stiffness"
 
 
 def _rotational(body: FreeBody) -> bool:
@@ -131,37 +198,55 @@ def _rotational(body: FreeBody) -> bool:
     return is_angular(body.x) or any(is_torsional(f) for f in body.forces)
 
 
+def _initial(x, x0, v0) -> tuple:
+    """The initial conditions as a prose part: ``x(0) = x₀ and ẋ(0) = v₀``."""
+    a, b = sp.Eq(sp.Symbol("__0"), x0), sp.Eq(sp.Symbol("__1"), v0)
+    from_text = Prose(a).text.split(" = ", 1)[1], Prose(b).text.split(" = ", 1)[1]
+    text = (f"{Prose(x).text}(0) = {from_text[0]} and {Prose(x.diff(t)).text}(0) = "
+            f"{from_text[1]}")
+    latex = (f"{relation_latex(x)}(0) = {relation_latex(x0)}$ and "
+             f"${relation_latex(x.diff(t))}(0) = {relation_latex(v0)}")
+    return text, latex
+
+
 def _forces_steps(body: FreeBody) -> list[Step]:
+    words = _Words(_rotational(body))
     labels = ", ".join(f.label for f in body.forces)
-    name = display(body.x)
-    if _rotational(body):
-        total = sp.Symbol("M_net")
-        first = Step("Moments on the free body", sp.Eq(total, body.net_force(), evaluate=False),
-                     f"the sum of the moments about the axis ({labels}), each positive along "
-                     f"{sp.pretty(name, use_unicode=True)}", None)
+    x, inertia = body.x, body.sdof().mass
+    if words.rotational:
+        first = Step.said(
+            "Moments on the free body", sp.Eq(sp.Symbol("M_net"), body.net_force(), evaluate=False),
+            Prose(f"Sum the moments about the axis ({labels}), each positive along ", x, "."),
+            None)
         law = ("Newton's second law for rotation",
-               "the mass moment of inertia times the angular acceleration equals the sum of "
-               "the moments")
+               Prose("The mass moment of inertia ", inertia, " times the angular acceleration ",
+                     x.diff(t, 2), " equals the sum of the moments."))
     else:
-        total = sp.Symbol("F_net")
-        first = Step("Forces on the free body", sp.Eq(total, body.net_force(), evaluate=False),
-                     f"the sum of the forces on the body ({labels}), each positive along "
-                     f"{sp.pretty(name, use_unicode=True)}", "Fig. 2-3")
-        law = ("Newton's second law", "mass times acceleration equals the sum of the forces")
+        first = Step.said(
+            "Forces on the free body", sp.Eq(sp.Symbol("F_net"), body.net_force(), evaluate=False),
+            Prose(f"Sum the forces on the body ({labels}), each positive along ", x, "."),
+            "Fig. 2-3")
+        law = ("Newton's second law",
+               Prose("The mass ", inertia, " times the acceleration ", x.diff(t, 2),
+                     " equals the sum of the forces."))
     steps = [first]
     eom = body.equation_of_motion()
-    steps.append(Step(law[0], eom, law[1], "Eq. 6" if not body.attached else "Eq. 37"))
+    steps.append(Step.said(law[0], eom, law[1], "Eq. 6" if not body.attached else "Eq. 37"))
     if body.has_constant_loads():
         equilibrium = body.static_equilibrium()
         (unknown, value), = equilibrium.items()
-        steps.append(Step("Static equilibrium", sp.Eq(unknown, value, evaluate=False),
-                          "at rest the constant loads balance (k Δ = w)", "Eq. 5"))
+        steps.append(Step.said(
+            "Static equilibrium", sp.Eq(unknown, value, evaluate=False),
+            Prose(f"At rest the constant {words.load}s balance: set ", x, " and its derivatives "
+                  "to zero and solve for ", unknown, "."), "Eq. 5"))
         shifted = body.about_equilibrium().equation_of_motion()
         # the shifted law is Newton's with the balance put in (x -> x + x_e, or Δ -> its value)
         shift = {body.x: body.x + value} if unknown == body.x else {unknown: value}
         _require_same(shifted, eom.subs(shift).doit(), "Measured from static equilibrium")
-        steps.append(Step("Measured from static equilibrium", shifted,
-                          "the weight and the static spring force cancel", "Eq. 6"))
+        steps.append(Step.said(
+            "Measured from static equilibrium", shifted,
+            Prose("Measure ", x, f" from the static equilibrium: the constant {words.load}s and "
+                  f"the static part of the spring {words.load} cancel."), "Eq. 6"))
     return steps
 
 
@@ -179,10 +264,97 @@ def _require_same(relation: sp.Equality, previous: sp.Equality, title: str, *,
     require_zero(residual, what=f"derivation step {title!r}")
 
 
-def _model_steps(model: SDOF, x0, v0) -> list[Step]:
+def _standard_steps(model: SDOF, words: _Words, eom, unstable: bool) -> list[Step]:
+    """Eq. 8 in ζ and ωn (Eqs. 7, 23), or divided by the mass where ζ and ωn do not apply."""
+    m, c, k = model.mass, model.damping, model.stiffness
+    plain = model.standard_form()
+    _require_same(plain, eom, "Standard form", factor=m)
+    if unstable or k.is_zero:
+        return [Step.said("Standard form", plain,
+                          Prose(f"Divide by the {words.inertia} ", m, "."), "Eq. 8")]
+    symbolic = model.standard_form(symbolic=True)
+    _require_same(symbolic.subs({zeta: model.damping_ratio, omega_n: model.natural_frequency}),
+                  eom, "Standard form", factor=m)
+    parts = [f"Divide by the {words.inertia} ", m, " and write "]
+    if not c.is_zero:
+        parts += [sp.Eq(c / m, 2 * zeta * omega_n, evaluate=False), " and "]
+    parts += [sp.Eq(k / m, omega_n**2, evaluate=False), " (Eqs. 7 and 23)."]
+    return [Step.said("Standard form", symbolic, Prose(*parts), "Eq. 8")]
+
+
+def _frequency_steps(model: SDOF, words: _Words, cases) -> list[Step]:
+    m, c, k = model.mass, model.damping, model.stiffness
+    steps = [
+        Step.said("Natural frequency", sp.Eq(omega_n, model.natural_frequency, evaluate=False),
+                  Prose(f"The undamped {words.kind} natural frequency is the square root of the "
+                        f"{words.stiffness} over the {words.inertia}, ",
+                        sp.Eq(omega_n**2, k / m, evaluate=False), "."), "Eq. 7"),
+        Step.said("Natural period", sp.Eq(tau_n, model.period, evaluate=False),
+                  Prose("One cycle takes ", sp.Eq(tau_n, 2 * sp.pi / omega_n, evaluate=False),
+                        "."), "Eq. 11"),
+        Step.said("Natural frequency in hertz",
+                  sp.Eq(f_n, model.natural_frequency_hz, evaluate=False),
+                  Prose("In cycles per second, ",
+                        sp.Eq(f_n, omega_n / (2 * sp.pi), evaluate=False), "."), "Eq. 12"),
+        Step.said("Critical damping", sp.Eq(c_c, model.critical_damping, evaluate=False),
+                  Prose("The damping at which the radical of Eq. 19 vanishes, ",
+                        sp.Eq(c_c, 2 * m * omega_n, evaluate=False), "."), "Eq. 22"),
+        Step.said("Damping ratio", sp.Eq(zeta, model.damping_ratio, evaluate=False),
+                  Prose("The damping coefficient over the critical damping, ",
+                        sp.Eq(zeta, c / c_c, evaluate=False), "."), "Eq. 23"),
+    ]
+    if not c.is_zero and DampingCase.UNDERDAMPED in cases:
+        steps.append(Step.said(
+            "Damped natural frequency", sp.Eq(omega_d, model.damped_frequency, evaluate=False),
+            Prose("For ", _ZETA[DampingCase.UNDERDAMPED], " the roots are complex and the motion "
+                  "oscillates at ", sp.Eq(omega_d, omega_n * sp.sqrt(1 - zeta**2), evaluate=False),
+                  ", below the natural frequency."), "Eq. 25"))
+    return steps
+
+
+def _decay_steps(model: SDOF) -> list[Step]:
+    """The logarithmic decrement and the quality factor (docs/theory.md, after Eq. 28)."""
+    decrement = 2 * sp.pi * zeta / sp.sqrt(1 - zeta**2)
+    sample = sp.Rational(1, 3)            # any 0 < ζ < 1: the inverse must give it back
+    require_zero(damping_ratio_from_decrement(decrement.subs(zeta, sample)) - sample,
+                 what="derivation step 'Logarithmic decrement'")
+    steps = [Step.said("Logarithmic decrement", sp.Eq(delta, decrement, evaluate=False),
+                       Prose("Over one cycle of the underdamped motion the amplitude falls by "
+                             "the factor ", sp.exp(delta), ", whatever the initial conditions."),
+                       None),
+             Step.said("Quality factor", sp.Eq(Q, quality_factor(zeta), evaluate=False),
+                       Prose("The sharpness of the resonance of a lightly damped model, about "
+                             "the peak of the magnification factor."), None)]
+    return steps
+
+
+def _case_steps(model: SDOF, cases) -> list[Step]:
+    ratio = model.damping_ratio
+    if len(cases) == 1:
+        case = cases[0]
+        return [Step.said("Damping case", sp.Eq(zeta, ratio, evaluate=False),
+                          Prose("The model is ", case.value, " since ", _ZETA[case], "."),
+                          "Eqs. 25-28")]
+    conditions = model.case_conditions()
+    c_c_value = model.critical_damping
+    steps = []
+    for case in cases:
+        condition = conditions[case]
+        if condition in (True, False) or not isinstance(condition, sp.core.relational.Relational):
+            continue
+        steps.append(Step.said(
+            f"Damping case, {case.value}", condition,
+            Prose("The model is ", case.value, " when ", _ZETA[case], ", that is when the "
+                  f"damping is {_AGAINST[case]} the critical damping ",
+                  sp.Eq(c_c, c_c_value, evaluate=False), "."),
+            "Eqs. 25-28"))
+    return steps
+
+
+def _model_steps(model: SDOF, x0, v0, *, rotational: bool | None = None) -> list[Step]:
     x = model.coordinate
-    eom, standard = model.equation_of_motion(), model.standard_form()
-    _require_same(standard, eom, "Standard form", factor=model.mass)
+    words = _Words(is_angular(x) if rotational is None else rotational)
+    eom = model.equation_of_motion()
     trial = sp.exp(s * t)
     characteristic = model.characteristic_equation()
     _require_same(characteristic, sp.Eq(model.homogeneous_lhs().subs(x, trial).doit() / trial, 0),
@@ -191,87 +363,82 @@ def _model_steps(model: SDOF, x0, v0) -> list[Step]:
     for root in (s1, s2):
         require_zero(_difference(characteristic).subs(s, root),
                      what="derivation step 'Characteristic roots'")
-    steps = [
-        Step("Equation of motion", eom,
-             "linear, constant coefficients: m x'' + c x' + k x = F(t)", "Eq. 15"),
-        Step("Standard form", standard,
-             "divide by m; 2 ζ ωn = c/m and ωn² = k/m", "Eq. 8"),
-        Step("Natural frequency", sp.Eq(omega_n, model.natural_frequency, evaluate=False),
-             "ωn² = k/m", "Eq. 7"),
-    ]
     unstable = _is_unstable(model)
-    if unstable:                       # ωn, ζ describe a stable model: the roots tell instead
-        steps = steps[:2]
-    if not model.stiffness.is_zero and not unstable:
-        steps += [
-            Step("Natural period", sp.Eq(tau_n, model.period, evaluate=False),
-                 "τn = 2π/ωn", "Eq. 11"),
-            Step("Natural frequency in hertz", sp.Eq(f_n, model.natural_frequency_hz,
-                                                     evaluate=False), "fn = ωn/(2π)", "Eq. 12"),
-            Step("Critical damping", sp.Eq(c_c, model.critical_damping, evaluate=False),
-                 "the damping at which the radical of Eq. 19 vanishes", "Eq. 22"),
-            Step("Damping ratio", sp.Eq(zeta, model.damping_ratio, evaluate=False),
-                 "ζ = c/c_c", "Eq. 23"),
-        ]
-    steps += [
-        Step("Characteristic equation", characteristic,
-             "substitute the trial solution x = e^{st} into the homogeneous equation", "Eq. 18"),
-        Step("Characteristic roots",
-             sp.Tuple(sp.Eq(sp.Symbol("s_1"), s1, evaluate=False),
-                      sp.Eq(sp.Symbol("s_2"), s2, evaluate=False)),
-             "quadratic formula", "Eq. 19"),
-    ]
     cases = [case for case, _ in cases_to_build(model)]
+    m, c, k = model.mass, model.damping, model.stiffness
+    steps = [Step.said("Equation of motion", eom,
+                       Prose(f"The {words.kind} equation of motion is linear with constant "
+                             f"coefficients: the {words.inertia} ", m, f", the {words.damping} ",
+                             c, f" and the {words.stiffness} ", k, "."), "Eq. 15")]
+    steps += _standard_steps(model, words, eom, unstable)
+    if not k.is_zero and not unstable:
+        steps += _frequency_steps(model, words, cases)
+    elif not unstable:
+        steps.append(Step.said("Natural frequency",
+                               sp.Eq(omega_n, model.natural_frequency, evaluate=False),
+                               Prose("Without a spring the model has no natural frequency, ",
+                                     sp.Eq(omega_n, 0, evaluate=False), "."), "Eq. 7"))
+    steps += [
+        Step.said("Characteristic equation", characteristic,
+                  Prose("Substitute the trial solution ", sp.Eq(x, trial, evaluate=False),
+                        " into the homogeneous equation and divide by ", trial, "."),
+                  "Eq. 18"),
+        Step.said("Characteristic roots",
+                  sp.Tuple(sp.Eq(sp.Symbol("s_1"), s1, evaluate=False),
+                           sp.Eq(sp.Symbol("s_2"), s2, evaluate=False)),
+                  Prose("The quadratic formula gives the two roots."), "Eq. 19"),
+    ]
     equations = {DampingCase.UNDAMPED: "Eq. 10", DampingCase.UNDERDAMPED: "Eq. 26",
                  DampingCase.CRITICALLY_DAMPED: "Eq. 28", DampingCase.OVERDAMPED: "Eq. 27"}
+    start = _initial(x, x0, v0)
     if unstable:
         growing = sp.factor_terms(sp.re(s1)) if sp.im(s1) != 0 else s1
-        steps.append(Step("Stability", sp.Gt(sp.Symbol("s_1") if sp.im(s1) == 0
-                                              else sp.re(sp.Symbol("s_1")), 0, evaluate=False),
-                          f"the model is unstable: the root s_1 has the positive real part "
-                          f"{growing} (a negative stiffness or damping), so the free vibration "
-                          "grows instead of dying out; it has no damping case", None))
+        root = sp.Symbol("s_1")
+        steps.append(Step.said(
+            "Stability", sp.Gt(root if sp.im(s1) == 0 else sp.re(root), 0, evaluate=False),
+            Prose("The model is unstable: the root ", root, " has the positive real part ",
+                  growing, " (a negative stiffness or damping), so the free vibration grows "
+                  "instead of dying out; it has no damping case."), None))
         response = model.free_response(x0, v0)
         check = model.free_response(x0, v0, method="dsolve")
         if not is_identically_zero(response.rhs - check.rhs):
             raise VerificationError("unstable model: the characteristic and dsolve routes differ")
-        steps.append(Step("Free response, growing", response,
-                          f"x(0) = {x0}, x'(0) = {v0}; the roots' form of "
-                          f"{equations[cases[0]]}, checked in the ODE and against dsolve",
-                          equations[cases[0]]))
+        steps.append(Step.said(
+            "Free response, growing", response,
+            Prose("With ", start, ", the roots' form of ", equations[cases[0]],
+                  ", checked in the equation of motion and against dsolve."),
+            equations[cases[0]]))
         return steps
-    if len(cases) > 1:
-        steps.append(Step("Damping cases", sp.Eq(zeta, model.damping_ratio, evaluate=False),
-                          "; ".join(f"{case.value} if {_ZETA_TEXT[case]}" for case in cases),
-                          "Eqs. 25-28"))
-    else:
-        steps.append(Step("Damping case", sp.Eq(zeta, model.damping_ratio, evaluate=False),
-                          f"the model is {cases[0].value}", "Eqs. 25-28"))
+    steps += _case_steps(model, cases)
     for case in cases:
         response = model.free_response(x0, v0, case=case)
         check = model.free_response(x0, v0, case=case, method="dsolve")
         if not is_identically_zero(response.rhs - check.rhs):
             raise VerificationError(f"{case.value}: the characteristic and dsolve routes differ")
         condition = "" if len(cases) == 1 else f" ({_ZETA_TEXT[case]})"
-        steps.append(Step(f"Free response, {case.value}{condition}", response,
-                          f"x(0) = {x0}, x'(0) = {v0}; checked in the ODE and against dsolve",
-                          equations[case]))
+        steps.append(Step.said(
+            f"Free response, {case.value}{condition}", response,
+            Prose(f"With ", start, f", {_SHAPE[case]}; checked in the equation of motion and "
+                  "against dsolve."), equations[case]))
+    if not c.is_zero and DampingCase.UNDERDAMPED in cases:
+        steps += _decay_steps(model)
     if model.forcing != 0:
-        steps += [Step(*row) for row in _forced_steps(model)]
+        steps += [Step(*row) for row in _forced_steps(model, words)]
         for case in cases:
             total = model.response(x0, v0, case=case)
             condition = "" if len(cases) == 1 else f" ({_ZETA_TEXT[case]})"
-            steps.append(Step(f"Total response, {case.value}{condition}", total,
-                              "transient plus steady state, meeting the initial conditions",
-                              "Eqs. 29-30"))
+            steps.append(Step.said(
+                f"Total response, {case.value}{condition}", total,
+                Prose("The free vibration of the damping case plus the steady state, with "
+                      "constants that meet ", start, "."), "Eqs. 29-30"))
     return steps
 
 
-def _forced_steps(model) -> list[tuple[str, sp.Basic, str, str]]:
-    """The steps of the steady-state derivation, as ``(title, relation, justification, equation)``.
+def _forced_steps(model, words: _Words | None = None) -> list[tuple]:
+    """The steps of the steady-state derivation, as rows in the field order of :class:`Step`.
 
-    Rows in the field order of :class:`symvib.derivation.Step`, so that
-    ``Step(*row)`` builds each; empty for an unforced model. Nondimensional
+    Each row is ``(title, relation, justification, equation, justification_latex)``,
+    so that ``Step(*row)`` builds it; empty for an unforced model. Nondimensional
     rows are added when the model has a spring and a single harmonic.
 
     Examples
@@ -283,6 +450,7 @@ def _forced_steps(model) -> list[tuple[str, sp.Basic, str, str]]:
     """
     if model.forcing == 0:
         return []
+    words = words or _Words(is_angular(model.coordinate))
     state = model.steady_state()
     X, phi = sp.Symbol("X"), sp.Symbol("phi")
     x_p = sp.Symbol(f"{model.coordinate.func.__name__}_p")
@@ -292,25 +460,40 @@ def _forced_steps(model) -> list[tuple[str, sp.Basic, str, str]]:
         form.static_deflection / r_symbol**2).has(r_symbol)      # F0 = m e ω² (Eq. 37)
     cite = ("Eq. 38", "Eq. 39", "Eq. 40", "Eq. 41") if unbalance else (
         "Eq. 31", "Eq. 32", "Eq. 35", "Eq. 36")
+    m, c, k = model.mass, model.damping, model.stiffness
+
+    def row(title, relation, prose, equation):
+        return (title, relation, prose.text, equation, prose.latex)
+
     rows = []
     if single:
+        trial = sp.Eq(x_p, X * sp.sin(omega * t - phi), evaluate=False)
+        lag = sp.Eq(sp.tan(phi), c * omega / (k - m * omega**2), evaluate=False)
         rows += [
-            ("Steady-state amplitude", sp.Eq(X, state.amplitude, evaluate=False),
-             "substitute x_p = X sin(ωt − φ) and match the sin and cos terms", cite[0]),
-            ("Phase lag", sp.Eq(phi, state.phase, evaluate=False),
-             "tan φ = cω/(k − mω²), taken in [0, π]", cite[1]),
+            row("Steady-state amplitude", sp.Eq(X, state.amplitude, evaluate=False),
+                Prose("Substitute ", trial, " into the equation of motion and match the sine "
+                      "and cosine terms."), cite[0]),
+            row("Phase lag", sp.Eq(phi, state.phase, evaluate=False),
+                Prose(f"The lag of the response behind the {words.load}, ", lag,
+                      ", taken in [0, \u03c0]."), cite[1]),
         ]
-    rows.append(("Steady-state response", sp.Eq(x_p, state.expression, evaluate=False),
-                 "checked in the equation of motion", "Eq. 30"))
+    rows.append(row("Steady-state response", sp.Eq(x_p, state.expression, evaluate=False),
+                    Prose("The motion at the driving frequency, checked in the equation of "
+                          "motion."), "Eq. 30"))
     if form is not None:
         scale = form.static_deflection / r_symbol**2 if unbalance else form.static_deflection
         curve = unbalance_ratio(r_symbol, zeta_symbol) if unbalance else form.magnification
+        ratio = sp.Eq(r_symbol, omega / omega_n, evaluate=False)
+        lead = (Prose("Divide the amplitude by ", scale, " and write it in the frequency ratio ",
+                      ratio, " and the damping ratio ", zeta, ".") if unbalance else
+                Prose("The amplitude over the static deflection ", scale, ", in the frequency "
+                      "ratio ", ratio, " and the damping ratio ", zeta, "."))
         rows += [
-            ("Unbalance ratio" if unbalance else "Magnification factor",
-             sp.Eq(X / scale, curve, evaluate=False),
-             f"r = ω/ωn = {sp.sstr(form.values[r_symbol])}, ζ = c/c_c", cite[2]),
-            ("Phase lag, nondimensional", sp.Eq(phi, form.phase, evaluate=False),
-             "cω/k = 2ζr", cite[3]),
+            row("Unbalance ratio" if unbalance else "Magnification factor",
+                sp.Eq(X / scale, curve, evaluate=False), lead, cite[2]),
+            row("Phase lag, nondimensional", sp.Eq(phi, form.phase, evaluate=False),
+                Prose("The phase lag in ", r_symbol, " and ", zeta, ", since ",
+                      sp.Eq(c * omega / k, 2 * zeta * r_symbol, evaluate=False), "."), cite[3]),
         ]
     return rows
 
@@ -324,7 +507,7 @@ def _is_unstable(model) -> bool:
 
 
 def derive(model, **initial_conditions) -> Derivation:
-    """Derive, step by step, what the seed note derives by hand for ``model``.
+    """Derive, step by step, what the lecture note derives by hand for ``model``.
 
     Parameters
     ----------
@@ -348,5 +531,6 @@ def derive(model, **initial_conditions) -> Derivation:
         steps, sdof, title = [], model, "Derivation for the model"
     else:
         raise SymvibTypeError(f"derive needs a FreeBody or an SDOF, got {type(model).__name__}")
-    steps += _model_steps(sdof, x0, v0)
+    steps += _model_steps(sdof, x0, v0, rotational=_rotational(model)
+                          if isinstance(model, FreeBody) else None)
     return Derivation(title, tuple(steps), model)

@@ -8,15 +8,86 @@ symbols. Documents are complete LaTeX articles that compile with pdflatex.
 from __future__ import annotations
 
 import re
+import shutil
 
 import sympy as sp
+from sympy.printing.latex import LatexPrinter
+from sympy.printing.pretty.pretty import PrettyPrinter
+from sympy.printing.pretty.pretty_symbology import pretty_symbol
+from sympy.printing.str import StrPrinter
 
-from .symbols import t
+from .forces import is_torsional
+from .symbols import is_angular, t
 
 __all__ = [
-    "display", "relation_latex", "text_latex",
-    "derivation_latex", "derivation_markdown", "derivation_document",
+    "display", "relation_latex", "relation_text", "inline_text", "text_latex", "unit_latex",
+    "Prose", "derivation_latex", "derivation_markdown", "derivation_document",
+    "THEORY_NOTE",
 ]
+
+THEORY_NOTE = ("Equation numbers (Eq. N) refer to docs/theory.md, the theory page of the "
+               "lecture note the project follows.")
+
+
+def _rank(term: sp.Basic) -> int:
+    """Where a term goes in a textbook sum: ẍ terms first, then ẋ, then x, then the rest."""
+    dotted = [a for a in term.atoms(sp.Symbol) if isinstance(a, _Dotted)]
+    if any(a._order == 2 for a in dotted):
+        return 0
+    if dotted:
+        return 1
+    if any(getattr(a, "_coordinate", False) for a in term.atoms(sp.Symbol)):
+        return 2
+    return 3
+
+
+class _TextbookOrder:
+    """Print a sum as a textbook does: m ẍ + c ẋ + k x, then the other terms."""
+
+    def _as_ordered_terms(self, expr, order=None):
+        terms = super()._as_ordered_terms(expr, order=order)
+        return sorted(terms, key=_rank)     # a stable sort: SymPy's order within a rank
+
+
+class _Latex(_TextbookOrder, LatexPrinter):
+    pass
+
+
+class _Pretty(_TextbookOrder, PrettyPrinter):
+    pass
+
+
+class _Inline(_TextbookOrder, StrPrinter):
+    """One line of Unicode text: ωₙ² = k/m, √(k m), 2πζ."""
+
+    def _print_Symbol(self, expr):
+        return str(expr) if isinstance(expr, _Dotted) else pretty_symbol(expr.name)
+
+    def _print_Pow(self, expr, rational=False):
+        base, exp = expr.as_base_exp()
+        shown = self.parenthesize(base, sp.printing.precedence.PRECEDENCE["Pow"])
+        if exp == sp.S.Half:
+            return f"\u221a{shown}" if base.is_Atom else f"\u221a({self._print(base)})"
+        if exp in (2, 3):
+            return shown + ("\u00b2" if exp == 2 else "\u00b3")
+        return super()._print_Pow(expr, rational=rational)
+
+    def _print_Mul(self, expr):
+        return re.sub(r"\*(?![0-9])", "", super()._print_Mul(expr)).replace("*", "\u00b7")
+
+    def _print_exp(self, expr):
+        return f"e^({self._print(expr.args[0])})"
+
+    def _print_Relational(self, expr):
+        op = {"==": "=", ">=": "\u2265", "<=": "\u2264", "!=": "\u2260"}.get(expr.rel_op,
+                                                                           expr.rel_op)
+        return f"{self._print(expr.lhs)} {op} {self._print(expr.rhs)}"
+
+    def _print_Exp1(self, expr):
+        return "e"
+
+    def _print_Pi(self, expr):
+        return "\u03c0"
 
 
 def _coordinates(expr: sp.Basic) -> set:
@@ -73,7 +144,13 @@ def display(expr: sp.Basic) -> sp.Basic:
         mapping[f.diff(t, 2)] = _Dotted(name, 2)
         mapping[f.diff(t)] = _Dotted(name, 1)
     shown = expr.xreplace(mapping)
-    return shown.xreplace({f: sp.Symbol(f.func.__name__) for f in functions})
+    return shown.xreplace({f: _Coordinate(f.func.__name__) for f in functions})
+
+
+class _Coordinate(sp.Symbol):
+    """A displayed coordinate x for x(t); equal to ``Symbol(name)`` in everything but rank."""
+
+    _coordinate = True
 
 
 def relation_latex(expr: sp.Basic) -> str:
@@ -86,17 +163,103 @@ def relation_latex(expr: sp.Basic) -> str:
     >>> x = coordinate("x")
     >>> m, k = sp.symbols("m k", positive=True)
     >>> relation_latex(sp.Eq(m * x.diff(t, 2) + k * x, 0))
-    'k x + m \\\\ddot{x} = 0'
+    'm \\\\ddot{x} + k x = 0'
     """
-    shown = display(expr)
-    return sp.latex(shown)
+    return _Latex().doprint(display(expr))
+
+
+def relation_text(expr: sp.Basic, *, width: int | None = None) -> str:
+    """Unicode pretty text of a relation in textbook notation, broken to ``width`` columns.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import coordinate
+    >>> x = coordinate("x")
+    >>> F, k = sp.symbols("F k", positive=True)
+    >>> print(relation_text(sp.Eq(F + k * x, 0)))
+    k⋅x + F = 0
+    """
+    columns = width or shutil.get_terminal_size((80, 24)).columns
+    printer = _Pretty({"use_unicode": True, "wrap_line": True, "num_columns": columns})
+    return "\n".join(line.rstrip() for line in printer.doprint(display(expr)).splitlines())
+
+
+def inline_text(expr: sp.Basic) -> str:
+    """One line of Unicode text for a short relation, for prose: ``ωₙ² = k/m``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import omega_n
+    >>> k, m = sp.symbols("k m", positive=True)
+    >>> inline_text(sp.Eq(omega_n**2, k / m, evaluate=False))
+    'ωₙ² = k/m'
+    """
+    return _Inline().doprint(display(expr))
+
+
+class Prose:
+    """A sentence of words and mathematics, rendered as text and as LaTeX.
+
+    Parts are strings (words) or SymPy objects (mathematics, set in math
+    mode in LaTeX); a pair ``(text, latex)`` gives both renderings by hand.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import omega_n
+    >>> k, m = sp.symbols("k m", positive=True)
+    >>> p = Prose("The square of ", omega_n, " is ", k / m, ".")
+    >>> p.text
+    'The square of ωₙ is k/m.'
+    >>> p.latex
+    'The square of $\\\\omega_{n}$ is $\\\\frac{k}{m}$.'
+    """
+
+    def __init__(self, *parts) -> None:
+        text, latex = [], []
+        for part in parts:
+            if isinstance(part, str):
+                text.append(part)
+                latex.append(text_latex(part))
+            elif isinstance(part, tuple):
+                text.append(part[0])
+                latex.append(f"${part[1]}$")
+            else:
+                text.append(inline_text(part))
+                latex.append(f"${relation_latex(part)}$")
+        self.text, self.latex = "".join(text), "".join(latex)
+
+
+_UNIT_WORD = re.compile(r"([A-Za-z\u00b5\u03bc\u03a9]+)([\u00b2\u00b3]|\^-?\d+)?")
+
+
+def unit_latex(unit: str) -> str:
+    r"""A unit as LaTeX math, upright with thin spaces: ``\mathrm{kg\,m^{2}}``.
+
+    Examples
+    --------
+    >>> unit_latex("kg m^2"), unit_latex("N·s/m"), unit_latex("m/s²")
+    ('\\mathrm{kg\\,m^{2}}', '\\mathrm{N\\,s/m}', '\\mathrm{m/s^{2}}')
+    """
+    def word(match):
+        power = match.group(2) or ""
+        power = {"\u00b2": "2", "\u00b3": "3"}.get(power, power.lstrip("^"))
+        name = match.group(1).replace("\u00b5", "\\mu ").replace("\u03bc", "\\mu ")
+        name = name.replace("\u03a9", "\\Omega ")
+        return name + (f"^{{{power}}}" if power else "")
+
+    shown = _UNIT_WORD.sub(word, unit.strip())
+    shown = re.sub(r"\s*[\u00b7*]\s*|\s+", r"\\,", shown)
+    return f"\\mathrm{{{shown}}}"
 
 
 _GREEK = {
     "ζ": r"\zeta", "ω": r"\omega", "φ": r"\phi", "ψ": r"\psi", "π": r"\pi", "Δ": r"\Delta",
     "τ": r"\tau", "σ": r"\sigma", "β": r"\beta", "δ": r"\delta", "Σ": r"\Sigma",
 }
-_MARKS = {"ẋ": r"\dot{x}", "ẍ": r"\ddot{x}", "²": "^2", "³": "^3", "−": "-", "≥": r"\geq",
+_MARKS = {"₀": "_0", "₁": "_1", "₂": "_2", "ₙ": "_n", "ₜ": "_t", "π": r"\pi", "ẋ": r"\dot{x}", "ẍ": r"\ddot{x}", "²": "^2", "³": "^3", "−": "-", "≥": r"\geq",
           "≤": r"\leq", "<": "<", ">": ">", "|": "|", "≈": r"\approx", "≠": r"\neq", "·": r"\cdot", "√": r"\surd "}
 _SPECIAL = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#",
             "_": r"\_", "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\^{}"}
@@ -137,21 +300,35 @@ def derivation_latex(derivation) -> str:
     return "\\begin{align}\n" + " \\\\\n".join(rows) + "\n\\end{align}"
 
 
-def derivation_markdown(derivation) -> str:
-    """Markdown with one ``$$`` block per step, for notebooks and READMEs."""
-    parts = [f"## {derivation.title}", ""]
+def derivation_markdown(derivation, *, heading: str | None = None,
+                        parameters: list[str] | None = None) -> str:
+    """Markdown with one ``$$`` block per step, for notebooks and READMEs.
+
+    ``heading`` (the model's title and figure) and ``parameters`` (one line of
+    Markdown each) come first when given.
+    """
+    parts = [f"# {heading}", ""] if heading else []
+    if parameters:
+        parts += ["Parameters:", "", *(f"- {p}" for p in parameters), ""]
+    parts += [f"## {derivation.title}", "", f"*{THEORY_NOTE}*", ""]
     for number, step in enumerate(derivation.steps, 1):
         cite = f" ({step.equation})" if step.equation else ""
-        parts += [f"**{number}. {step.title}**{cite}: {step.justification}", "",
+        parts += [f"**{number}. {step.title}**{cite}. {step.justification_tex}", "",
                   f"$$ {relation_latex(step.relation)} $$", ""]
     return "\n".join(parts)
+
+
+def _turns(model) -> bool:
+    """Whether the free body turns: on an angle, or held by torsional elements."""
+    return is_angular(model.x) or any(is_torsional(f) for f in model.forces)
 
 
 def _force_items(model) -> list[str]:
     forces = getattr(model, "forces", None)
     if forces is None:
         return []
-    items = [f"\\item {text_latex(f.label.capitalize())}: $F = {relation_latex(f.expr)}$"
+    name = "M" if _turns(model) else "F"
+    items = [f"\\item {text_latex(f.label.capitalize())}: ${name} = {relation_latex(f.expr)}$"
              for f in forces]
     for mass, position in getattr(model, "attached", ()):
         items.append(f"\\item Attached mass ${sp.latex(mass)}$ at "
@@ -159,12 +336,14 @@ def _force_items(model) -> list[str]:
     return items
 
 
-def derivation_document(derivation, *, title: str | None = None) -> str:
+def derivation_document(derivation, *, title: str | None = None,
+                        parameters: list[str] | None = None) -> str:
     """A complete LaTeX article of the derivation; compiles with pdflatex.
 
-    It holds the title, the free body's forces (for a FreeBody), one numbered
-    displayed equation per step with its justification and seed equation, and
-    long relations broken across lines by ``breqn``.
+    It holds the title, the parameters (``\\item`` lines, when given), the
+    free body's forces (for a FreeBody), one numbered displayed equation per
+    step with its justification and the lecture note's equation, and long
+    relations broken across lines by ``breqn``.
     """
     heading = text_latex(title or derivation.title)
     lines = [
@@ -178,17 +357,19 @@ def derivation_document(derivation, *, title: str | None = None) -> str:
         r"\begin{document}",
         r"\maketitle",
     ]
+    if parameters:
+        lines += [r"\section*{Parameters}", r"\begin{itemize}", *parameters, r"\end{itemize}"]
     items = _force_items(derivation.model)
     if items:
         lines += [r"\section*{Free body}",
-                  r"Forces on the body, each positive along $x$:",
+                  f"{'Moments' if _turns(derivation.model) else 'Forces'} on the body, "
+                  f"each positive along ${relation_latex(derivation.model.x)}$:",
                   r"\begin{itemize}", *items, r"\end{itemize}"]
-    lines.append(r"\section*{Derivation}")
+    lines += [r"\section*{Derivation}", text_latex(THEORY_NOTE), ""]
     for number, step in enumerate(derivation.steps, 1):
-        cite = f" (seed {text_latex(step.equation)})" if step.equation else ""
+        cite = f" ({text_latex(step.equation)})" if step.equation else ""
         lines += [
-            f"\\paragraph{{{number}. {text_latex(step.title)}}}{cite}. "
-            f"{text_latex(step.justification)}.",
+            f"\\paragraph{{{number}. {text_latex(step.title)}{cite}.}} {step.justification_tex}",
             f"\\begin{{dmath}}[label={{eq:step{number}}}]",
             relation_latex(step.relation),
             r"\end{dmath}",

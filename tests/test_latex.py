@@ -14,7 +14,9 @@ m, c, k = sp.symbols("m c k", positive=True)
 
 
 @pytest.mark.parametrize("expr, expected", [
-    (sp.Eq(m * x.diff(t, 2) + c * x.diff(t) + k * x, 0), r"c \dot{x} + k x + m \ddot{x} = 0"),
+    (sp.Eq(m * x.diff(t, 2) + c * x.diff(t) + k * x, 0), r"m \ddot{x} + c \dot{x} + k x = 0"),
+    (sp.Eq(k * x + c * x.diff(t) + m * x.diff(t, 2), sp.Symbol("F")),
+     r"m \ddot{x} + c \dot{x} + k x = F"),
     (sp.Eq(x, sp.exp(-t)), r"x = e^{- t}"),
     (sp.Symbol("omega_n") * sp.Symbol("zeta"), r"\omega_{n} \zeta"),
     (sp.Symbol("F_0") / sp.Symbol("c_c"), r"\frac{F_{0}}{c_{c}}"),
@@ -50,12 +52,15 @@ def test_document_of_each_seed_model_compiles(name, tmp_path, pdflatex):
     assert "Missing character" not in (tmp_path / "doc.log").read_text(errors="replace")
 
 
-def test_document_lists_the_forces_and_cites_the_seed():
+def test_document_lists_the_forces_and_cites_the_lecture_note():
+    """Steps cite "Eq. N"; the document says once that the numbers are docs/theory.md's."""
     source = derive(models.damped()).to_document()
     assert r"\item Weight: $F = g m$" in source
-    assert r"\item Spring: $F = - k \left(\Delta + x\right)$" in source
+    assert r"\item Spring: $F = - k \left(x + \Delta\right)$" in source
     assert r"\item Damper: $F = - c \dot{x}$" in source
-    assert "(seed Eq. 5)" in source and r"\begin{dmath}[label={eq:step3}]" in source
+    assert r"\paragraph{3. Static equilibrium (Eq. 5).}" in source
+    assert r"\begin{dmath}[label={eq:step3}]" in source
+    assert "seed" not in source and source.count("docs/theory.md") == 1
 
 
 def test_document_of_an_sdof_has_no_force_list():
