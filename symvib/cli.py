@@ -36,6 +36,7 @@ else:                                   # pragma: no cover
 from .checking import QUANTITIES, check, check_steps, grade
 from .checking.candidate import read_text
 from .errors import SymvibError, SymvibTypeError
+from .latex import parameter_latex, unit_text
 from .modelfile import ModelFile, example_path, load_model
 from .models import MODELS
 
@@ -120,10 +121,14 @@ def _add_derive(commands) -> None:
     d.add_argument("--v0", type=_number, help="initial velocity (a number)")
     output = d.add_mutually_exclusive_group()
     output.add_argument("--format", choices=_FORMATS, default="text",
-                        help="text (default), latex (an align environment), markdown or json")
+                        help="text (default, wrapped to the terminal), latex (the whole "
+                             "document; --fragment for the align block alone), markdown or json")
     output.add_argument("--pdf", action="store_true",
                         help="compile the LaTeX document with pdflatex into FILE.pdf "
-                             "(-o FILE; default: the model's name)")
+                             "(-o FILE; default: the model's name); -o FILE.tex keeps the "
+                             "LaTeX source as FILE.tex beside FILE.pdf")
+    d.add_argument("--fragment", action="store_true",
+                   help="with --format latex: only the align environment of the steps")
     d.add_argument("-o", "--output", metavar="FILE",
                    help="write to FILE instead of standard output")
     d.set_defaults(run=_derive)
@@ -142,6 +147,8 @@ def _model(argument: str) -> ModelFile:
 
 
 def _derive(args) -> int:
+    if args.fragment and args.format != "latex":
+        raise _Failure("--fragment goes with --format latex")
     pdflatex = _pdflatex() if args.pdf else None
     model = _model(args.model)
     try:
@@ -149,24 +156,60 @@ def _derive(args) -> int:
     except SymvibError as exc:
         raise _Failure(f"{args.model}: {exc}") from exc
     if args.pdf:
-        target = _pdf_target(args.output, Path(model.source).stem)
-        _compile(pdflatex, model.to_document(derivation), target)
-        print(f"wrote {target}")
+        target, source = _pdf_targets(args.output, Path(model.source).stem)
+        document = model.to_document(derivation)
+        _compile(pdflatex, document, target)
+        if source is not None:
+            _write(document.rstrip("\n"), str(source))
+        print(f"wrote {source} and {target}" if source is not None else f"wrote {target}")
         return 0
     if args.format == "text":
-        values = [p.describe() for p in model.parameters if p.value is not None]
+        values = [_parameter_text(p) for p in model.parameters if p.value is not None]
         numbers = f"with {', '.join(values)}\n\n" if values and model.substitute else ""
         text = f"{model.heading()}\n\n{numbers}{derivation.to_text()}"
+    elif args.format == "latex":
+        text = derivation.to_latex() if args.fragment else model.to_document(derivation)
+    elif args.format == "markdown":
+        text = derivation.to_markdown(
+            heading=model.heading(),
+            parameters=[parameter_latex(p.symbol, p.value, p.unit, p.description)
+                        for p in model.parameters])
     else:
-        text = {"latex": derivation.to_latex, "markdown": derivation.to_markdown,
-                "json": derivation.to_json}[args.format]()
-    _write(text, args.output)
+        text = _json(model, derivation)
+    _write(text.rstrip("\n"), args.output)
     return 0
 
 
-def _pdf_target(output: str | None, stem: str) -> Path:
+def _parameter_text(parameter) -> str:
+    """``k = 50 N/m``, the unit as a textbook prints it (``kg·m²``)."""
+    unit = f" {unit_text(parameter.unit)}" if parameter.unit else ""
+    return f"{parameter.symbol.name} = {parameter.value}{unit}"
+
+
+def _json(model: ModelFile, derivation) -> str:
+    """The derivation's JSON under the model's title, figure and parameters."""
+    steps = json.loads(derivation.to_json())
+    return json.dumps({
+        "model": {
+            "title": model.title, "figure": model.figure,
+            "parameters": [
+                {"name": p.symbol.name, "latex": parameter_latex(p.symbol).strip("$"),
+                 "value": None if p.value is None else str(p.value),
+                 "unit": p.unit, "description": p.description}
+                for p in model.parameters],
+        },
+        **steps,
+    }, indent=2, ensure_ascii=False)
+
+
+def _pdf_targets(output: str | None, stem: str) -> tuple[Path, Path | None]:
+    """The PDF to write and the LaTeX source to keep (for ``-o FILE.tex``), or None."""
     target = Path(output) if output else Path(f"{stem}.pdf")
-    return target if target.suffix.lower() == ".pdf" else target.with_name(target.name + ".pdf")
+    if target.suffix.lower() == ".tex":
+        return target.with_suffix(".pdf"), target
+    if target.suffix.lower() == ".pdf":
+        return target, None
+    return target.with_name(target.name + ".pdf"), None
 
 
 def _pdflatex() -> str:

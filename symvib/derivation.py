@@ -111,9 +111,10 @@ class Derivation:
         """An ``align`` environment, one numbered, labelled line per step."""
         return derivation_latex(self)
 
-    def to_markdown(self) -> str:
-        """Markdown with one ``$$`` block per step."""
-        return derivation_markdown(self)
+    def to_markdown(self, *, heading: str | None = None,
+                    parameters: list[str] | None = None) -> str:
+        """Markdown with one ``$$`` block per step, under ``heading`` and ``parameters``."""
+        return derivation_markdown(self, heading=heading, parameters=parameters)
 
     def to_document(self, *, title: str | None = None) -> str:
         """A complete LaTeX article (forces, steps, results) that compiles with pdflatex."""
@@ -198,6 +199,11 @@ def _rotational(body: FreeBody) -> bool:
     return is_angular(body.x) or any(is_torsional(f) for f in body.forces)
 
 
+def _quantity(expr) -> tuple:
+    """A coefficient as a prose part: ``m``, or ``(4)`` when the model has numbers."""
+    return (expr,) if expr.free_symbols else ("(", expr, ")")
+
+
 def _initial(x, x0, v0) -> tuple:
     """The initial conditions as a prose part: ``x(0) = x₀ and ẋ(0) = v₀``."""
     a, b = sp.Eq(sp.Symbol("__0"), x0), sp.Eq(sp.Symbol("__1"), v0)
@@ -219,7 +225,8 @@ def _forces_steps(body: FreeBody) -> list[Step]:
             Prose(f"Sum the moments about the axis ({labels}), each positive along ", x, "."),
             None)
         law = ("Newton's second law for rotation",
-               Prose("The mass moment of inertia ", inertia, " times the angular acceleration ",
+               Prose("The mass moment of inertia ", *_quantity(inertia), " times the angular "
+                     "acceleration ",
                      x.diff(t, 2), " equals the sum of the moments."))
     else:
         first = Step.said(
@@ -227,7 +234,7 @@ def _forces_steps(body: FreeBody) -> list[Step]:
             Prose(f"Sum the forces on the body ({labels}), each positive along ", x, "."),
             "Fig. 2-3")
         law = ("Newton's second law",
-               Prose("The mass ", inertia, " times the acceleration ", x.diff(t, 2),
+               Prose("The mass ", *_quantity(inertia), " times the acceleration ", x.diff(t, 2),
                      " equals the sum of the forces."))
     steps = [first]
     eom = body.equation_of_motion()
@@ -271,11 +278,12 @@ def _standard_steps(model: SDOF, words: _Words, eom, unstable: bool) -> list[Ste
     _require_same(plain, eom, "Standard form", factor=m)
     if unstable or k.is_zero:
         return [Step.said("Standard form", plain,
-                          Prose(f"Divide by the {words.inertia} ", m, "."), "Eq. 8")]
+                          Prose(f"Divide by the {words.inertia} ", *_quantity(m), "."),
+                          "Eq. 8")]
     symbolic = model.standard_form(symbolic=True)
     _require_same(symbolic.subs({zeta: model.damping_ratio, omega_n: model.natural_frequency}),
                   eom, "Standard form", factor=m)
-    parts = [f"Divide by the {words.inertia} ", m, " and write "]
+    parts = [f"Divide by the {words.inertia} ", *_quantity(m), " and write "]
     if not c.is_zero:
         parts += [sp.Eq(c / m, 2 * zeta * omega_n, evaluate=False), " and "]
     parts += [sp.Eq(k / m, omega_n**2, evaluate=False), " (Eqs. 7 and 23)."]
@@ -368,8 +376,9 @@ def _model_steps(model: SDOF, x0, v0, *, rotational: bool | None = None) -> list
     m, c, k = model.mass, model.damping, model.stiffness
     steps = [Step.said("Equation of motion", eom,
                        Prose(f"The {words.kind} equation of motion is linear with constant "
-                             f"coefficients: the {words.inertia} ", m, f", the {words.damping} ",
-                             c, f" and the {words.stiffness} ", k, "."), "Eq. 15")]
+                             f"coefficients: the {words.inertia} ", *_quantity(m),
+                             f", the {words.damping} ", *_quantity(c),
+                             f" and the {words.stiffness} ", *_quantity(k), "."), "Eq. 15")]
     steps += _standard_steps(model, words, eom, unstable)
     if not k.is_zero and not unstable:
         steps += _frequency_steps(model, words, cases)
@@ -475,7 +484,7 @@ def _forced_steps(model, words: _Words | None = None) -> list[tuple]:
                       "and cosine terms."), cite[0]),
             row("Phase lag", sp.Eq(phi, state.phase, evaluate=False),
                 Prose(f"The lag of the response behind the {words.load}, ", lag,
-                      ", taken in [0, \u03c0]."), cite[1]),
+                      ", taken between 0 and \u03c0."), cite[1]),
         ]
     rows.append(row("Steady-state response", sp.Eq(x_p, state.expression, evaluate=False),
                     Prose("The motion at the driving frequency, checked in the equation of "
@@ -483,6 +492,17 @@ def _forced_steps(model, words: _Words | None = None) -> list[tuple]:
     if form is not None:
         scale = form.static_deflection / r_symbol**2 if unbalance else form.static_deflection
         curve = unbalance_ratio(r_symbol, zeta_symbol) if unbalance else form.magnification
+        # the curves as the lecture note prints them, in r and ζ alone (Eqs. 35, 36, 40, 41)
+        radical = sp.sqrt((1 - r_symbol**2)**2 + (2 * zeta_symbol * r_symbol)**2)
+        printed = (r_symbol**2 if unbalance else 1) / radical
+        lag = sp.atan2(2 * zeta_symbol * r_symbol, 1 - r_symbol**2)
+        require_zero(sp.simplify(printed - curve), what=f"derivation step {cite[2]}")
+        require_zero(sp.simplify(sp.expand(lag.args[1] - form.phase.args[1])) if isinstance(
+            form.phase, sp.atan2) else sp.simplify(lag - form.phase),
+            what=f"derivation step {cite[3]}")
+        if isinstance(form.phase, sp.atan2):
+            require_zero(lag.args[0] - form.phase.args[0], what=f"derivation step {cite[3]}")
+        curve, phase = printed, lag
         ratio = sp.Eq(r_symbol, omega / omega_n, evaluate=False)
         lead = (Prose("Divide the amplitude by ", scale, " and write it in the frequency ratio ",
                       ratio, " and the damping ratio ", zeta, ".") if unbalance else
@@ -491,7 +511,7 @@ def _forced_steps(model, words: _Words | None = None) -> list[tuple]:
         rows += [
             row("Unbalance ratio" if unbalance else "Magnification factor",
                 sp.Eq(X / scale, curve, evaluate=False), lead, cite[2]),
-            row("Phase lag, nondimensional", sp.Eq(phi, form.phase, evaluate=False),
+            row("Phase lag, nondimensional", sp.Eq(phi, phase, evaluate=False),
                 Prose("The phase lag in ", r_symbol, " and ", zeta, ", since ",
                       sp.Eq(c * omega / k, 2 * zeta * r_symbol, evaluate=False), "."), cite[3]),
         ]

@@ -21,6 +21,7 @@ from .symbols import is_angular, t
 
 __all__ = [
     "display", "relation_latex", "relation_text", "inline_text", "text_latex", "unit_latex",
+    "unit_text", "parameter_latex",
     "Prose", "derivation_latex", "derivation_markdown", "derivation_document",
     "THEORY_NOTE",
 ]
@@ -46,7 +47,8 @@ class _TextbookOrder:
 
     def _as_ordered_terms(self, expr, order=None):
         terms = super()._as_ordered_terms(expr, order=order)
-        return sorted(terms, key=_rank)     # a stable sort: SymPy's order within a rank
+        # a stable sort: SymPy's order within a rank, positive terms first (k - m ω², not -m ω² + k)
+        return sorted(terms, key=lambda term: (_rank(term), term.could_extract_minus_sign()))
 
 
 class _Latex(_TextbookOrder, LatexPrinter):
@@ -73,7 +75,8 @@ class _Inline(_TextbookOrder, StrPrinter):
         return super()._print_Pow(expr, rational=rational)
 
     def _print_Mul(self, expr):
-        return re.sub(r"\*(?![0-9])", "", super()._print_Mul(expr)).replace("*", "\u00b7")
+        shown = re.sub(r"\*(?=[A-Za-z]{2,}\()", " ", super()._print_Mul(expr))   # X sin(ωt)
+        return re.sub(r"\*(?![0-9])", "", shown).replace("*", "\u00b7")
 
     def _print_exp(self, expr):
         return f"e^({self._print(expr.args[0])})"
@@ -289,6 +292,40 @@ def text_latex(text: str) -> str:
         else:
             out.append("?")
     return re.sub(r"\$\$", "", "".join(out))
+
+
+def unit_text(unit: str) -> str:
+    """A unit as a textbook prints it in plain text: ``kg·m²``, ``N·s/m``.
+
+    Examples
+    --------
+    >>> unit_text("kg m^2"), unit_text("N*s/m"), unit_text("m/s²")
+    ('kg·m²', 'N·s/m', 'm/s²')
+    """
+    powers = {"2": "\u00b2", "3": "\u00b3", "-1": "\u207b\u00b9", "-2": "\u207b\u00b2"}
+    shown = re.sub(r"\^(-?\d+)", lambda m: powers.get(m.group(1), "^" + m.group(1)), unit.strip())
+    return re.sub(r"\s*\*\s*|\s+", "\u00b7", shown)
+
+
+def parameter_latex(symbol: sp.Symbol, value=None, unit: str | None = None,
+                    description: str | None = None) -> str:
+    r"""One parameter as a line of LaTeX text: ``$k = 50\,\mathrm{N/m}$, spring stiffness``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> parameter_latex(sp.Symbol("J"), None, "kg m^2", "moment of inertia")
+    '$J$ (in $\\mathrm{kg\\,m^{2}}$), moment of inertia'
+    >>> parameter_latex(sp.Symbol("k_t"), 50, "N m/rad")
+    '$k_{t} = 50\\,\\mathrm{N\\,m/rad}$'
+    """
+    name = sp.latex(symbol)
+    if value is not None:
+        text = f"${name} = {sp.latex(sp.sympify(value))}"
+        text += (f"\\,{unit_latex(unit)}$" if unit else "$")
+    else:
+        text = f"${name}$" + (f" (in ${unit_latex(unit)}$)" if unit else "")
+    return text + (f", {text_latex(description)}" if description else "")
 
 
 def derivation_latex(derivation) -> str:

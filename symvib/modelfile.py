@@ -99,7 +99,7 @@ from .excitation import BaseExcitation
 from . import stiffness as equivalent
 from .forces import (Force, damper, harmonic_force, spring, torsional_damper, torsional_spring,
                      weight)
-from .latex import text_latex
+from .latex import parameter_latex
 from .parsing import _FUNCTIONS, _SPECIAL, NAME, parse
 from .symbols import coordinate as make_coordinate
 from .symbols import is_angular, t
@@ -320,13 +320,8 @@ class ModelFile:
         """
         derivation = self.derive() if derivation is None else derivation
         source = derivation.to_document(title=self.heading())
-        items = []
-        for p in self.parameters:
-            value = f" $= {sp.latex(p.value)}$" if p.value is not None else ""
-            unit = f" {text_latex(p.unit)}" if p.unit and p.value is not None else ""
-            unit = unit or (f" (in {text_latex(p.unit)})" if p.unit else "")
-            note = f", {text_latex(p.description)}" if p.description else ""
-            items.append(f"\\item ${sp.latex(p.symbol)}${value}{unit}{note}")
+        items = [f"\\item {parameter_latex(p.symbol, p.value, p.unit, p.description)}"
+                 for p in self.parameters]
         if not items:
             return source
         kept = "" if self.substitute or not self.values else " (kept as symbols)"

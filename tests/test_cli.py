@@ -11,7 +11,7 @@ import sympy as sp
 from symvib import Stability, models
 from symvib.cli import main
 from symvib.derivation import derive
-from symvib.modelfile import example_path
+from symvib.modelfile import example_path, load_model
 from symvib.srepr import from_srepr
 
 SPRING_MASS = """
@@ -53,7 +53,8 @@ def test_derive_default_prints_the_fig3_derivation():
     assert out.startswith("Viscously damped spring-mass system (Fig. 3)\n\nDerivation for")
     for title in ("Newton's second law", "Static equilibrium", "Standard form",
                   "Natural frequency", "Damping ratio", "Characteristic equation",
-                  "Characteristic roots", "Damping cases", "Free response, underdamped",
+                  "Characteristic roots", "Damping case, underdamped",
+                  "Damping case, overdamped", "Free response, underdamped",
                   "Free response, critically damped", "Free response, overdamped"):
         assert title in out
     assert "Derivative(" not in out.split("\n1.")[1].split("\n2.")[0].split("\n", 2)[2]
@@ -63,7 +64,8 @@ def test_derive_default_prints_the_fig3_derivation():
 def test_derive_with_numbers_decides_the_case():
     done = run("derive", "damped", "--x0", "1/100", "--v0", "0")
     assert done.returncode == 0, done.stderr
-    assert "Damping cases" in done.stdout and "x(0) = 1/100" in done.stdout
+    assert "Damping case, critically damped" in done.stdout
+    assert "x(0) = 1/100" in done.stdout
 
 
 @pytest.fixture(scope="module")
@@ -73,26 +75,55 @@ def undamped():
 
 @pytest.mark.parametrize("fmt, marker", [
     ("text", "Undamped spring-mass system with weight (Fig. 2)\n"),
-    ("latex", "\\begin{align}"),
-    ("markdown", "$$"),
+    ("latex", "\\documentclass"),
+    ("markdown", "# Undamped spring-mass system with weight (Fig. 2)\n"),
     ("json", '"steps"'),
 ])
 def test_derive_formats(fmt, marker, undamped):
+    """Every format carries the title and figure; latex is the whole document."""
     done = run("derive", "undamped", "--format", fmt)
     assert done.returncode == 0, done.stderr
     assert marker in done.stdout
     if fmt == "text":
-        assert done.stdout.strip().endswith(undamped.to_text().strip())
+        assert done.stdout.strip().endswith(undamped.to_text(width=80).strip())
     elif fmt == "latex":
-        assert done.stdout.strip() == undamped.to_latex()
+        assert done.stdout.strip() == load_model(example_path("undamped")).to_document(
+            undamped).strip()
     elif fmt == "markdown":
-        assert done.stdout.strip() == undamped.to_markdown().strip()
+        assert done.stdout.startswith(marker)
+        assert r"- $k$ (in $\mathrm{N/m}$), spring stiffness" in done.stdout
+        assert done.stdout.strip().endswith(undamped.to_markdown().split("\n", 1)[1].strip())
     else:
-        steps = json.loads(done.stdout)["steps"]
+        saved = json.loads(done.stdout)
+        assert saved["model"]["title"] == "Undamped spring-mass system with weight"
+        assert saved["model"]["figure"] == "Fig. 2"
+        assert saved["model"]["parameters"][0] == {
+            "name": "m", "latex": "m", "value": None, "unit": "kg", "description": "mass"}
+        steps = saved["steps"]
         assert [s["title"] for s in steps] == [s.title for s in undamped]
         assert steps[0]["title"] == "Forces on the free body"
         for saved, step in zip(steps, undamped):       # srepr read back without eval
             assert from_srepr(saved["srepr"]) == step.relation, step.title
+
+
+def test_latex_fragment_is_the_align_block(undamped):
+    done = run("derive", "undamped", "--format", "latex", "--fragment")
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == undamped.to_latex()
+
+
+def test_fragment_needs_the_latex_format():
+    done = run("derive", "undamped", "--fragment")
+    assert done.returncode == 2
+    assert done.stderr == "symvib: error: --fragment goes with --format latex\n"
+
+
+def test_text_fits_the_terminal():
+    """Not a terminal: 80 columns; COLUMNS sets the width, long results broken."""
+    for columns, env in ((80, {}), (60, {"COLUMNS": "60"})):
+        done = run("derive", "unbalance", env={**os.environ, **env})
+        assert done.returncode == 0, done.stderr
+        assert max(len(line) for line in done.stdout.splitlines()) <= columns
 
 
 def test_derive_a_model_file_with_numbers(tmp_path):
@@ -127,6 +158,16 @@ def test_pdf_is_compiled_with_pdflatex(pdflatex, tmp_path):
     pdf = tmp_path / "notes.pdf"
     assert pdf.read_bytes().startswith(b"%PDF") and pdf.stat().st_size > 1000
     assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.pdf", "spring.toml"]
+
+
+def test_pdf_with_a_tex_output_keeps_both(pdflatex, tmp_path):
+    """`-o bar.tex --pdf` writes bar.tex (the document) and bar.pdf, not bar.tex.pdf."""
+    done = run("derive", "undamped", "--pdf", "-o", "bar.tex", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "wrote bar.tex and bar.pdf"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bar.pdf", "bar.tex"]
+    assert (tmp_path / "bar.tex").read_text().startswith("\\documentclass")
+    assert (tmp_path / "bar.pdf").read_bytes().startswith(b"%PDF")
 
 
 def test_pdf_is_named_after_the_model_by_default(pdflatex, tmp_path):

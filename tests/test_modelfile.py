@@ -239,7 +239,7 @@ def test_keep_leaves_the_named_parameters_symbolic_and_substitutes_the_rest():
 def test_the_document_lists_the_parameters_and_the_title():
     source = load_model(example_path("harmonic")).to_document()
     assert r"\title{Spring-mass-damper driven by a harmonic force (Fig. 7)}" in source
-    assert r"\item $k$ $= 400$ N/m, spring stiffness" in source
+    assert r"\item $k = 400\,\mathrm{N/m}$, spring stiffness" in source     # units upright
     assert source.index(r"\section*{Parameters}") < source.index(r"\section*{Free body}")
 
 
