@@ -116,9 +116,14 @@ class Derivation:
         """Markdown with one ``$$`` block per step, under ``heading`` and ``parameters``."""
         return derivation_markdown(self, heading=heading, parameters=parameters)
 
-    def to_document(self, *, title: str | None = None) -> str:
-        """A complete LaTeX article (forces, steps, results) that compiles with pdflatex."""
-        return derivation_document(self, title=title)
+    def to_document(self, *, title: str | None = None,
+                    parameters: list[str] | None = None) -> str:
+        """A complete LaTeX article (parameters, forces, steps) that compiles with pdflatex.
+
+        ``parameters`` are lines of LaTeX text, one per parameter
+        (:func:`symvib.latex.parameter_latex`).
+        """
+        return derivation_document(self, title=title, parameters=parameters)
 
     def to_json(self) -> str:
         """JSON: each step's relation as LaTeX and as ``srepr``, so it can be reloaded."""

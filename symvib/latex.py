@@ -47,8 +47,11 @@ class _TextbookOrder:
 
     def _as_ordered_terms(self, expr, order=None):
         terms = super()._as_ordered_terms(expr, order=order)
-        # a stable sort: SymPy's order within a rank, positive terms first (k - m ω², not -m ω² + k)
-        return sorted(terms, key=lambda term: (_rank(term), term.could_extract_minus_sign()))
+        # a stable sort: SymPy's order within a rank; in a sum without radicals positive terms
+        # first (k - m ω², not -m ω² + k), while -c/(2m) + √(...) keeps the root's order
+        radical = any(p.exp.is_Rational and not p.exp.is_Integer for p in expr.atoms(sp.Pow))
+        return sorted(terms, key=lambda term: (
+            _rank(term), not radical and term.could_extract_minus_sign()))
 
 
 class _Latex(_TextbookOrder, LatexPrinter):
@@ -377,7 +380,7 @@ def derivation_document(derivation, *, title: str | None = None,
                         parameters: list[str] | None = None) -> str:
     """A complete LaTeX article of the derivation; compiles with pdflatex.
 
-    It holds the title, the parameters (``\\item`` lines, when given), the
+    It holds the title, the parameters (lines of LaTeX text, when given), the
     free body's forces (for a FreeBody), one numbered displayed equation per
     step with its justification and the lecture note's equation, and long
     relations broken across lines by ``breqn``.
@@ -395,7 +398,8 @@ def derivation_document(derivation, *, title: str | None = None,
         r"\maketitle",
     ]
     if parameters:
-        lines += [r"\section*{Parameters}", r"\begin{itemize}", *parameters, r"\end{itemize}"]
+        lines += [r"\section*{Parameters}", r"\begin{itemize}",
+                  *(f"\\item {p}" for p in parameters), r"\end{itemize}"]
     items = _force_items(derivation.model)
     if items:
         lines += [r"\section*{Free body}",
