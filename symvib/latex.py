@@ -17,7 +17,7 @@ from sympy.printing.pretty.pretty_symbology import pretty_symbol
 from sympy.printing.str import StrPrinter
 
 from .forces import is_torsional
-from .symbols import is_angular, t
+from .symbols import is_angular, omega_n, t, zeta
 
 __all__ = [
     "display", "relation_latex", "relation_text", "inline_text", "text_latex", "unit_latex",
@@ -42,8 +42,36 @@ def _rank(term: sp.Basic) -> int:
     return 3
 
 
+_ZETA, _OMEGA_N = zeta, omega_n
+
+
+def _textbook_factors(expr: sp.Mul):
+    """The factors of a simple product in the textbook's order (2 ζ ωn ẋ, 2 ζ r), or None."""
+    factors = expr.args
+    simple = all(f.is_Number or f.is_NumberSymbol or isinstance(f, sp.Symbol) or (
+        f.is_Pow and isinstance(f.base, sp.Symbol) and f.exp.is_Integer) for f in factors)
+    if not simple or _ZETA not in factors:
+        return None
+    def key(f):
+        if f.is_Number or f.is_NumberSymbol:
+            return 0
+        return {_ZETA: 1, _OMEGA_N: 2}.get(f, 3 + (_rank(f) < 3))
+    return sorted(factors, key=key)
+
+
 class _TextbookOrder:
-    """Print a sum as a textbook does: m ẍ + c ẋ + k x, then the other terms."""
+    """Print a sum as a textbook does: m ẍ + c ẋ + k x, then the other terms; ζ before ωn."""
+
+    def _print_Mul(self, expr, *args, **kwargs):
+        ordered = _textbook_factors(expr)
+        if ordered is None:
+            return super()._print_Mul(expr, *args, **kwargs)
+        saved = self._settings["order"]
+        self._settings["order"] = "none"
+        try:
+            return super()._print_Mul(sp.Mul(*ordered, evaluate=False), *args, **kwargs)
+        finally:
+            self._settings["order"] = saved
 
     def _as_ordered_terms(self, expr, order=None):
         terms = super()._as_ordered_terms(expr, order=order)

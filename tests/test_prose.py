@@ -74,7 +74,9 @@ def test_a_translational_model_speaks_of_forces_and_the_mass():
     assert d["Newton's second law"].justification == (
         "The mass m times the acceleration x\u0308 equals the sum of the forces.")
     assert d["Standard form"].justification == (
-        "Divide by the mass m and write c/m = 2ωₙζ and k/m = ωₙ² (Eqs. 7 and 23).")
+        "Divide by the mass m and write c/m = 2ζωₙ and k/m = ωₙ² (Eqs. 7 and 23).")
+    assert relation_latex(d["Standard form"].relation) == (
+        r"\ddot{x} + 2 \zeta \omega_{n} \dot{x} + \omega_{n}^{2} x = 0")
 
 
 def test_the_equation_of_motion_reads_m_x_dd_plus_c_x_d_plus_k_x():
