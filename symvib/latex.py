@@ -31,13 +31,17 @@ THEORY_NOTE = ("Equation numbers (Eq. N) refer to docs/theory.md, the theory pag
 
 
 def _rank(term: sp.Basic) -> int:
-    """Where a term goes in a textbook sum: ẍ terms first, then ẋ, then x, then the rest."""
-    dotted = [a for a in term.atoms(sp.Symbol) if isinstance(a, _Dotted)]
-    if any(a._order == 2 for a in dotted):
+    """Where a term goes in a textbook sum: ẍ terms first, then ẋ, then k x, then the rest.
+
+    Only a coordinate that is a factor of the term counts (``k x``, not ``k (Δ + x)``).
+    """
+    factors = sp.Mul.make_args(term)
+    dotted = [f for f in factors if isinstance(f, _Dotted)]
+    if any(f._order == 2 for f in dotted):
         return 0
     if dotted:
         return 1
-    if any(getattr(a, "_coordinate", False) for a in term.atoms(sp.Symbol)):
+    if any(getattr(f, "_coordinate", False) for f in factors):
         return 2
     return 3
 
@@ -59,6 +63,10 @@ def _textbook_factors(expr: sp.Mul):
     return sorted(factors, key=key)
 
 
+def _has_radical(expr: sp.Basic) -> bool:
+    return any(p.exp.is_Rational and not p.exp.is_Integer for p in expr.atoms(sp.Pow))
+
+
 class _TextbookOrder:
     """Print a sum as a textbook does: m ẍ + c ẋ + k x, then the other terms; ζ before ωn."""
 
@@ -75,11 +83,13 @@ class _TextbookOrder:
 
     def _as_ordered_terms(self, expr, order=None):
         terms = super()._as_ordered_terms(expr, order=order)
+        if not any(_rank(term) < 2 for term in terms):        # Δ + x stays as SymPy has it
+            return sorted(terms, key=lambda term: not _has_radical(expr)
+                          and term.could_extract_minus_sign())
         # a stable sort: SymPy's order within a rank; in a sum without radicals positive terms
         # first (k - m ω², not -m ω² + k), while -c/(2m) + √(...) keeps the root's order
-        radical = any(p.exp.is_Rational and not p.exp.is_Integer for p in expr.atoms(sp.Pow))
         return sorted(terms, key=lambda term: (
-            _rank(term), not radical and term.could_extract_minus_sign()))
+            _rank(term), not _has_radical(expr) and term.could_extract_minus_sign()))
 
 
 class _Latex(_TextbookOrder, LatexPrinter):
@@ -211,8 +221,8 @@ def relation_text(expr: sp.Basic, *, width: int | None = None) -> str:
     >>> from symvib import coordinate
     >>> x = coordinate("x")
     >>> F, k = sp.symbols("F k", positive=True)
-    >>> print(relation_text(sp.Eq(F + k * x, 0)))
-    k⋅x + F = 0
+    >>> print(relation_text(sp.Eq(F - k * x, 0)))
+    F - k⋅x = 0
     """
     columns = width or shutil.get_terminal_size((80, 24)).columns
     printer = _Pretty({"use_unicode": True, "wrap_line": True, "num_columns": columns})

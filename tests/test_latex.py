@@ -56,7 +56,7 @@ def test_document_lists_the_forces_and_cites_the_lecture_note():
     """Steps cite "Eq. N"; the document says once that the numbers are docs/theory.md's."""
     source = derive(models.damped()).to_document()
     assert r"\item Weight: $F = g m$" in source
-    assert r"\item Spring: $F = - k \left(x + \Delta\right)$" in source
+    assert r"\item Spring: $F = - k \left(\Delta + x\right)$" in source
     assert r"\item Damper: $F = - c \dot{x}$" in source
     assert r"\paragraph{3. Static equilibrium (Eq. 5).}" in source
     assert r"\begin{dmath}[label={eq:step3}]" in source
