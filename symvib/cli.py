@@ -36,7 +36,7 @@ else:                                   # pragma: no cover
 from .checking import QUANTITIES, check, check_steps, grade
 from .checking.candidate import read_text
 from .errors import SymvibError, SymvibTypeError
-from .latex import parameter_latex, unit_text
+from .latex import inline_text, parameter_latex, unit_text
 from .modelfile import ModelFile, example_path, load_model
 from .models import MODELS
 
@@ -181,9 +181,9 @@ def _derive(args) -> int:
 
 
 def _parameter_text(parameter) -> str:
-    """``k = 50 N/m``, the unit as a textbook prints it (``kg·m²``)."""
+    """``k = 50 N/m``, the name and unit as a textbook prints them (``F₀``, ``kg·m²``)."""
     unit = f" {unit_text(parameter.unit)}" if parameter.unit else ""
-    return f"{parameter.symbol.name} = {parameter.value}{unit}"
+    return f"{inline_text(parameter.symbol)} = {parameter.value}{unit}"
 
 
 def _json(model: ModelFile, derivation) -> str:
