@@ -276,7 +276,10 @@ class Prose:
         self.text, self.latex = "".join(text), "".join(latex)
 
 
-_UNIT_WORD = re.compile(r"([A-Za-z\u00b5\u03bc\u03a9]+)([\u00b2\u00b3]|\^-?\d+)?")
+_SUPERSCRIPTS = str.maketrans("\u2070\u00b9\u00b2\u00b3\u2074\u2075\u2076\u2077\u2078\u2079\u207b",
+                              "0123456789-")
+_UNIT_WORD = re.compile(r"([A-Za-z\u00b5\u03bc\u03a9]+)([\u2070\u00b9\u00b2\u00b3\u2074-\u2079\u207b]+"
+                        r"|\^-?\d+)?")
 
 
 def unit_latex(unit: str) -> str:
@@ -289,7 +292,7 @@ def unit_latex(unit: str) -> str:
     """
     def word(match):
         power = match.group(2) or ""
-        power = {"\u00b2": "2", "\u00b3": "3"}.get(power, power.lstrip("^"))
+        power = power.lstrip("^").translate(_SUPERSCRIPTS)
         name = match.group(1).replace("\u00b5", "\\mu ").replace("\u03bc", "\\mu ")
         name = name.replace("\u03a9", "\\Omega ")
         return name + (f"^{{{power}}}" if power else "")
@@ -343,8 +346,8 @@ def unit_text(unit: str) -> str:
     >>> unit_text("kg m^2"), unit_text("N*s/m"), unit_text("m/s²")
     ('kg·m²', 'N·s/m', 'm/s²')
     """
-    powers = {"2": "\u00b2", "3": "\u00b3", "-1": "\u207b\u00b9", "-2": "\u207b\u00b2"}
-    shown = re.sub(r"\^(-?\d+)", lambda m: powers.get(m.group(1), "^" + m.group(1)), unit.strip())
+    up = str.maketrans("0123456789-", "\u2070\u00b9\u00b2\u00b3\u2074\u2075\u2076\u2077\u2078\u2079\u207b")
+    shown = re.sub(r"\^(-?\d+)", lambda m: m.group(1).translate(up), unit.strip())
     return re.sub(r"\s*\*\s*|\s+", "\u00b7", shown)
 
 

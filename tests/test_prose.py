@@ -42,7 +42,7 @@ def outside_math(latex: str) -> str:
 MODELS = [models.get_model(name).build() for name in models.MODELS] + [torsional()]
 
 
-@pytest.mark.parametrize("model", MODELS, ids=[*models.MODELS, "torsional"])
+@pytest.mark.parametrize("model", MODELS, ids=[*models.MODELS, "torsional_body"])
 def test_every_justification_is_a_sentence_with_its_math_in_math_mode(model):
     """Capital first, full stop last; no `_`, `^`, `sqrt(` or "seed" outside math in LaTeX."""
     for step in derive(model):
@@ -136,6 +136,8 @@ def test_forced_curves_are_in_r_and_zeta_alone():
     ("N·s/m", r"\mathrm{N\,s/m}", "N·s/m"),
     ("m/s²", r"\mathrm{m/s^{2}}", "m/s²"),
     ("N m/rad", r"\mathrm{N\,m/rad}", "N·m/rad"),
+    ("m⁴", r"\mathrm{m^{4}}", "m⁴"),
+    ("m^-1", r"\mathrm{m^{-1}}", "m⁻¹"),
 ])
 def test_units_as_a_textbook_prints_them(unit, latex, text):
     assert unit_latex(unit) == latex and unit_text(unit) == text
@@ -187,7 +189,7 @@ LEAKS = ("\u02c6", "sqrt(", "_0", "omega", "zeta", "Derivative", "seed", "?", "*
 
 
 def _document(name: str) -> str:
-    if name != "torsional":
+    if name != "torsional_body":           # a FreeBody built in Python, not a model file
         return load_model(example_path(name)).to_document()
     parameters = [parameter_latex(J, None, "kg m^2", "mass moment of inertia of the disc"),
                   parameter_latex(k_t, None, "N m/rad", "torsional stiffness of the shaft"),
@@ -195,16 +197,16 @@ def _document(name: str) -> str:
     return derive(torsional()).to_document(title="Torsional pendulum", parameters=parameters)
 
 
-@pytest.mark.parametrize("name", [*models.MODELS, "torsional"])
+@pytest.mark.parametrize("name", [*models.MODELS, "torsional_body"])
 def test_the_pdf_reads_like_a_textbook_page(name, pdflatex, pdftotext, tmp_path):
     """No source leaks into the PDF of any shipped model, nor of a torsional one."""
     source = _document(name)
-    assert "\\mathrm{kg\\,m^{2}}" in source or name != "torsional"
+    assert "\\mathrm{kg\\,m^{2}}" in source or name != "torsional_body"
     text = _pdf_text(pdflatex, pdftotext, source, tmp_path)
     for leak in LEAKS:
         assert leak not in text, (name, leak, text[max(text.find(leak) - 200, 0):][:400])
     lowercase = re.search(r"[a-z0-9)]\. [a-z]{2,} [a-z]{2,}", text)     # "(Eq. 5). at rest"
     assert lowercase is None, (name, lowercase and lowercase.group())
     assert "Equation numbers (Eq. N) refer to docs/theory.md" in text
-    if name == "torsional":
+    if name in ("torsional", "torsional_body"):
         assert "Moments on the free body" in text and "mass moment of inertia" in text
