@@ -223,7 +223,7 @@ def _initial(x, x0, v0) -> tuple:
 def _forces_steps(body: FreeBody) -> list[Step]:
     words = _Words(_rotational(body))
     labels = ", ".join(f.label for f in body.forces)
-    x, inertia = body.x, body.sdof().mass
+    x, inertia = body.x, body.total_mass
     if words.rotational:
         first = Step.said(
             "Moments on the free body", sp.Eq(sp.Symbol("M_net"), body.net_force(), evaluate=False),
@@ -364,7 +364,25 @@ def _case_steps(model: SDOF, cases) -> list[Step]:
     return steps
 
 
-def _model_steps(model: SDOF, x0, v0, *, rotational: bool | None = None) -> list[Step]:
+def _eom_prose(model: SDOF, words: _Words, inertia) -> Prose:
+    """Eq. 15 in words: the physical coefficients, or, where the model was multiplied
+    through (its coefficient of ẍ is not the body's inertia), the coefficients by term."""
+    x, m, c, k = model.coordinate, model.mass, model.damping, model.stiffness
+    lead = f"The {words.kind} equation of motion is linear with constant coefficients: "
+    if inertia is not None and not is_identically_zero(inertia - m):
+        terms = [(m, x.diff(t, 2)), (c, x.diff(t)), (k, x)]
+        parts = [lead]
+        for coefficient, term in ((a, b) for a, b in terms if not a.is_zero):
+            parts += [", " if len(parts) > 1 else "", *_quantity(coefficient), " on ", term]
+        return Prose(*parts, ", the equation multiplied through by a constant.")
+    parts = [lead, f"the {words.inertia} ", *_quantity(m)]
+    if not c.is_zero:
+        parts += [f", the {words.damping} ", *_quantity(c)]
+    return Prose(*parts, f" and the {words.stiffness} ", *_quantity(k), ".")
+
+
+def _model_steps(model: SDOF, x0, v0, *, rotational: bool | None = None,
+                 inertia=None) -> list[Step]:
     x = model.coordinate
     words = _Words(is_angular(x) if rotational is None else rotational)
     eom = model.equation_of_motion()
@@ -379,11 +397,7 @@ def _model_steps(model: SDOF, x0, v0, *, rotational: bool | None = None) -> list
     unstable = _is_unstable(model)
     cases = [case for case, _ in cases_to_build(model)]
     m, c, k = model.mass, model.damping, model.stiffness
-    steps = [Step.said("Equation of motion", eom,
-                       Prose(f"The {words.kind} equation of motion is linear with constant "
-                             f"coefficients: the {words.inertia} ", *_quantity(m),
-                             f", the {words.damping} ", *_quantity(c),
-                             f" and the {words.stiffness} ", *_quantity(k), "."), "Eq. 15")]
+    steps = [Step.said("Equation of motion", eom, _eom_prose(model, words, inertia), "Eq. 15")]
     steps += _standard_steps(model, words, eom, unstable)
     if not k.is_zero and not unstable:
         steps += _frequency_steps(model, words, cases)
@@ -556,6 +570,9 @@ def derive(model, **initial_conditions) -> Derivation:
         steps, sdof, title = [], model, "Derivation for the model"
     else:
         raise SymvibTypeError(f"derive needs a FreeBody or an SDOF, got {type(model).__name__}")
-    steps += _model_steps(sdof, x0, v0, rotational=_rotational(model)
-                          if isinstance(model, FreeBody) else None)
+    if isinstance(model, FreeBody):
+        inertia = model.total_mass
+        steps += _model_steps(sdof, x0, v0, rotational=_rotational(model), inertia=inertia)
+    else:
+        steps += _model_steps(sdof, x0, v0)
     return Derivation(title, tuple(steps), model)

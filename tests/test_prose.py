@@ -210,3 +210,13 @@ def test_the_pdf_reads_like_a_textbook_page(name, pdflatex, pdftotext, tmp_path)
     assert "Equation numbers (Eq. N) refer to docs/theory.md" in text
     if name in ("torsional", "torsional_body"):
         assert "Moments on the free body" in text and "mass moment of inertia" in text
+
+
+def test_a_model_multiplied_through_names_its_coefficients_by_term():
+    """The shipped disc on a shaft: Newton's law has J = m R²/2; Eq. 15 is that times 2 l."""
+    d = steps(models.get_model("torsional").build())
+    assert d["Newton's second law for rotation"].justification.startswith(
+        "The mass moment of inertia R²m/2 times the angular acceleration")
+    assert d["Equation of motion"].justification == (
+        "The torsional equation of motion is linear with constant coefficients: R²lm on "
+        "θ\u0308, 2GJₚ on θ, the equation multiplied through by a constant.")
