@@ -287,7 +287,7 @@ def _forced_steps(model) -> list[tuple[str, sp.Basic, str, str]]:
     X, phi = sp.Symbol("X"), sp.Symbol("phi")
     x_p = sp.Symbol(f"{model.coordinate.func.__name__}_p")
     single = len(state.components) == 1
-    form = state.nondimensional() if single and not model.stiffness.is_zero else None
+    form = model.nondimensional_steady_state() if single and not model.stiffness.is_zero else None
     unbalance = form is not None and form.static_deflection.has(r_symbol) and not sp.simplify(
         form.static_deflection / r_symbol**2).has(r_symbol)      # F0 = m e ω² (Eq. 37)
     cite = ("Eq. 38", "Eq. 39", "Eq. 40", "Eq. 41") if unbalance else (

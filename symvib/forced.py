@@ -275,7 +275,7 @@ class SteadyState:
         """ψ of the single harmonic component (F0 sin(ω t + ψ))."""
         return self._only().force_phase
 
-    def nondimensional(self, index: int | None = None) -> NondimensionalForm:
+    def _nondimensional(self, index: int | None = None) -> NondimensionalForm:
         """X and φ of a component in r = ω/ωn and ζ (Eqs. 35-36, 40-41).
 
         ``index`` picks the component; by default the only one.
@@ -588,7 +588,7 @@ def _nondimensional_steady_state(model, index: int | None = None) -> Nondimensio
     >>> form.amplitude
     e*m*r**2/(M*sqrt(4*r**2*zeta**2 + (1 - r)**2*(r + 1)**2))
     """
-    return _steady_state(model).nondimensional(index)
+    return _steady_state(model)._nondimensional(index)
 
 
 # --- total response -----------------------------------------------------------

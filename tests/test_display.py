@@ -83,7 +83,7 @@ def _results():
         "Derivation": derive(SDOF(1, 1, 4), x0=1, v0=0),
         "SteadyState": steady,
         "HarmonicResponse": steady.components[0],
-        "NondimensionalForm": steady.nondimensional(),
+        "NondimensionalForm": forced.nondimensional_steady_state(),
         "ResonancePeak": symvib.magnification_peak(sp.Rational(1, 10)),
         "UnbalancePeakReading": symvib.damping_ratio_from_unbalance(0.6, 0.08, exact_peak=True),
         "BaseExcitation": BaseExcitation(m, c, k, Y, w),

@@ -724,9 +724,10 @@ def test_several_harmonics_have_no_single_amplitude():
     for name in ("amplitude", "phase", "frequency", "force_amplitude", "force_phase"):
         with pytest.raises(ModelError, match=r"2 harmonic components \(frequencies \[1, 2\]\)"):
             getattr(ss, name)
+    model = SDOF(1, 1, 1, sp.sin(t) + sp.sin(2 * t))
     with pytest.raises(ModelError, match="take one from .components"):
-        ss.nondimensional()
-    assert ss.nondimensional(1).values[r] == 2
+        model.nondimensional_steady_state()
+    assert model.nondimensional_steady_state(1).values[r] == 2
 
 
 def test_constant_force_without_spring_has_no_static_state():

@@ -63,7 +63,7 @@ show(sp.Eq(sp.tan(phi), c * omega / (k - M * omega**2)), eq=39)
 show(sp.Eq(phi, steady.phase), eq=39)
 
 # %%
-nondimensional = steady.nondimensional()
+nondimensional = model.nondimensional_steady_state()
 show(sp.Eq(r, nondimensional.values[r]))
 show(sp.Eq(zeta, nondimensional.values[zeta]))
 ratio = sp.simplify(nondimensional.amplitude * M / (m * e))

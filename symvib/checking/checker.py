@@ -312,7 +312,7 @@ def _model_reference(model, name: str, x0=None, v0=None, case=None) -> _Referenc
     elif name == "steady_state_phase":
         value = sdof.steady_state().phase
     elif name in ("magnification_factor", "phase_angle"):
-        form = sdof.steady_state().nondimensional()
+        form = sdof.nondimensional_steady_state()
         value = form.magnification if name == "magnification_factor" else form.phase
     elif name == "characteristic_roots":
         value = sp.Tuple(*sdof.characteristic_roots())
