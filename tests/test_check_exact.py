@@ -250,3 +250,18 @@ def test_a_relation_off_by_one_in_10_to_the_40_shows_the_difference():
     assert verdict.method == "relation (numeric sampling)"
     assert "its left minus right side is -9999999999999999999999999999999999999993.75, " \
         "the reference's -9999999999999999999999999999999999999994.75" in verdict.explanation
+
+
+@pytest.mark.parametrize("candidate, reference, equivalent", [
+    ("x + 10^40 + 0.5", "x + 10^40 + 3/2", False),      # the decimal merged into 10^40 + 1/2
+    ("x + 10^40 + 0.5", "x + 10^40 + 1/2", True),
+    ("x + 10^40 + 0.52", "x + 10^40 + 1/2", False),     # 0.52 stands for [0.515, 0.525]
+    ("x - 10^30 - 0.25", "x - 10^30 - 1/4", True),
+    ("x - 10^30 - 0.25", "x - 10^30 - 1/2", False),
+    ("3 + 0.333", "10/3", True),                          # 0.333 for 1/3, added to 3
+])
+def test_a_decimal_added_to_a_large_integer_keeps_its_own_rounding(candidate, reference,
+                                                                   equivalent):
+    """SymPy adds x + 10^40 + 0.5 into x + (10^40 + 1/2): the 0.5 still stands for its
+    rounding only, not for a tenth of the whole number (which accepted a wrong answer)."""
+    assert check(candidate, reference, timeout=30).equivalent is equivalent

@@ -133,6 +133,8 @@ def place_decimals(expr: sp.Basic, decimals: list) -> tuple[sp.Basic, tuple, flo
             continue                    # x^2.0 is x^2, and a 2 elsewhere is no decimal
         holder = sp.Dummy("d", positive=True)
         replaced = _replace_number(expr, value, holder)
+        if replaced == expr and not value.is_integer:
+            replaced = _replace_sum(expr, value, holder)     # 10^40 + 0.5 came out one number
         if replaced == expr or (value.is_integer and replaced.count(holder) != 1):
             if replaced != expr or not _in_exponent(expr, value):   # an exponent 0.5 is exact
                 unplaced = max(unplaced, float(half / abs(value)))
@@ -144,6 +146,36 @@ def place_decimals(expr: sp.Basic, decimals: list) -> tuple[sp.Basic, tuple, flo
 
 def _in_exponent(expr, value) -> bool:
     return any(p.exp in (value, -value) for p in expr.atoms(sp.Pow))
+
+
+def _replace_sum(expr, value, holder):
+    """``expr`` with a number N = integer + value, the decimal added to a larger integer, as
+    integer + holder.
+
+    SymPy adds the numbers of a sum as it reads them, so ``x + 10^40 + 0.5`` has no 0.5
+    left to find; counting the decimal then as a relative rounding of the whole
+    10^40 + 1/2 would let it stand for any number within 10^39 (a wrong answer accepted).
+    Only a number whose integer part dominates the decimal is taken apart this way.
+    """
+    def visit(node):
+        if node.is_Rational:
+            rest = node - value
+            if rest.is_Integer and rest != 0 and abs(node) > 10 * abs(value):
+                return rest + holder
+            rest = node + value
+            if rest.is_Integer and rest != 0 and abs(node) > 10 * abs(value):
+                return rest - holder
+            return node
+        if not node.args:
+            return node
+        if node.is_Pow:
+            return sp.Pow(visit(node.base), node.exp)
+        args = [visit(arg) for arg in node.args]
+        return node if all(a is b for a, b in zip(args, node.args)) else node.func(*args)
+
+    if isinstance(expr, sp.core.relational.Relational):
+        return type(expr)(visit(expr.lhs), visit(expr.rhs), evaluate=False)
+    return visit(expr)
 
 
 def _replace_number(expr, value, holder):
