@@ -164,6 +164,13 @@ class _NumPyPrinter(NumPyPrinter):
     when a and b have different shapes, as a condition on c and one on ω do.)
     """
 
+    def _print_Integer(self, expr):
+        """An integer beyond a double's exact range as the double it becomes: numpy's ufuncs
+        take no Python int of more than 64 bits (sqrt(10**30 + 7) failed with a TypeError)."""
+        if abs(expr.p) > 2**53:
+            return repr(float(expr.p))
+        return super()._print_Integer(expr)
+
     def _print__Coefficient(self, expr):
         return f"({self._print(expr.args[0])})"
 

@@ -557,3 +557,15 @@ def test_models_forced_evaluator_latex_and_numbers():
     values = dict(F_0=1.0, c=0.4, k=4.0, m=1.0, omega=1.0)
     assert np.isfinite(quietly(fn, np.linspace(0, 30, 50), **values)).all()
     assert fn.latex.startswith(r"\begin{array}{l}")
+
+
+def test_integers_beyond_a_double_reach_numpy_as_doubles():
+    """sqrt(10^30 + 7) and a model built from floats such as (2π·0.2)² evaluate (numpy's
+    ufuncs take no Python int of more than 64 bits), against mpmath at 1e-15."""
+    expr = sp.sqrt(sp.Integer(10) ** 30 + 7) * sp.sin(t)
+    got = evaluator(expr, [t])(np.array([1.0]))[0]
+    assert got == pytest.approx(float(mp.sqrt(mp.mpf(10) ** 30 + 7) * mp.sin(1)), rel=1e-15)
+    model = SDOF(1, 0.1, (2 * sp.pi * sp.Float("0.2")) ** 2)
+    value = model.evaluator("free", x0=1, v0=0)(np.array([1.0]))[0]
+    exact = model.free_response(1, 0).rhs.subs(t, 1)
+    assert value == pytest.approx(float(sp.N(exact, 30)), rel=1e-13)
