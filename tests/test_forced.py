@@ -592,14 +592,14 @@ def test_total_response_matches_solve_ivp(mass, damping, stiffness, forcing):
 # --- derivation rows and the public surface ------------------------------------
 
 
-def test_forced_steps_cite_the_seed():
+def test_forced_steps_cite_the_lecture_note():
     """Eqs. 30-32, 35-36 for Fig. 7; Eqs. 38-41 for Fig. 10."""
     rows = forced_steps(FORCED)
     assert [row[3] for row in rows] == ["Eq. 31", "Eq. 32", "Eq. 30", "Eq. 35", "Eq. 36"]
     assert rows[0][1] == sp.Eq(sp.Symbol("X"), FORCED.steady_state().amplitude)
     rows = forced_steps(UNBALANCE)
     assert [row[3] for row in rows] == ["Eq. 38", "Eq. 39", "Eq. 30", "Eq. 40", "Eq. 41"]
-    assert rows[3][1].rhs == unbalance_ratio(r, zeta)
+    assert sp.simplify(rows[3][1].rhs - unbalance_ratio(r, zeta)) == 0   # shown with 1 - r²
     assert forced_steps(SDOF(1, 1, 1)) == []
     assert [row[0] for row in forced_steps(SDOF(1, 1, 1, sp.sin(t) + sp.sin(2 * t)))] == [
         "Steady-state response"]
