@@ -487,14 +487,13 @@ def _fast_curve(kind: str, r, zeta):
             return None
         if ((zeta > 0) & (zeta < 1e-150)).any():       # and so would (2ζr)² at r = 1
             return None
-    b = 2 * zeta * r
-    h2 = d * d + b * b
     with np.errstate(divide="ignore"):                 # h2 = 0 only at r = 1, ζ = 0: +inf
-        if kind == "magnification":
-            return 1 / np.sqrt(h2)
+        if kind == "magnification":                    # written so numpy reuses its temporaries
+            return 1 / np.sqrt(d**2 + (2 * zeta * r) ** 2)
         if kind == "unbalance":
-            return r * r / np.sqrt(h2)
-        return np.sqrt((1 + b * b) / h2)
+            return r**2 / np.sqrt(d**2 + (2 * zeta * r) ** 2)
+        bb = (2 * zeta * r) ** 2
+        return np.sqrt((1 + bb) / (d**2 + bb))
 
 
 def _np_lag(r, zeta, a, b, m, high):
