@@ -64,7 +64,8 @@ def median_times(functions, rounds: int, numbers=None) -> list[float]:
 
 def row(what: str, ours: str, theirs: str, ratio: float, target: str, met: bool | None):
     verdict = "" if met is None else ("yes" if met else "NO")
-    ROWS.append((what, ours, theirs, f"{ratio:.3g}×", f"{target} {verdict}".strip()))
+    ROWS.append((what.replace("|", "\\|"), ours, theirs, f"{ratio:.3g}×",   # a Markdown table
+                 f"{target} {verdict}".strip()))
 
 
 def ms(seconds: float) -> str:
