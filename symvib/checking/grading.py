@@ -454,6 +454,9 @@ def _on_threads(size: int, todo: list, prepared: dict, timeout: float) -> list:
 
 
 def _on_dask(scheduler, todo: list, prepared: dict, timeout: float) -> list:
+    if not isinstance(scheduler, str) and not callable(getattr(scheduler, "submit", None)):
+        raise SymvibTypeError("scheduler must be a dask scheduler address like "
+                              f"'tcp://host:8786' or a dask Client, got {scheduler!r}")
     try:
         from dask.distributed import Client
     except ImportError:
