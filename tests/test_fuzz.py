@@ -30,8 +30,10 @@ from symvib.srepr import from_srepr
 EXAMPLES = 200
 #: Inputs per test of the long run, when ``SYMVIB_FUZZ_EXAMPLES`` asks for one.
 LONG_EXAMPLES = int(os.environ.get("SYMVIB_FUZZ_EXAMPLES", "0"))
-#: Seconds one call may take in the calling process (the bounds promise far less).
-WALL_TIME = 5.0
+#: Seconds one call may take in the calling process: the readers stop after 3 s of their own
+#: work; the margin is for a loaded test machine (two test processes on two cores), where a
+#: 5 s bound once failed in a fresh clone and could not be reproduced alone. A hang still fails.
+WALL_TIME = 15.0
 
 SHORT = settings(max_examples=EXAMPLES, deadline=None, derandomize=True,
                  suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
