@@ -19,7 +19,7 @@ import time
 
 import pytest
 import sympy as sp
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, given, reject, settings
 from hypothesis import strategies as st
 
 from symvib.errors import ParseError, SymvibError
@@ -180,7 +180,10 @@ SREPR_PIECES = ["Pow(", "Integer(10000000)", "Integer(0)", "exp(", "Abs(", "sin(
 @st.composite
 def mutated_srepr(draw):
     """The srepr text of a random expression, with a few pieces spliced in or cut out."""
-    text = sp.srepr(draw(EXTREME))
+    try:
+        text = sp.srepr(draw(EXTREME))
+    except ValueError:      # SymPy's own printer refuses integers of more than 4300 digits:
+        reject()            # no srepr text to mutate (a limit of the generator, not of symvib)
     for _ in range(draw(st.integers(0, 4))):
         at = draw(st.integers(0, len(text)))
         piece = draw(st.sampled_from(SREPR_PIECES) | st.characters(codec="utf-8"))
