@@ -30,7 +30,11 @@ from symvib import (
     zeta,
 )
 
-mp.mp.dps = 50
+@pytest.fixture(autouse=True)
+def _fifty_digits():
+    """mpmath at 50 digits for this module's references, restored afterwards (no global leak)."""
+    with mp.workdps(50):
+        yield
 TOL = 1e-14
 
 

@@ -40,7 +40,11 @@ from symvib.special import (
     damped_sinc_numpy,
 )
 
-mp.mp.dps = 50
+@pytest.fixture(autouse=True)
+def _fifty_digits():
+    """mpmath at 50 digits for this module's references, restored afterwards (no global leak)."""
+    with mp.workdps(50):
+        yield
 x0, v0 = sp.symbols("x_0 v_0", real=True)
 m, k = sp.symbols("m k", positive=True)
 c = sp.Symbol("c", nonnegative=True)

@@ -48,7 +48,11 @@ c = sp.Symbol("c", nonnegative=True)
 x0, v0 = sp.symbols("x_0 v_0", real=True)
 s_, w_ = sp.symbols("sigma omega", positive=True)
 
-mp.mp.dps = 50
+@pytest.fixture(autouse=True)
+def _fifty_digits():
+    """mpmath at 50 digits for this module's references, restored afterwards (no global leak)."""
+    with mp.workdps(50):
+        yield
 
 
 def exact(value) -> mp.mpf:
