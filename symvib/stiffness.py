@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ._sympify import sympify_strict
+from ._validate import constant
 from .errors import ModelError, SymvibTypeError
 
 __all__ = [
@@ -48,19 +48,9 @@ __all__ = [
 ]
 
 
-def _real(value, what: str) -> sp.Expr:
-    expr = sympify_strict(value, what=what)
-    if expr.is_extended_real is False:
-        raise ModelError(f"{what} must be a real number, got {expr}")
-    return expr
-
-
 def _positive(value, what: str) -> sp.Expr:
-    """``value`` as an exact expression, refused when it is known not to be positive."""
-    expr = _real(value, what)
-    if expr.is_positive is False:
-        raise ModelError(f"{what} must be positive, got {expr}")
-    return expr
+    """``value`` as an exact real constant, refused when it is known not to be positive."""
+    return constant(value, what, sign="positive")
 
 
 def _stiffnesses(k: tuple, combination: str) -> list[sp.Expr]:
@@ -74,11 +64,8 @@ def _stiffnesses(k: tuple, combination: str) -> list[sp.Expr]:
                 f"{type(value).__name__}; pass the stiffnesses as separate arguments "
                 f"({combination}(*ks))"
             )
-        expr = _real(value, f"stiffness #{index} of {combination}()")
-        if expr.is_negative:
-            raise ModelError(f"stiffness #{index} of {combination}() must not be negative, "
-                             f"got {expr}")
-        values.append(expr)
+        values.append(constant(value, f"stiffness #{index} of {combination}()",
+                               sign="nonnegative"))
     return values
 
 
@@ -285,7 +272,7 @@ def simply_supported(E, I, l, a=None) -> sp.Expr:
     E, I, l = _beam(E, I, l)
     if a is None:
         return 48 * E * I / l**3
-    a = _real(a, "load position a")
+    a = constant(a, "load position a")
     if a.is_positive is False or (l - a).is_positive is False:
         raise ModelError(f"load position a must be in (0, l) = (0, {l}), got {a}")
     return 3 * E * I * l / (a**2 * (l - a) ** 2)

@@ -296,7 +296,7 @@ def test_refuses_a_known_nonpositive_parameter(function, arguments, name):
 
 @pytest.mark.parametrize("value", [sp.I, 1 + 2 * sp.I])
 def test_refuses_a_complex_parameter(value):
-    with pytest.raises(ModelError, match="length l must be a real number"):
+    with pytest.raises(ModelError, match="length l must be real"):
         stiffness.cantilever(E, I, value)
 
 
@@ -344,8 +344,8 @@ def test_series_refuses_a_zero_stiffness():
 
 @pytest.mark.parametrize("combination", [stiffness.series, stiffness.parallel])
 def test_a_combination_refuses_a_negative_stiffness(combination):
-    with pytest.raises(ModelError, match=rf"stiffness #2 of {combination.__name__}\(\) must not "
-                                         "be negative, got -5"):
+    with pytest.raises(ModelError, match=rf"stiffness #2 of {combination.__name__}\(\) must be "
+                                         "non-negative, got -5"):
         combination(k1, -5)
 
 
