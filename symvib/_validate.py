@@ -33,9 +33,10 @@ import sympy as sp
 
 from ._sympify import sympify_strict
 from .errors import ModelError, SymvibTypeError
-from .symbols import t
+from .symbols import coordinate as make_coordinate
+from .symbols import is_coordinate, t
 
-__all__ = ["constant", "initial_conditions", "is_real", "real", "v_0", "x_0"]
+__all__ = ["constant", "coordinate", "initial_conditions", "is_real", "real", "v_0", "x_0"]
 
 #: The initial displacement and velocity when none are given.
 x_0 = sp.Symbol("x_0", real=True)
@@ -268,3 +269,32 @@ def initial_conditions(x0=None, v0=None) -> tuple[sp.Expr, sp.Expr]:
     """
     return (x_0 if x0 is None else constant(x0, "x0"),
             v_0 if v0 is None else constant(v0, "v0"))
+
+
+def coordinate(value=None, default: str = "x") -> sp.Expr:
+    """Return the model's coordinate: ``value``, or ``default(t)`` when omitted.
+
+    The one check of every single-coordinate model (SDOF, base excitation,
+    Coulomb friction): the coordinate is an applied function of time.
+
+    Raises
+    ------
+    SymvibTypeError
+        If ``value`` is not an applied function of t.
+
+    Examples
+    --------
+    >>> coordinate()
+    x(t)
+    >>> coordinate(sp.Symbol("x"))
+    Traceback (most recent call last):
+    ...
+    symvib.errors.SymvibTypeError: coordinate must be an applied function of t such as symvib.coordinate('x'), got x
+    """
+    x = make_coordinate(default) if value is None else value
+    if not is_coordinate(x):
+        raise SymvibTypeError(
+            "coordinate must be an applied function of t such as symvib.coordinate('x'), "
+            f"got {x!r}"
+        )
+    return x

@@ -20,6 +20,7 @@ import sympy as sp
 
 from ._sympify import sympify_strict
 from ._validate import constant, initial_conditions
+from ._validate import coordinate as checked_coordinate
 from ._verify import require_zero
 from .body import FreeBody
 from .damping import DampingCase, cases_to_build
@@ -34,8 +35,7 @@ from .free import case_model, _free_response, stable_free_response
 from .latex import relation_latex
 from .loads import decompose, is_switched
 from .sdof import SDOF
-from .symbols import coordinate as make_coordinate
-from .symbols import is_coordinate, t
+from .symbols import t
 from .transient import response as transient_response
 
 __all__ = [
@@ -108,12 +108,7 @@ class BaseExcitation:
     coordinate: sp.Expr | None = None
 
     def __post_init__(self) -> None:
-        x = make_coordinate("x") if self.coordinate is None else self.coordinate
-        if not is_coordinate(x):
-            raise SymvibTypeError(
-                "coordinate must be an applied function of t such as symvib.coordinate('x'), "
-                f"got {x!r}"
-            )
+        x = checked_coordinate(self.coordinate)
         object.__setattr__(self, "coordinate", x)
         names = (("mass", "mass", "positive"), ("damping", "damping", "nonnegative"),
                  ("stiffness", "stiffness", "positive"),

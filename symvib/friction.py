@@ -23,10 +23,10 @@ import sympy as sp
 
 from ._sympify import sympify_strict
 from ._validate import constant
+from ._validate import coordinate as checked_coordinate
 from ._verify import require_zero
 from .errors import ModelError, SymvibTypeError, VerificationError
-from .symbols import coordinate as make_coordinate
-from .symbols import is_coordinate, omega_n, t
+from .symbols import omega_n, t
 
 __all__ = ["CoulombDamped", "HalfCycle", "equivalent_viscous_damping", "MAX_HALF_CYCLES"]
 
@@ -194,12 +194,7 @@ class CoulombDamped:
     coordinate: sp.Expr | None = None
 
     def __post_init__(self) -> None:
-        x = make_coordinate("x") if self.coordinate is None else self.coordinate
-        if not is_coordinate(x):
-            raise SymvibTypeError(
-                "coordinate must be an applied function of t such as symvib.coordinate('x'), "
-                f"got {x!r}"
-            )
+        x = checked_coordinate(self.coordinate)
         object.__setattr__(self, "coordinate", x)
         for name in ("mass", "stiffness", "friction_force"):
             value = sympify_strict(getattr(self, name), what=name)

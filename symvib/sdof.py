@@ -13,6 +13,7 @@ import sympy as sp
 
 from ._sympify import sympify_strict
 from ._validate import constant, real
+from ._validate import coordinate as checked_coordinate
 from .damping import DampingCase, Stability, _case_conditions, _damping_case, _stability
 from .errors import (
     IndeterminateCaseError,
@@ -26,7 +27,6 @@ from .free import _free_response
 from .latex import relation_latex
 from .loads import is_switched
 from .numeric import _model_evaluator
-from .symbols import coordinate as make_coordinate
 from .symbols import g, is_coordinate, omega_n, s, t, zeta
 from .transient import response as transient_response
 
@@ -112,12 +112,7 @@ class SDOF:
     loss_factor: sp.Expr = dataclasses.field(default=sp.Integer(0), kw_only=True)
 
     def __post_init__(self) -> None:
-        x = make_coordinate("x") if self.coordinate is None else self.coordinate
-        if not is_coordinate(x):
-            raise SymvibTypeError(
-                f"coordinate must be an applied function of t such as symvib.coordinate('x'), "
-                f"got {x!r}"
-            )
+        x = checked_coordinate(self.coordinate)
         object.__setattr__(self, "coordinate", x)
         for name, sign in (("mass", "positive"), ("damping", None), ("stiffness", None)):
             object.__setattr__(self, name, _coefficient(getattr(self, name), name, x, sign=sign))
