@@ -127,8 +127,9 @@ __all__ = [
 
 
 def __getattr__(name: str):
-    """Load ``symvib.plots`` and ``symvib.identify`` on first use (matplotlib, scipy)."""
-    if name in ("plots", "identify"):
+    """Load ``symvib.plots``, ``symvib.identify`` (matplotlib, scipy) and ``symvib.exercises``
+    on first use."""
+    if name in ("plots", "identify", "exercises"):
         import importlib
 
         return importlib.import_module(f".{name}", __name__)

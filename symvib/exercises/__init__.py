@@ -1,0 +1,27 @@
+"""Exercises for a class: problem templates with each student's own numbers, graded by symvib.
+
+``template(name)`` gives a :class:`Template`; for a student id it draws the
+student's numbers (:meth:`~Template.parameters`), writes the problem
+(:meth:`~Template.question`), derives the answers with symvib
+(:meth:`~Template.answers`) and checks an answer against them
+(:meth:`~Template.check`, a :class:`~symvib.Verdict`). :mod:`.documents`
+writes the problem sheets and the answer key (LaTeX) and the grading key that
+``symvib grade`` reads.
+
+Examples
+--------
+>>> from symvib import exercises
+>>> tpl = exercises.template("natural_frequency")
+>>> numbers = tpl.parameters("s001")
+>>> sorted(numbers)
+['k', 'm']
+>>> answer = tpl.answers("s001")["omega_n"]
+>>> bool(tpl.check("s001", "omega_n", f"{float(answer):.4g}"))
+True
+"""
+
+from .core import DEFAULT_SEED, MAX_ATTEMPTS, Parameter, Part, Template, number_text
+from .catalog import GRAVITY, TEMPLATES, template, template_names
+
+__all__ = ["template", "template_names", "TEMPLATES", "Template", "Parameter", "Part",
+           "DEFAULT_SEED", "MAX_ATTEMPTS", "GRAVITY", "number_text"]
