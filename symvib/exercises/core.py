@@ -56,7 +56,7 @@ def number_text(value) -> str:
 
 @dataclass(frozen=True)
 class Parameter:
-    """One number of a problem, drawn per student from a range.
+    r"""One number of a problem, drawn per student from a range.
 
     Parameters
     ----------
