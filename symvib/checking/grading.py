@@ -317,6 +317,29 @@ def _question(question, entry) -> tuple:
     return reference, options, shown + (f" ({extra})" if extra else "")
 
 
+def _prepare(question, entry):
+    """``_question`` of an entry, or ``{student: _question}`` for ``{"students": {...}}``."""
+    if not (isinstance(entry, Mapping) and "students" in entry):
+        return _question(question, entry)
+    students = entry["students"]
+    if not isinstance(students, Mapping) or not students or {"reference", "model"} & set(entry):
+        raise SymvibTypeError(f"key[{question!r}]['students'] must map student ids to their "
+                              "own references, in place of 'reference' or 'model'")
+    options = {k: v for k, v in entry.items() if k != "students"}
+    return {str(student): _question(question, {"reference": reference, **options})
+            for student, reference in students.items()}
+
+
+def _reference_of(prepared: dict, student: str, question: str) -> tuple:
+    entry = prepared[question]
+    if not isinstance(entry, dict):
+        return entry
+    if student not in entry:
+        raise SymvibTypeError(f"key[{question!r}] has references per student but none for "
+                              f"student {student!r}; make the key for the whole roster")
+    return entry[student]
+
+
 def _submissions(submissions, questions) -> list:
     if not isinstance(submissions, Mapping):
         raise SymvibTypeError("submissions must map student ids to {question: answer}, got "
@@ -384,7 +407,9 @@ def grade(submissions: Mapping, key: Mapping, *, workers: int | None = None,
         ``{question: reference}``: a reference as :func:`check` takes it (text,
         LaTeX, a SymPy object), or a dict ``{"model": model, "quantity": name}``
         (with optional ``x0``, ``v0``, ``case``, ``assumptions``, ``domain``,
-        ``definitions``, ``ode``, ``tolerance``), or ``{"reference": ..., options}``.
+        ``definitions``, ``ode``, ``tolerance``), or ``{"reference": ..., options}``,
+        or ``{"students": {student: reference}, options}`` when each student has
+        numbers of their own (the key :mod:`symvib.exercises` writes).
     workers : int, optional
         Worker processes, and threads that feed them (``os.cpu_count()`` by default).
     timeout : float
@@ -404,7 +429,8 @@ def grade(submissions: Mapping, key: Mapping, *, workers: int | None = None,
     ------
     SymvibTypeError
         For submissions or a key of the wrong shape, an answer to a question
-        the key does not have, or bad options.
+        the key does not have, bad options, or a key with references per
+        student that has none for a student who submitted.
     ParseError
         For a reference in the key that is not a formula (the answers' own
         errors are recorded in the report instead).
@@ -426,34 +452,34 @@ def grade(submissions: Mapping, key: Mapping, *, workers: int | None = None,
     if not isinstance(key, Mapping) or not key:
         raise SymvibTypeError(f"key must map question ids to references, got {key!r}")
     questions = tuple(str(q) for q in key)
-    prepared = {str(q): _question(q, entry) for q, entry in key.items()}
+    prepared = {str(q): _prepare(q, entry) for q, entry in key.items()}
     jobs = _submissions(submissions, questions)
     done = _previous(previous)
-    shown = {q: prepared[q][2] for q in questions}
-    todo = [job for job in jobs if (*job, shown[job[1]]) not in done]
+    references = {job: _reference_of(prepared, job[0], job[1]) for job in jobs}
+    shown = {job: references[job][2] for job in jobs}
+    todo = [job for job in jobs if (*job, shown[job]) not in done]
     if scheduler is not None:
-        results = _on_dask(scheduler, todo, prepared, timeout)
+        results = _on_dask(scheduler, todo, references, timeout)
     else:
-        results = _on_threads(size, todo, prepared, timeout)
-    graded = {job: replace(result, reference=shown[job[1]]) for job, result in zip(todo, results)}
-    answers = tuple(graded[job] if job in graded else done[(*job, shown[job[1]])]
+        results = _on_threads(size, todo, references, timeout)
+    graded = {job: replace(result, reference=shown[job]) for job, result in zip(todo, results)}
+    answers = tuple(graded[job] if job in graded else done[(*job, shown[job])]
                     for job in jobs)
     return GradeReport(answers, questions, reused=len(jobs) - len(todo))
 
 
-def _on_threads(size: int, todo: list, prepared: dict, timeout: float) -> list:
+def _on_threads(size: int, todo: list, references: dict, timeout: float) -> list:
     if not todo:
         return []
     with sandbox.Pool(size) as pool:
         pool.start()                 # all workers import SymPy at once, before the clock runs
         with ThreadPoolExecutor(max_workers=size, thread_name_prefix="symvib-grade") as threads:
-            futures = [threads.submit(_grade_one, student, question, answer,
-                                      *prepared[question][:2], timeout, pool)
-                       for student, question, answer in todo]
+            futures = [threads.submit(_grade_one, *job, *references[job][:2], timeout, pool)
+                       for job in todo]
             return [future.result() for future in futures]
 
 
-def _on_dask(scheduler, todo: list, prepared: dict, timeout: float) -> list:
+def _on_dask(scheduler, todo: list, references: dict, timeout: float) -> list:
     if not isinstance(scheduler, str) and not callable(getattr(scheduler, "submit", None)):
         raise SymvibTypeError("scheduler must be a dask scheduler address like "
                               f"'tcp://host:8786' or a dask Client, got {scheduler!r}")
@@ -469,9 +495,8 @@ def _on_dask(scheduler, todo: list, prepared: dict, timeout: float) -> list:
                                   f"'tcp://host:8786' or a dask Client, got {scheduler!r}")
         client = Client(scheduler)
     try:
-        futures = [client.submit(_grade_one, student, question, answer,
-                                 *prepared[question][:2], timeout, pure=False)
-                   for student, question, answer in todo]
+        futures = [client.submit(_grade_one, *job, *references[job][:2], timeout, pure=False)
+                   for job in todo]
         return client.gather(futures)
     finally:
         if client is not scheduler:
