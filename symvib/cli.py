@@ -33,6 +33,7 @@ if sys.version_info >= (3, 11):
 else:                                   # pragma: no cover
     import tomli as tomllib
 
+from . import exercises
 from .checking import QUANTITIES, check, check_steps, grade
 from .checking.candidate import read_text
 from .errors import SymvibError, SymvibTypeError
@@ -432,7 +433,9 @@ def _add_grade(commands) -> None:
                     "parallel. KEY.toml has a table per question: [questions.q1] with "
                     "reference = \"sqrt(k/m)\", or model = \"damped\" (a shipped example or "
                     "a model file) and quantity = \"natural_frequency\". SUBMISSIONS.csv has "
-                    "a 'student' column and a column per question.")
+                    "a 'student' column and a column per question. A question may instead give each "
+                    "student's own reference in a [questions.q1.students] table (the key "
+                    "'symvib exercises key' writes).")
     g.add_argument("key", metavar="KEY.toml", help="the questions and their references")
     g.add_argument("submissions", metavar="SUBMISSIONS.csv",
                    help="one row per student: a 'student' column, a column per question")
@@ -467,6 +470,9 @@ def _read_key(path: str) -> dict:
     key = {}
     for question, entry in questions.items():
         where = f"{path}: [questions.{question}]"
+        if isinstance(entry, dict) and "students" in entry:
+            key[question] = _per_student(where, entry)
+            continue
         if not isinstance(entry, dict) or set(entry) - set(_KEY_OPTIONS) \
                 or ("reference" in entry) == ("model" in entry):
             raise SymvibTypeError(f"{where} must give reference = \"...\" or model = with "
@@ -485,6 +491,18 @@ def _read_key(path: str) -> dict:
                 raise type(error)(f"{where}: {error}") from None
         key[question] = entry
     return key
+
+
+def _per_student(where: str, entry: dict) -> dict:
+    """A [questions.<id>] entry with a .students table: each student's own reference."""
+    students = entry["students"]
+    if not isinstance(students, dict) or not students or set(entry) - {"students", "tolerance"}:
+        raise SymvibTypeError(f"{where}: a [...students] table maps student ids to their "
+                              "references; beside it only tolerance = is allowed")
+    values = [*students.values(), *(v for k, v in entry.items() if k != "students")]
+    if not all(isinstance(v, (str, int, float)) and not isinstance(v, bool) for v in values):
+        raise SymvibTypeError(f"{where}: every reference and option must be text or a number")
+    return dict(entry)
 
 
 def _read_submissions(path: str) -> dict:
@@ -557,10 +575,76 @@ def _plot(args) -> int:
     return 0
 
 
+# --------------------------------------------------------------------------- exercises
+
+def _add_exercises(commands) -> None:
+    e = commands.add_parser(
+        "exercises", help="problem sheets with each student's numbers, their answer key and "
+                          "grading key",
+        description="Randomized exercises: every student gets their own numbers (drawn from "
+                    "the course seed and the student id), the answers are derived by symvib. "
+                    "'list' shows the templates; 'sheet' writes problem sheets, 'answers' the "
+                    "teacher's answer key, 'key' the KEY.toml that 'symvib grade' reads.")
+    actions = e.add_subparsers(dest="action", required=True, metavar="ACTION")
+    actions.add_parser("list", help="the templates, their lessons and answer ids")
+    for action, what in (("sheet", "the students' problem sheets (text, LaTeX or PDF)"),
+                         ("answers", "the answer key of the class (LaTeX or PDF)"),
+                         ("key", "the grading key, KEY.toml for 'symvib grade'")):
+        a = actions.add_parser(action, help=what)
+        who = a.add_mutually_exclusive_group(required=True)
+        who.add_argument("--student", action="append", metavar="ID", help="a student id; "
+                         "repeat for several")
+        who.add_argument("--roster", metavar="ROSTER.csv", help="the class: a 'student' "
+                         "column (and optionally 'name')")
+        a.add_argument("--template", action="append", metavar="NAME",
+                       help="a template (repeat for several; default: all, in lesson order)")
+        a.add_argument("--seed", default=None, metavar="TEXT",
+                       help="the course seed (default 'symvib'); the same for sheet and key")
+        a.add_argument("-o", "--output", metavar="FILE", help="the file to write (.pdf compiles "
+                       "with pdflatex, .tex keeps the LaTeX; default: standard output)")
+        if action == "sheet":
+            a.add_argument("--format", choices=("text", "latex"), default=None,
+                           help="on standard output: text (default) or latex")
+    e.set_defaults(run=_exercises)
+
+
+def _exercises(args) -> int:
+    if args.action == "list":
+        for tpl in exercises.TEMPLATES.values():
+            print(f"{tpl.name}: {tpl.title} ({tpl.lesson}); answers "
+                  + ", ".join(f"{tpl.name}.{part.name}" for part in tpl.parts))
+        return 0
+    students = exercises.read_roster(args.roster) if args.roster else args.student
+    options = {"seed": exercises.DEFAULT_SEED if args.seed is None else args.seed}
+    templates = args.template
+    if args.action == "key":
+        _write(exercises.grading_key_toml(students, templates, **options).rstrip("\n"),
+               args.output)
+        return 0
+    suffix = Path(args.output).suffix.lower() if args.output else ""
+    as_text = args.action == "sheet" and suffix not in (".tex", ".pdf") \
+        and (args.format or "text") == "text"
+    if as_text:
+        roster = exercises.roster_ids(students)
+        text = "\n\n\f".join(exercises.sheet_text(student, templates, **options)
+                               for student in roster)
+        _write(text, args.output)
+        return 0
+    make = exercises.sheet_latex if args.action == "sheet" else exercises.answer_key_latex
+    source = make(students, templates, **options)
+    if suffix != ".pdf":
+        _write(source.rstrip("\n"), args.output)
+        return 0
+    _compile(_pdflatex(), source, Path(args.output))
+    print(f"wrote {args.output}")
+    return 0
+
+
 # --------------------------------------------------------------------------- main
 
 #: The subcommands, each a function that adds its subparser (and its ``run``).
-COMMANDS: list[Callable] = [_add_derive, _add_models, _add_check, _add_plot, _add_grade]
+COMMANDS: list[Callable] = [_add_derive, _add_models, _add_check, _add_plot, _add_grade,
+                            _add_exercises]
 
 
 def _parser() -> argparse.ArgumentParser:

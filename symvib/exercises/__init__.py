@@ -22,6 +22,12 @@ True
 
 from .core import DEFAULT_SEED, MAX_ATTEMPTS, Parameter, Part, Template, number_text
 from .catalog import GRAVITY, TEMPLATES, template, template_names
+from .documents import (
+    answer_key_latex, approximate, grading_key, grading_key_toml, question_ids, read_roster,
+    roster_ids, sheet_latex, sheet_text,
+)
 
 __all__ = ["template", "template_names", "TEMPLATES", "Template", "Parameter", "Part",
-           "DEFAULT_SEED", "MAX_ATTEMPTS", "GRAVITY", "number_text"]
+           "DEFAULT_SEED", "MAX_ATTEMPTS", "GRAVITY", "number_text",
+           "sheet_latex", "sheet_text", "answer_key_latex", "grading_key", "grading_key_toml",
+           "read_roster", "roster_ids", "question_ids", "approximate"]

@@ -32,6 +32,7 @@ __all__ = ["TEMPLATES", "template", "template_names", "GRAVITY"]
 #: g in m/s², as the problems state it.
 GRAVITY = sp.Rational("9.81")
 _MM = sp.Rational(1, 1000)
+_G = ("g = 9.81 m/s²", r"g = 9.81\,\mathrm{m/s^{2}}")
 _KN = 1000
 _R = sp.Symbol("r", positive=True)
 
@@ -64,7 +65,8 @@ def _solve_harmonic(v: dict) -> dict:
 
 HARMONIC = Template(
     "harmonic_motion", "Harmonic motion", "lesson 1: harmonic motion",
-    "A point vibrates harmonically, x = A sin(ωt), with amplitude {A} at frequency {f}.",
+    ("A point vibrates harmonically, ", ("x = A sin(ωt)", r"x = A \sin \omega t"),
+     ", with amplitude {A} at frequency {f}."),
     (Parameter("A", "the amplitude", 1, 50, "mm", scale=_MM),
      Parameter("f", "the frequency", "0.5", 50, "Hz", log=True)),
     (Part("tau", "the period", "s"), Part("v_max", "the largest velocity", "m/s"),
@@ -97,8 +99,8 @@ def _solve_deflection(v: dict) -> dict:
 DEFLECTION = Template(
     "static_deflection", "Natural frequency from the static deflection",
     "lesson 2: undamped free vibration",
-    "A machine set on its springs compresses them by {delta} under its own weight. "
-    "Take g = 9.81 m/s².",
+    ("A machine set on its springs compresses them by {delta} under its own weight. Take ",
+     _G, "."),
     (Parameter("delta", "the static deflection", "0.5", 40, "mm", scale=_MM, log=True),),
     (Part("f_n", "the natural frequency", "Hz"),
      Part("omega_n", "the natural frequency", "rad/s")),
@@ -177,8 +179,9 @@ def _solve_forced(v: dict) -> dict:
 
 FORCED = Template(
     "forced_response", "Forced response and resonance", "lesson 4: harmonic forcing",
-    "A mass {m} on a spring of stiffness {k}, with damping ratio {zeta}, is driven by the "
-    "force F_0 sin(ωt) with {F_0} and {omega}. The steady state is x = X sin(ωt − φ).",
+    ("A mass {m} on a spring of stiffness {k}, with damping ratio {zeta}, is driven by the "
+     "force ", ("F₀ sin(ωt)", r"F_0 \sin \omega t"), " with {F_0} and {omega}. The steady "
+     "state is ", ("x = X sin(ωt − φ)", r"x = X \sin(\omega t - \phi)"), "."),
     (_mass(), _stiffness(), _zeta(), Parameter("F_0", "the force amplitude", 10, 500, "N"),
      Parameter("omega", "the forcing frequency", 5, 300, "rad/s", log=True)),
     (Part("X", "the steady-state amplitude", "mm", _MM), Part("phi", "the phase lag", "rad"),
@@ -238,12 +241,13 @@ def _solve_base(v: dict) -> dict:
 
 BASE = Template(
     "base_excitation", "Base excitation and transmissibility", "lesson 6: base excitation",
-    "An instrument of mass {m} sits on a mount of stiffness {k} and damping ratio {zeta}. "
-    "The floor moves as y = Y sin(ωt) with {Y} and {omega}.",
+    ("An instrument of mass {m} sits on a mount of stiffness {k} and damping ratio {zeta}. "
+     "The floor moves as ", ("y = Y sin(ωt)", r"y = Y \sin \omega t"), " with {Y} and "
+     "{omega}."),
     (_mass(), _stiffness(), _zeta("0.02", "0.3"),
      Parameter("Y", "the base amplitude", "0.5", 10, "mm", scale=_MM),
      Parameter("omega", "the base frequency", 5, 300, "rad/s", log=True)),
-    (Part("T_R", "the displacement transmissibility {} = X/Y"),
+    (Part("T_R", "the displacement transmissibility {}, the amplitude ratio X/Y"),
      Part("X", "the amplitude of the instrument", "mm", _MM)),
     _solve_base, _away_from_resonance)
 
@@ -261,8 +265,8 @@ def _solve_pendulum(v: dict) -> dict:
 
 PENDULUM = Template(
     "pendulum", "Simple pendulum", "lesson 7: the pendulum and the energy method",
-    "A small bob hangs on a light string of length {l} and swings through small angles. "
-    "Take g = 9.81 m/s².",
+    ("A small bob hangs on a light string of length {l} and swings through small angles. "
+     "Take ", _G, "."),
     (Parameter("l", "the length", "0.2", "2.5", "m", log=True),),
     (Part("omega_n", "the natural frequency", "rad/s"), Part("tau_n", "the period", "s")),
     _solve_pendulum)
@@ -304,12 +308,12 @@ def _clear_count(v: dict) -> bool:
 
 COULOMB = Template(
     "coulomb_friction", "Dry friction", "lesson 9: Coulomb damping",
-    "A block of mass {m} on a spring of stiffness {k} slides on a floor with coefficient of "
-    "friction {mu}. It is pulled to {x_0} from the unstretched position and let go from "
-    "rest. Take g = 9.81 m/s².",
+    ("A block of mass {m} on a spring of stiffness {k} slides on a floor with coefficient "
+     "of friction {mu}. It is pulled to {x_0} from the unstretched position and let go "
+     "from rest. Take ", _G, "."),
     (_mass(), _stiffness(0.5, 10), Parameter("mu", "the coefficient of friction", "0.05", "0.4"),
      Parameter("x_0", "the initial displacement", 10, 100, "mm", scale=_MM)),
-    (Part("decay", "the loss of amplitude per cycle", "mm", _MM, symbol=""),
+    (Part("decay", "the loss of amplitude per cycle", "mm", _MM, symbol="Delta"),
      Part("n", "the number {} of half cycles before it stops"),
      Part("x_rest", "the position {} where it stops (positive on the side of x₀)", "mm", _MM,
           symbol="x_r"),

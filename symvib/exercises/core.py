@@ -230,9 +230,11 @@ class Template:
         The id (``"natural_frequency"``); answers are graded as ``name.part``.
     title, lesson : str
         The heading, and the lesson of the course it exercises.
-    statement : str
+    statement : str or tuple
         The problem's text: ``{m}`` prints a parameter (``m = 4.2 kg``),
-        ``{$omega_n}`` a symbol (ωₙ); Greek letters are allowed.
+        ``{$omega_n}`` a symbol (ωₙ); Greek letters are allowed. A tuple
+        joins such strings and ``(text, LaTeX math)`` pairs, as
+        :class:`symvib.latex.Prose` does (``("x = A sin(ωt)", r"x = A\\sin\\omega t")``).
     givens : tuple of Parameter
         The numbers drawn per student (:meth:`parameters` gives their values).
     parts : tuple of Part
@@ -249,7 +251,7 @@ class Template:
     name: str
     title: str
     lesson: str
-    statement: str
+    statement: str | tuple
     givens: tuple
     parts: tuple
     solve: Callable = field(repr=False)
@@ -258,7 +260,8 @@ class Template:
 
     def __post_init__(self) -> None:
         names = [p.name for p in self.givens]
-        for placeholder in _PLACEHOLDER.finditer(self.statement):
+        text = "".join(p for p in self._pieces() if isinstance(p, str))
+        for placeholder in _PLACEHOLDER.finditer(text):
             if not placeholder.group(1) and placeholder.group(2) not in names:
                 raise SymvibTypeError(f"template {self.name!r}: the statement names "
                                       f"{placeholder.group(2)!r}, not a parameter")
@@ -335,6 +338,9 @@ class Template:
 
     # --- the text ----------------------------------------------------------
 
+    def _pieces(self) -> tuple:
+        return (self.statement,) if isinstance(self.statement, str) else tuple(self.statement)
+
     def _statement(self, values: Mapping, latex: bool) -> str:
         by_name = {p.name: p for p in self.givens}
 
@@ -346,13 +352,19 @@ class Template:
             value = values[parameter.name]
             return parameter.latex(value) if latex else parameter.text(value)
 
-        if not latex:
-            return _PLACEHOLDER.sub(fill, self.statement)
-        pieces, last = [], 0
-        for match in _PLACEHOLDER.finditer(self.statement):
-            pieces += [text_latex(self.statement[last:match.start()]), fill(match)]
-            last = match.end()
-        return "".join(pieces + [text_latex(self.statement[last:])])
+        pieces = []
+        for piece in self._pieces():
+            if not isinstance(piece, str):              # (text, LaTeX math) by hand
+                pieces.append(f"${piece[1]}$" if latex else piece[0])
+            elif not latex:
+                pieces.append(_PLACEHOLDER.sub(fill, piece))
+            else:
+                last = 0
+                for match in _PLACEHOLDER.finditer(piece):
+                    pieces += [text_latex(piece[last:match.start()]), fill(match)]
+                    last = match.end()
+                pieces.append(text_latex(piece[last:]))
+        return "".join(pieces)
 
     def question(self, student_id, *, seed: str = DEFAULT_SEED, format: str = "text") -> str:
         """The problem for the student: statement and parts, as plain text or LaTeX.
