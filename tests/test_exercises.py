@@ -277,6 +277,15 @@ def test_the_question_prints_numbers_units_and_answer_ids():
     assert r"\texttt{natural\_frequency.omega\_n}" in latex
 
 
+def test_markdown_for_a_notebook_cell():
+    markdown = template("harmonic_motion").question("s001", format="markdown")
+    v = template("harmonic_motion").parameters("s001")
+    assert markdown.startswith("**Harmonic motion**")
+    assert rf"$A = {exercises.number_text(v['A'])}\,\mathrm{{mm}}$" in markdown
+    assert r"- (b) the largest velocity $v_{\mathrm{max}}$, in $\mathrm{m/s}$ (answer " \
+           "`harmonic_motion.v_max`)" in markdown
+
+
 def test_statement_math_is_set_as_math():
     latex = template("forced_response").question("s001", format="latex")
     assert r"$x = X \sin(\omega t - \phi)$" in latex and "F_0 sin" not in latex
@@ -340,8 +349,8 @@ def test_the_seed_must_be_text():
         template("pendulum").parameters("s001", seed=3)
 
 
-def test_question_format_is_text_or_latex():
-    with pytest.raises(SymvibTypeError, match="format must be 'text' or 'latex'"):
+def test_question_format_is_text_latex_or_markdown():
+    with pytest.raises(SymvibTypeError, match="format must be one of 'text', 'latex', 'markdown'"):
         template("pendulum").question("s001", format="html")
 
 

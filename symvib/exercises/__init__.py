@@ -20,7 +20,9 @@ Examples
 True
 """
 
-from .core import DEFAULT_SEED, MAX_ATTEMPTS, Parameter, Part, Template, number_text
+from .core import (
+    DEFAULT_SEED, FORMATS, MAX_ATTEMPTS, Parameter, Part, Template, number_text, symbol_latex,
+)
 from .catalog import GRAVITY, TEMPLATES, template, template_names
 from .documents import (
     answer_key_latex, approximate, grading_key, grading_key_toml, question_ids, read_roster,
@@ -29,5 +31,6 @@ from .documents import (
 
 __all__ = ["template", "template_names", "TEMPLATES", "Template", "Parameter", "Part",
            "DEFAULT_SEED", "MAX_ATTEMPTS", "GRAVITY", "number_text",
+           "symbol_latex", "FORMATS",
            "sheet_latex", "sheet_text", "answer_key_latex", "grading_key", "grading_key_toml",
            "read_roster", "roster_ids", "question_ids", "approximate"]

@@ -315,7 +315,7 @@ COULOMB = Template(
      Parameter("x_0", "the initial displacement", 10, 100, "mm", scale=_MM)),
     (Part("decay", "the loss of amplitude per cycle", "mm", _MM, symbol="Delta"),
      Part("n", "the number {} of half cycles before it stops"),
-     Part("x_rest", "the position {} where it stops (positive on the side of x₀)", "mm", _MM,
+     Part("x_rest", "the position {} where it stops (positive on the starting side)", "mm", _MM,
           symbol="x_r"),
      Part("t_stop", "the time {} at which it stops", "s", symbol="t_s")),
     _solve_coulomb, _clear_count)

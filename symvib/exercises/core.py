@@ -24,7 +24,11 @@ from ..checking import Verdict, check
 from ..errors import SymvibTypeError, VerificationError
 from ..latex import inline_text, text_latex, unit_latex, unit_text
 
-__all__ = ["Parameter", "Part", "Template", "DEFAULT_SEED", "MAX_ATTEMPTS", "number_text"]
+__all__ = ["Parameter", "Part", "Template", "DEFAULT_SEED", "MAX_ATTEMPTS", "number_text",
+           "symbol_latex", "FORMATS"]
+
+#: The formats of :meth:`Template.question`.
+FORMATS = ("text", "latex", "markdown")
 
 #: The course seed used when none is given: give your course its own (``seed="ME370-2027"``).
 DEFAULT_SEED = "symvib"
@@ -32,6 +36,19 @@ DEFAULT_SEED = "symvib"
 MAX_ATTEMPTS = 500
 
 _PLACEHOLDER = re.compile(r"\{(\$?)(\w+)\}")
+_WORD_SUBSCRIPT = re.compile(r"_\{([A-Za-z]{2,})\}")
+
+
+def symbol_latex(symbol: sp.Symbol) -> str:
+    r"""A symbol as LaTeX, a subscript that is a word set upright: ``v_{\mathrm{max}}``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> symbol_latex(sp.Symbol("v_max")), symbol_latex(sp.Symbol("omega_n"))
+    ('v_{\\mathrm{max}}', '\\omega_{n}')
+    """
+    return _WORD_SUBSCRIPT.sub(r"_{\\mathrm{\1}}", sp.latex(symbol))
 
 
 def _decimal(value) -> Decimal:
@@ -136,7 +153,7 @@ class Parameter:
     def latex(self, value) -> str:
         """``$m = 4.2\\,\\mathrm{kg}$`` in LaTeX."""
         unit = f"\\,{unit_latex(self.unit)}" if self.unit else ""
-        return f"${sp.latex(self.symbol)} = {number_text(value)}{unit}$"
+        return f"${symbol_latex(self.symbol)} = {number_text(value)}{unit}$"
 
 
 @dataclass(frozen=True)
@@ -195,7 +212,7 @@ class Part:
     def latex(self) -> str:
         """``the natural frequency $\\omega_{n}$, in $\\mathrm{rad/s}$``."""
         symbol = self._symbol()
-        shown = f"${sp.latex(symbol)}$" if symbol is not None else ""
+        shown = f"${symbol_latex(symbol)}$" if symbol is not None else ""
         unit = f", in ${unit_latex(self.unit)}$" if self.unit else ""
         return self._with_symbol(text_latex(self.description).replace(r"\{\}", "{}"),
                                  shown) + unit
@@ -347,7 +364,7 @@ class Template:
         def fill(match):
             if match.group(1):
                 symbol = sp.Symbol(match.group(2))
-                return f"${sp.latex(symbol)}$" if latex else inline_text(symbol)
+                return f"${symbol_latex(symbol)}$" if latex else inline_text(symbol)
             parameter = by_name[match.group(2)]
             value = values[parameter.name]
             return parameter.latex(value) if latex else parameter.text(value)
@@ -367,23 +384,31 @@ class Template:
         return "".join(pieces)
 
     def question(self, student_id, *, seed: str = DEFAULT_SEED, format: str = "text") -> str:
-        """The problem for the student: statement and parts, as plain text or LaTeX.
+        """The problem for the student: statement and parts, as text, LaTeX or Markdown.
 
         Each part names the id its answer is graded under (``natural_frequency.omega_n``).
+        Markdown (with ``$...$`` math) is for a notebook's cell.
 
         Raises
         ------
         SymvibTypeError
-            If ``format`` is not ``"text"`` or ``"latex"``.
+            If ``format`` is not one of :data:`FORMATS`.
         """
-        if format not in ("text", "latex"):
-            raise SymvibTypeError(f"format must be 'text' or 'latex', got {format!r}")
-        latex = format == "latex"
-        statement = self._statement(self.parameters(student_id, seed=seed), latex)
-        if not latex:
+        if format not in FORMATS:
+            raise SymvibTypeError(f"format must be one of {', '.join(map(repr, FORMATS))}, "
+                                  f"got {format!r}")
+        values = self.parameters(student_id, seed=seed)
+        statement = self._statement(values, format != "text")
+        letters = [chr(97 + i) for i in range(len(self.parts))]
+        if format == "text":
             lines = [f"{self.title} ({self.lesson})", statement, "Find:"]
-            lines += [f"  ({chr(97 + i)}) {part.text()}   [answer {self.name}.{part.name}]"
-                      for i, part in enumerate(self.parts)]
+            lines += [f"  ({letter}) {part.text()}   [answer {self.name}.{part.name}]"
+                      for letter, part in zip(letters, self.parts)]
+            return "\n".join(lines)
+        if format == "markdown":
+            lines = [f"**{self.title}** ({self.lesson})", "", statement, "", "Find", ""]
+            lines += [f"- ({letter}) {part.latex()} (answer `{self.name}.{part.name}`)"
+                      for letter, part in zip(letters, self.parts)]
             return "\n".join(lines)
         items = [f"  \\item {part.latex()} \\hfill\\texttt{{{text_latex(self.name)}."
                  f"{text_latex(part.name)}}}" for part in self.parts]

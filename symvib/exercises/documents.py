@@ -21,7 +21,7 @@ import sympy as sp
 from ..errors import SymvibTypeError
 from ..latex import text_latex, unit_latex, unit_text
 from .catalog import TEMPLATES, template
-from .core import DEFAULT_SEED, Template, _student
+from .core import DEFAULT_SEED, Template, _student, symbol_latex
 
 __all__ = ["sheet_latex", "sheet_text", "answer_key_latex", "grading_key", "grading_key_toml",
            "read_roster", "roster_ids", "question_ids", "approximate"]
@@ -214,7 +214,7 @@ def _answer_latex(part, value) -> str:
     exact = sp.latex(value)
     unit = f"\\,{unit_latex(part.unit)}" if part.unit else ""
     approx = str(value) if value.is_Integer else _approximate_latex(value)
-    shown = f"{sp.latex(symbol)} = "
+    shown = f"{symbol_latex(symbol)} = "
     if not value.is_Integer and len(exact) <= 60:
         shown += f"{exact} \\approx "
     return f"${shown}{approx}{unit}$"
