@@ -10,6 +10,7 @@ resonance (|r - 1| < 0.1) or at an ambiguous count are refused and made again.
 from __future__ import annotations
 
 import functools
+import math
 
 import sympy as sp
 
@@ -50,7 +51,8 @@ def _zeta(low="0.02", high="0.5"):
 
 
 def _away_from_resonance(v: dict, mass: str = "m", low=0.3, high=3.0) -> bool:
-    r = float(v["omega"] / SDOF(v[mass], 0, v["k"]).natural_frequency)
+    """0.3 <= r <= 3 and |r - 1| >= 0.1 (a filter on the draw: floats are enough here)."""
+    r = float(v["omega"]) / math.sqrt(float(v["k"] / v[mass]))
     return low <= r <= high and abs(r - 1) >= 0.1
 
 
@@ -116,7 +118,7 @@ def _solve_damped(v: dict) -> dict:
 
 
 def _moderately_damped(v: dict) -> bool:
-    return 0.02 <= float(SDOF(v["m"], v["c"], v["k"]).damping_ratio) <= 0.5
+    return 0.02 <= float(v["c"]) / (2 * math.sqrt(float(v["k"] * v["m"]))) <= 0.5
 
 
 DAMPED = Template(
@@ -157,7 +159,7 @@ DECREMENT = Template(
 # --------------------------------------------------------------------------- lesson 4
 
 #: The symbols of the derivations made once and evaluated at each student's numbers.
-_m, _c, _k, _F0, _w, _Y, _me = sp.symbols("m c k F_0 omega Y m_e", positive=True)
+_m, _c, _k, _F0, _w, _Y, _me, _l = sp.symbols("m c k F_0 omega Y m_e l", positive=True)
 
 
 @functools.cache
@@ -172,9 +174,9 @@ def _solve_forced(v: dict) -> dict:
     k, m = v["k"], v["m"]
     values = {_m: m, _k: k, _c: 2 * v["zeta"] * sp.sqrt(k * m), _F0: v["F_0"]}
     omega_n = SDOF(m, 0, k).natural_frequency
-    return {"X": amplitude.subs({**values, _w: v["omega"]}),
-            "phi": phase.subs({**values, _w: v["omega"]}),
-            "X_res": amplitude.subs({**values, _w: omega_n})}
+    return {"X": amplitude.xreplace({**values, _w: v["omega"]}),
+            "phi": phase.xreplace({**values, _w: v["omega"]}),
+            "X_res": amplitude.xreplace({**values, _w: omega_n})}
 
 
 FORCED = Template(
@@ -195,15 +197,19 @@ def _unbalance_steady_state() -> sp.Expr:
     return SDOF(_m, _c, _k, forcing=_me * _w ** 2 * sp.sin(_w * t)).steady_state().amplitude
 
 
+@functools.cache
+def _high_speed_ratio() -> sp.Expr:
+    """MX/(m0 e) = r²/sqrt((1 - r²)² + (2ζr)²) -> 1 as r -> ∞ (Eq. 35)."""
+    return sp.limit(unbalance_ratio(_R, zeta_symbol), _R, sp.oo)
+
+
 def _solve_unbalance(v: dict) -> dict:
     omega = 2 * sp.pi * v["N"] / 60
     imbalance = v["m_0"] * v["e"]
     values = {_m: v["M"], _k: v["k"], _c: 2 * v["zeta"] * sp.sqrt(v["k"] * v["M"]),
               _me: imbalance, _w: omega}
-    # MX/(m0 e) = r²/sqrt((1 - r²)² + (2ζr)²) -> 1 as r -> ∞ (Eq. 35)
-    high_speed = sp.limit(unbalance_ratio(_R, zeta_symbol), _R, sp.oo)
-    return {"X": _unbalance_steady_state().subs(values),
-            "X_inf": imbalance / v["M"] * high_speed}
+    return {"X": _unbalance_steady_state().xreplace(values),
+            "X_inf": imbalance / v["M"] * _high_speed_ratio()}
 
 
 def _unbalance_admissible(v: dict) -> bool:
@@ -235,7 +241,7 @@ def _base_amplitude() -> sp.Expr:
 def _solve_base(v: dict) -> dict:
     values = {_m: v["m"], _k: v["k"], _c: 2 * v["zeta"] * sp.sqrt(v["k"] * v["m"]),
               _Y: v["Y"], _w: v["omega"]}
-    amplitude = _base_amplitude().subs(values)
+    amplitude = _base_amplitude().xreplace(values)
     return {"T_R": amplitude / v["Y"], "X": amplitude}
 
 
@@ -254,13 +260,20 @@ BASE = Template(
 
 # --------------------------------------------------------------------------- lesson 7
 
-def _solve_pendulum(v: dict) -> dict:
+@functools.cache
+def _pendulum() -> SDOF:
+    """The linearized pendulum of length l, from its energies (Lagrange), derived once."""
     theta = coordinate("theta", angular=True)
     m = sp.Symbol("m", positive=True)         # the bob's mass: it cancels
-    model = EnergyModel(m * v["l"] ** 2 * theta.diff(t) ** 2 / 2,
-                        m * GRAVITY * v["l"] * (1 - sp.cos(theta)), theta)
-    linear = model.linearized(about=0).sdof()
-    return {"omega_n": linear.natural_frequency, "tau_n": linear.period}
+    model = EnergyModel(m * _l ** 2 * theta.diff(t) ** 2 / 2,
+                        m * GRAVITY * _l * (1 - sp.cos(theta)), theta)
+    return model.linearized(about=0).sdof()
+
+
+def _solve_pendulum(v: dict) -> dict:
+    linear = _pendulum()
+    return {"omega_n": linear.natural_frequency.xreplace({_l: v["l"]}),
+            "tau_n": linear.period.xreplace({_l: v["l"]})}
 
 
 PENDULUM = Template(
