@@ -22,119 +22,135 @@ if sys.version_info >= (3, 11):
 else:                                   # pragma: no cover
     import tomli as tomllib
 
-G = 9.81
+G = sp.Rational("9.81")
 STUDENTS = [f"s{i:03d}" for i in range(1, 9)] + ["anna.k", "42"]
-REL = 1e-12
+pi, sqrt = sp.pi, sp.sqrt
 
 
 def si(tpl, student, seed=exercises.DEFAULT_SEED):
-    return {k: float(v) for k, v in tpl.parameters_si(student, seed=seed).items()}
+    """The drawn numbers in SI units, exact."""
+    return tpl.parameters_si(student, seed=seed)
 
 
-def approx_all(got: dict, expected: dict, rel=REL):
+def floats(tpl, student):
+    return {k: float(v) for k, v in si(tpl, student).items()}
+
+
+def same(got: dict, expected: dict):
+    """Equal to 45 of 60 digits: the hand formula and symvib's derivation agree exactly."""
     assert set(got) == set(expected)
     for name, value in expected.items():
-        assert float(got[name]) == pytest.approx(value, rel=rel), name
+        difference = sp.N(got[name] - value, 60)
+        assert abs(difference) <= sp.Float("1e-45") * abs(sp.N(value, 60)), (name, got[name],
+                                                                               value)
 
 
 def ratio(v, mass="m", omega=None):
-    return (v["omega"] if omega is None else omega) / math.sqrt(v["k"] / v[mass])
+    return (v["omega"] if omega is None else omega) / sqrt(v["k"] / v[mass])
 
 
 # --------------------------------------------------------------------------- the answers, by hand
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_harmonic_motion_by_hand(student):
+    """Eq. 1: x = A sin ωt, ẋ_max = A ω, ẍ_max = A ω², τ = 1/f."""
     tpl = template("harmonic_motion")
     v = si(tpl, student)
-    w = 2 * math.pi * v["f"]
-    approx_all(tpl.answers(student), {"tau": 1 / v["f"], "v_max": v["A"] * w,
-                                      "a_max": v["A"] * w ** 2})
+    w = 2 * pi * v["f"]
+    same(tpl.answers(student), {"tau": 1 / v["f"], "v_max": v["A"] * w,
+                                "a_max": v["A"] * w ** 2})
 
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_natural_frequency_by_hand(student):
+    """Eq. 7: ωn = sqrt(k/m)."""
     tpl = template("natural_frequency")
     v = si(tpl, student)
-    wn = math.sqrt(v["k"] / v["m"])
-    approx_all(tpl.answers(student), {"omega_n": wn, "f_n": wn / (2 * math.pi),
-                                      "tau_n": 2 * math.pi / wn})
+    wn = sqrt(v["k"] / v["m"])
+    same(tpl.answers(student), {"omega_n": wn, "f_n": wn / (2 * pi), "tau_n": 2 * pi / wn})
 
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_static_deflection_by_hand(student):
+    """Eq. 13: fn = sqrt(g/Δ)/(2π)."""
     tpl = template("static_deflection")
     v = si(tpl, student)
-    wn = math.sqrt(G / v["delta"])
-    approx_all(tpl.answers(student), {"f_n": wn / (2 * math.pi), "omega_n": wn})
+    wn = sqrt(G / v["delta"])
+    same(tpl.answers(student), {"f_n": wn / (2 * pi), "omega_n": wn})
 
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_damped_free_vibration_by_hand(student):
+    """c_c = 2 sqrt(km), ζ = c/c_c, ωd = ωn sqrt(1 - ζ²) (Eqs. 23-26)."""
     tpl = template("damped_free_vibration")
     v = si(tpl, student)
-    cc = 2 * math.sqrt(v["k"] * v["m"])
+    cc = 2 * sqrt(v["k"] * v["m"])
     z = v["c"] / cc
-    wd = math.sqrt(v["k"] / v["m"]) * math.sqrt(1 - z * z)
+    wd = sqrt(v["k"] / v["m"]) * sqrt(1 - z ** 2)
     assert 0.02 <= z <= 0.5
-    approx_all(tpl.answers(student), {"c_c": cc, "zeta": z, "omega_d": wd,
-                                      "tau_d": 2 * math.pi / wd})
+    same(tpl.answers(student), {"c_c": cc, "zeta": z, "omega_d": wd, "tau_d": 2 * pi / wd})
 
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_logarithmic_decrement_by_hand(student):
+    """δ = ln(x1/x_{n+1})/n, ζ = δ/sqrt(4π² + δ²), c = ζ c_c."""
     tpl = template("logarithmic_decrement")
     v = si(tpl, student)
-    delta = math.log(v["x_1"] / v["x_n"]) / v["n"]
-    z = delta / math.sqrt(4 * math.pi ** 2 + delta ** 2)
+    delta = sp.log(v["x_1"] / v["x_n"]) / v["n"]
+    z = delta / sqrt(4 * pi ** 2 + delta ** 2)
     assert v["x_n"] < v["x_1"]
-    approx_all(tpl.answers(student), {"delta": delta, "zeta": z,
-                                      "c": 2 * z * math.sqrt(v["k"] * v["m"])})
+    same(tpl.answers(student), {"delta": delta, "zeta": z,
+                                "c": 2 * z * sqrt(v["k"] * v["m"])})
 
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_forced_response_by_hand(student):
+    """Eqs. 31-32: X = (F0/k)/sqrt((1 - r²)² + (2ζr)²), φ = atan2(2ζr, 1 - r²); at r = 1, F0/(2ζk)."""
     tpl = template("forced_response")
     v = si(tpl, student)
     r, z, static = ratio(v), v["zeta"], v["F_0"] / v["k"]
-    X = static / math.sqrt((1 - r * r) ** 2 + (2 * z * r) ** 2)
-    approx_all(tpl.answers(student), {"X": 1000 * X, "phi": math.atan2(2 * z * r, 1 - r * r),
-                                      "X_res": 1000 * static / (2 * z)})
+    X = static / sqrt((1 - r ** 2) ** 2 + (2 * z * r) ** 2)
+    same(tpl.answers(student), {"X": 1000 * X, "phi": sp.atan2(2 * z * r, 1 - r ** 2),
+                                "X_res": 1000 * static / (2 * z)})
 
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_rotating_unbalance_by_hand(student):
+    """Eq. 35: M X/(m0 e) = r²/sqrt((1 - r²)² + (2ζr)²), which tends to 1."""
     tpl = template("rotating_unbalance")
     v = si(tpl, student)
-    r, z = ratio(v, "M", omega=2 * math.pi * v["N"] / 60), v["zeta"]
+    r, z = ratio(v, "M", omega=2 * pi * v["N"] / 60), v["zeta"]
     high = v["m_0"] * v["e"] / v["M"]
-    X = high * r * r / math.sqrt((1 - r * r) ** 2 + (2 * z * r) ** 2)
-    approx_all(tpl.answers(student), {"X": 1000 * X, "X_inf": 1000 * high})
+    X = high * r ** 2 / sqrt((1 - r ** 2) ** 2 + (2 * z * r) ** 2)
+    same(tpl.answers(student), {"X": 1000 * X, "X_inf": 1000 * high})
 
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_base_excitation_by_hand(student):
+    """X/Y = sqrt(1 + (2ζr)²)/sqrt((1 - r²)² + (2ζr)²)."""
     tpl = template("base_excitation")
     v = si(tpl, student)
     r, z = ratio(v), v["zeta"]
-    TR = math.sqrt(1 + (2 * z * r) ** 2) / math.sqrt((1 - r * r) ** 2 + (2 * z * r) ** 2)
-    approx_all(tpl.answers(student), {"T_R": TR, "X": 1000 * TR * v["Y"]})
+    TR = sqrt(1 + (2 * z * r) ** 2) / sqrt((1 - r ** 2) ** 2 + (2 * z * r) ** 2)
+    same(tpl.answers(student), {"T_R": TR, "X": 1000 * TR * v["Y"]})
 
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_pendulum_by_hand(student):
+    """ωn = sqrt(g/l), τ = 2π sqrt(l/g)."""
     tpl = template("pendulum")
     v = si(tpl, student)
-    approx_all(tpl.answers(student), {"omega_n": math.sqrt(G / v["l"]),
-                                      "tau_n": 2 * math.pi * math.sqrt(v["l"] / G)})
+    same(tpl.answers(student), {"omega_n": sqrt(G / v["l"]), "tau_n": 2 * pi * sqrt(v["l"] / G)})
 
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_equivalent_springs_by_hand(student):
+    """k_eq = k1 k2/(k1 + k2) + k3."""
     tpl = template("equivalent_springs")
     v = si(tpl, student)
     k = v["k_1"] * v["k_2"] / (v["k_1"] + v["k_2"]) + v["k_3"]
-    approx_all(tpl.answers(student), {"k_eq": k / 1000, "omega_n": math.sqrt(k / v["m"])})
+    assert tpl.answers(student)["k_eq"] == k / 1000            # rational: exactly
+    same(tpl.answers(student), {"k_eq": k / 1000, "omega_n": sqrt(k / v["m"])})
 
 
 def coulomb_by_hand(m, k, mu, x0):
@@ -142,32 +158,49 @@ def coulomb_by_hand(m, k, mu, x0):
     band = mu * m * G / k
     x, n = x0, 0
     while abs(x) > band:
-        x = 2 * band * math.copysign(1, x) - x
+        x = 2 * band * sp.sign(x) - x
         n += 1
     return {"decay": 4 * band * 1000, "n": n, "x_rest": 1000 * x,
-            "t_stop": n * math.pi / math.sqrt(k / m)}
+            "t_stop": n * pi / sqrt(k / m)}
 
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_coulomb_friction_by_hand(student):
+    """Dry friction: 4F/k lost per cycle, rest within |x| <= F/k, each half cycle π/ωn."""
     tpl = template("coulomb_friction")
     v = si(tpl, student)
     answers = tpl.answers(student)
     assert answers["n"].is_Integer and answers["n"] >= 1
-    approx_all(answers, coulomb_by_hand(v["m"], v["k"], v["mu"], v["x_0"]), rel=1e-9)
+    same(answers, coulomb_by_hand(v["m"], v["k"], v["mu"], v["x_0"]))
 
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_two_dof_by_hand(student):
+    """det(K - λM) = m1 m2 λ² - (m1 k2 + m2 (k1 + k2)) λ + k1 k2 = 0, ω = sqrt(λ)."""
     tpl = template("two_dof")
     v = si(tpl, student)
     m1, m2, k1, k2 = v["m_1"], v["m_2"], v["k_1"], v["k_2"]
-    # det(K - λ M) = m1 m2 λ² - (m1 k2 + m2 (k1 + k2)) λ + k1 k2
     b, c = m1 * k2 + m2 * (k1 + k2), k1 * k2
-    root = math.sqrt(b * b - 4 * m1 * m2 * c)
-    approx_all(tpl.answers(student), {"omega_1": math.sqrt((b - root) / (2 * m1 * m2)),
-                                      "omega_2": math.sqrt((b + root) / (2 * m1 * m2))},
-               rel=1e-9)
+    root = sqrt(b ** 2 - 4 * m1 * m2 * c)
+    same(tpl.answers(student), {"omega_1": sqrt((b - root) / (2 * m1 * m2)),
+                                "omega_2": sqrt((b + root) / (2 * m1 * m2))})
+
+
+def test_the_cached_derivations_are_the_models_own():
+    """The steady states derived once and evaluated agree with a model built on the numbers."""
+    tpl = template("forced_response")
+    v = si(tpl, "s001")
+    c = 2 * v["zeta"] * sqrt(v["k"] * v["m"])
+    model = symvib.SDOF(v["m"], c, v["k"], forcing=v["F_0"] * sp.sin(v["omega"] * symvib.t))
+    steady = model.steady_state()
+    answers = tpl.answers("s001")
+    assert sp.simplify(answers["X"] - 1000 * steady.amplitude) == 0
+    same({"phi": answers["phi"]}, {"phi": steady.phase})
+    base = template("base_excitation")
+    v = si(base, "s001")
+    c = 2 * v["zeta"] * sqrt(v["k"] * v["m"])
+    motion = symvib.BaseExcitation(v["m"], c, v["k"], v["Y"], v["omega"]).absolute_motion()
+    assert sp.simplify(base.answers("s001")["X"] - 1000 * motion.amplitude) == 0
 
 
 def test_every_template_has_a_hand_check_here():
@@ -229,24 +262,24 @@ def test_the_numbers_stay_in_their_ranges_and_are_round(name):
 def test_no_draw_sits_at_resonance(name):
     tpl = template(name)
     for i in range(60):
-        v = si(tpl, f"r-{i}")
+        v = floats(tpl, f"r-{i}")
         mass = "M" if "M" in v else "m"
         omega = 2 * math.pi * v["N"] / 60 if "N" in v else v["omega"]
-        r = ratio(v, mass, omega)
+        r = omega / math.sqrt(v["k"] / v[mass])
         assert 0.3 <= r <= 3 and abs(r - 1) >= 0.1
 
 
 def test_damping_ratios_are_physical():
     for i in range(60):
         for name in ("forced_response", "base_excitation", "rotating_unbalance"):
-            assert 0.02 <= si(template(name), f"z-{i}")["zeta"] <= 0.5
+            assert 0.02 <= floats(template(name), f"z-{i}")["zeta"] <= 0.5
 
 
 def test_the_coulomb_count_is_never_ambiguous():
     tpl = template("coulomb_friction")
     for i in range(60):
-        v = si(tpl, f"c-{i}")
-        band = v["mu"] * v["m"] * G / v["k"]
+        v = floats(tpl, f"c-{i}")
+        band = v["mu"] * v["m"] * 9.81 / v["k"]
         count = (v["x_0"] - band) / (2 * band)
         assert 1 <= count <= 20 and 0.1 <= count % 1 <= 0.9
 
