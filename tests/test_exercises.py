@@ -356,6 +356,14 @@ def test_check_allows_one_percent():
     assert not tpl.check("s003", "omega_n", f"{wn * 1.02:.5g}").equivalent
 
 
+@pytest.mark.parametrize("answer", [None, "", "  "])
+def test_no_answer_yet_is_a_verdict_not_an_error(answer):
+    verdict = template("pendulum").check("s001", "tau_n", answer)
+    assert not verdict and verdict.method == "unanswered"
+    assert verdict.explanation == ("No answer yet: type the period τₙ in s, as a number or an "
+                                   "exact expression.")
+
+
 def test_check_names_a_missing_part_and_an_unreadable_answer():
     tpl = template("pendulum")
     with pytest.raises(SymvibTypeError, match="no part 'omega'; its parts are omega_n, tau_n"):

@@ -434,7 +434,9 @@ class Template:
         Returns
         -------
         Verdict
-            ``bool(verdict)`` and its explanation, from :func:`symvib.check`.
+            ``bool(verdict)`` and its explanation, from :func:`symvib.check`; for
+            no answer (None or blank text), a verdict that is False with method
+            ``"unanswered"`` (so a notebook's empty answer cell runs).
 
         Raises
         ------
@@ -443,6 +445,10 @@ class Template:
         ParseError
             If the answer is not a formula.
         """
-        self.part(part)
+        asked = self.part(part)
+        if answer is None or (isinstance(answer, str) and not answer.strip()):
+            unit = f" in {unit_text(asked.unit)}" if asked.unit else ""
+            return Verdict(False, "unanswered", f"No answer yet: type {asked.text().split(',')[0]}"
+                                                f"{unit}, as a number or an exact expression.")
         reference = self.answers(student_id, seed=seed)[part]
         return check(answer, reference, tolerance=self.tolerance, timeout=timeout)
