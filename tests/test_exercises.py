@@ -105,7 +105,8 @@ def test_logarithmic_decrement_by_hand(student):
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_forced_response_by_hand(student):
-    """Eqs. 31-32: X = (F0/k)/sqrt((1 - r²)² + (2ζr)²), φ = atan2(2ζr, 1 - r²); at r = 1, F0/(2ζk)."""
+    """Eqs. 31-32: X = (F0/k)/sqrt((1 - r²)² + (2ζr)²), φ = atan2(2ζr, 1 - r²);
+    at r = 1, X = F0/(2ζk)."""
     tpl = template("forced_response")
     v = si(tpl, student)
     r, z, static = ratio(v), v["zeta"], v["F_0"] / v["k"]

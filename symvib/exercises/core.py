@@ -285,12 +285,12 @@ class Template:
 
     # --- the numbers -------------------------------------------------------
 
-    def parameters_si(self, student_id, *, seed: str = DEFAULT_SEED) -> dict:
+    def parameters_si(self, student_id: str | int, *, seed: str = DEFAULT_SEED) -> dict:
         """The drawn values in SI units, ``{name: Rational}`` (what :attr:`solve` takes)."""
         shown = self.parameters(student_id, seed=seed)
         return {p.name: shown[p.name] * p.scale for p in self.givens}
 
-    def parameters(self, student_id, *, seed: str = DEFAULT_SEED) -> dict:
+    def parameters(self, student_id: str | int, *, seed: str = DEFAULT_SEED) -> dict:
         """The student's numbers, ``{name: Rational}``, in the units the question shows.
 
         Drawn from SHA-256 of (seed, student id, template name, attempt,
@@ -321,7 +321,7 @@ class Template:
         raise VerificationError(f"template {self.name!r}: no admissible draw in "
                                 f"{MAX_ATTEMPTS} attempts; widen its ranges")
 
-    def answers(self, student_id, *, seed: str = DEFAULT_SEED) -> dict:
+    def answers(self, student_id: str | int, *, seed: str = DEFAULT_SEED) -> dict:
         """``{part name: exact SymPy value}`` in the units the question asks for.
 
         Raises
@@ -383,7 +383,8 @@ class Template:
                 pieces.append(text_latex(piece[last:]))
         return "".join(pieces)
 
-    def question(self, student_id, *, seed: str = DEFAULT_SEED, format: str = "text") -> str:
+    def question(self, student_id: str | int, *, seed: str = DEFAULT_SEED,
+                 format: str = "text") -> str:
         """The problem for the student: statement and parts, as text, LaTeX or Markdown.
 
         Each part names the id its answer is graded under (``natural_frequency.omega_n``).
@@ -417,8 +418,8 @@ class Template:
 
     # --- checking ----------------------------------------------------------
 
-    def check(self, student_id, part: str, answer, *, seed: str = DEFAULT_SEED,
-              timeout: float | None = None) -> Verdict:
+    def check(self, student_id: str | int, part: str, answer, *,
+              seed: str = DEFAULT_SEED, timeout: float | None = None) -> Verdict:
         """Check a student's answer to one part against their own numbers.
 
         Parameters

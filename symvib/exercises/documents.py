@@ -14,7 +14,8 @@ from __future__ import annotations
 import csv
 import json
 import math
-from collections.abc import Mapping
+import os
+from collections.abc import Iterable, Mapping
 
 import sympy as sp
 
@@ -62,7 +63,7 @@ def _templates(templates) -> tuple:
     return chosen
 
 
-def roster_ids(students) -> dict:
+def roster_ids(students: str | int | Iterable | Mapping) -> dict:
     """``{student id: name}`` from ids, ``{id: name}`` or :func:`read_roster`'s result.
 
     Raises
@@ -85,7 +86,7 @@ def roster_ids(students) -> dict:
     return out
 
 
-def read_roster(path) -> dict:
+def read_roster(path: str | os.PathLike) -> dict:
     """``{student id: name}`` from a CSV with a ``student`` column (and optionally ``name``).
 
     Raises
@@ -116,7 +117,7 @@ def read_roster(path) -> dict:
     return roster_ids(dict(pairs))
 
 
-def question_ids(templates=None) -> tuple:
+def question_ids(templates: Iterable | None = None) -> tuple:
     """The grading ids of the parts, ``template.part``, in the order of the sheet.
 
     Examples
@@ -156,7 +157,8 @@ def _approximate_latex(value) -> str:
 
 # --------------------------------------------------------------------------- sheets
 
-def sheet_text(student_id, templates=None, *, seed: str = DEFAULT_SEED) -> str:
+def sheet_text(student_id: str | int, templates: Iterable | None = None, *,
+               seed: str = DEFAULT_SEED) -> str:
     """The student's problem sheet as plain text (for a terminal or an e-mail)."""
     chosen = _templates(templates)
     student = _student(student_id)
@@ -177,8 +179,8 @@ def _instructions(chosen) -> str:
             r"ids at the right, one column each (\texttt{student} first).")
 
 
-def sheet_latex(students, templates=None, *, seed: str = DEFAULT_SEED,
-                title: str = "Problem sheet") -> str:
+def sheet_latex(students, templates: Iterable | None = None, *,
+                seed: str = DEFAULT_SEED, title: str = "Problem sheet") -> str:
     r"""The problem sheets of ``students`` (an id, ids, or ``{id: name}``), a page each.
 
     Returns
@@ -220,8 +222,8 @@ def _answer_latex(part, value) -> str:
     return f"${shown}{approx}{unit}$"
 
 
-def answer_key_latex(students, templates=None, *, seed: str = DEFAULT_SEED,
-                     title: str = "Answer key") -> str:
+def answer_key_latex(students, templates: Iterable | None = None, *,
+                     seed: str = DEFAULT_SEED, title: str = "Answer key") -> str:
     r"""The teacher's answer key: each student's numbers and answers (exact and ≈).
 
     Returns
@@ -262,7 +264,8 @@ def answer_key_latex(students, templates=None, *, seed: str = DEFAULT_SEED,
 
 # --------------------------------------------------------------------------- grading key
 
-def grading_key(students, templates=None, *, seed: str = DEFAULT_SEED) -> dict:
+def grading_key(students, templates: Iterable | None = None, *,
+                seed: str = DEFAULT_SEED) -> dict:
     """The key :func:`symvib.grade` takes: ``{"template.part": {"students": {id: value},
     "tolerance": ...}}``, each reference exact.
 
@@ -289,7 +292,8 @@ def _toml_string(text: str) -> str:
     return json.dumps(text, ensure_ascii=True)     # a JSON string is a TOML basic string
 
 
-def grading_key_toml(students, templates=None, *, seed: str = DEFAULT_SEED) -> str:
+def grading_key_toml(students, templates: Iterable | None = None, *,
+                     seed: str = DEFAULT_SEED) -> str:
     """The grading key as the KEY.toml ``symvib grade`` reads (references as SymPy text).
 
     Examples
