@@ -53,7 +53,7 @@ def ratio(v, mass="m", omega=None):
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_harmonic_motion_by_hand(student):
-    """Eq. 1: x = A sin ωt, ẋ_max = A ω, ẍ_max = A ω², τ = 1/f."""
+    """Eqs. 1-4: x = A sin ωt, ẋ_max = A ω, ẍ_max = A ω², τ = 1/f."""
     tpl = template("harmonic_motion")
     v = si(tpl, student)
     w = 2 * pi * v["f"]
@@ -63,7 +63,7 @@ def test_harmonic_motion_by_hand(student):
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_natural_frequency_by_hand(student):
-    """Eq. 7: ωn = sqrt(k/m)."""
+    """Eqs. 7, 11, 12: ωn = sqrt(k/m), τn = 2π/ωn, fn = ωn/(2π)."""
     tpl = template("natural_frequency")
     v = si(tpl, student)
     wn = sqrt(v["k"] / v["m"])
@@ -81,7 +81,7 @@ def test_static_deflection_by_hand(student):
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_damped_free_vibration_by_hand(student):
-    """c_c = 2 sqrt(km), ζ = c/c_c, ωd = ωn sqrt(1 - ζ²) (Eqs. 23-26)."""
+    """c_c = 2 sqrt(km), ζ = c/c_c, ωd = ωn sqrt(1 - ζ²) (Eqs. 22, 23, 25)."""
     tpl = template("damped_free_vibration")
     v = si(tpl, student)
     cc = 2 * sqrt(v["k"] * v["m"])
@@ -105,7 +105,7 @@ def test_logarithmic_decrement_by_hand(student):
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_forced_response_by_hand(student):
-    """Eqs. 31-32: X = (F0/k)/sqrt((1 - r²)² + (2ζr)²), φ = atan2(2ζr, 1 - r²);
+    """Eqs. 35-36: X = (F0/k)/sqrt((1 - r²)² + (2ζr)²), φ = atan2(2ζr, 1 - r²);
     at r = 1, X = F0/(2ζk)."""
     tpl = template("forced_response")
     v = si(tpl, student)
@@ -117,7 +117,7 @@ def test_forced_response_by_hand(student):
 
 @pytest.mark.parametrize("student", STUDENTS)
 def test_rotating_unbalance_by_hand(student):
-    """Eq. 35: M X/(m0 e) = r²/sqrt((1 - r²)² + (2ζr)²), which tends to 1."""
+    """Eq. 40: M X/(m0 e) = r²/sqrt((1 - r²)² + (2ζr)²), which tends to 1."""
     tpl = template("rotating_unbalance")
     v = si(tpl, student)
     r, z = ratio(v, "M", omega=2 * pi * v["N"] / 60), v["zeta"]

@@ -3,7 +3,9 @@
 Every ``_solve_*`` takes the drawn numbers in SI units and derives the answers
 with symvib's own models (``SDOF``, ``BaseExcitation``, ``CoulombDamped``,
 ``EnergyModel``, ``MDOF``, ``symvib.stiffness``, the measurement functions);
-nothing is typed in. The ranges are those of textbook problems; draws near
+nothing is typed in. Where a derivation is costly (a verified steady state, a
+linearization), it is made once with symbols and evaluated at each student's
+numbers by ``xreplace``. The ranges are those of textbook problems; draws near
 resonance (|r - 1| < 0.1) or at an ambiguous count are refused and made again.
 """
 
@@ -193,13 +195,13 @@ FORCED = Template(
 
 @functools.cache
 def _unbalance_steady_state() -> sp.Expr:
-    """X of M x'' + c x' + k x = m e ω² sin ωt (Eq. 35), derived once by symvib."""
+    """X of M x'' + c x' + k x = m e ω² sin ωt (Eqs. 37-38), derived once by symvib."""
     return SDOF(_m, _c, _k, forcing=_me * _w ** 2 * sp.sin(_w * t)).steady_state().amplitude
 
 
 @functools.cache
 def _high_speed_ratio() -> sp.Expr:
-    """MX/(m0 e) = r²/sqrt((1 - r²)² + (2ζr)²) -> 1 as r -> ∞ (Eq. 35)."""
+    """MX/(m0 e) = r²/sqrt((1 - r²)² + (2ζr)²) -> 1 as r -> ∞ (Eq. 40)."""
     return sp.limit(unbalance_ratio(_R, zeta_symbol), _R, sp.oo)
 
 
