@@ -154,6 +154,16 @@ def test_equivalent_springs_by_hand(student):
     same(tpl.answers(student), {"k_eq": k / 1000, "omega_n": sqrt(k / v["m"])})
 
 
+@pytest.mark.parametrize("student", STUDENTS)
+def test_cantilever_by_hand(student):
+    """k = 3EI/l³ with I = bh³/12, E = 200 GPa; ωn = sqrt(k/m)."""
+    tpl = template("cantilever")
+    v = si(tpl, student)
+    k = 3 * 200 * 10 ** 9 * (v["b"] * v["h"] ** 3 / 12) / v["l"] ** 3
+    assert v["h"] < v["b"]
+    same(tpl.answers(student), {"k": k / 1000, "omega_n": sqrt(k / v["m"])})
+
+
 def coulomb_by_hand(m, k, mu, x0):
     """Half cycle by half cycle: from rest at x the mass swings to 2 b sign(x) - x."""
     band = mu * m * G / k

@@ -302,6 +302,29 @@ SPRINGS = Template(
     _solve_springs)
 
 
+def _solve_cantilever(v: dict) -> dict:
+    second_moment = v["b"] * v["h"] ** 3 / 12
+    k = stiffness.cantilever(_STEEL, second_moment, v["l"])
+    return {"k": k, "omega_n": SDOF(v["m"], 0, k).natural_frequency}
+
+
+#: Young's modulus of steel, as the problem states it (Pa).
+_STEEL = 200 * 10 ** 9
+
+CANTILEVER = Template(
+    "cantilever", "A mass on a cantilever", "lesson 8: equivalent springs",
+    ("A mass {m} sits at the free end of a steel cantilever of length {l} with a rectangular "
+     "section {b} wide and {h} deep, loaded across its depth (",
+     ("I = bh³/12", r"I = b h^{3}/12"), "). Take ",
+     ("E = 200 GPa", r"E = 200\,\mathrm{GPa}"), " and neglect the beam's own mass."),
+    (_mass(5, 100), Parameter("l", "the length", "0.3", 2, "m"),
+     Parameter("b", "the width", 20, 100, "mm", scale=_MM),
+     Parameter("h", "the depth", 5, 30, "mm", scale=_MM)),
+    (Part("k", "the stiffness at the tip", "kN/m", _KN),
+     Part("omega_n", "the natural frequency", "rad/s")),
+    _solve_cantilever, lambda v: v["h"] < v["b"])
+
+
 # --------------------------------------------------------------------------- lesson 9
 
 def _coulomb(v: dict) -> CoulombDamped:
@@ -358,8 +381,8 @@ TWO_DOF = Template(
 
 #: Every template, by name, in the order of the lessons.
 TEMPLATES = {tpl.name: tpl for tpl in (HARMONIC, NATURAL, DEFLECTION, DAMPED, DECREMENT,
-                                       FORCED, UNBALANCE, BASE, PENDULUM, SPRINGS, COULOMB,
-                                       TWO_DOF)}
+                                       FORCED, UNBALANCE, BASE, PENDULUM, SPRINGS, CANTILEVER,
+                                       COULOMB, TWO_DOF)}
 
 
 def template_names() -> tuple:

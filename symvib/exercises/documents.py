@@ -162,9 +162,10 @@ def sheet_text(student_id: str | int, templates: Iterable | None = None, *,
     """The student's problem sheet as plain text (for a terminal or an e-mail)."""
     chosen = _templates(templates)
     student = _student(student_id)
+    within = ", ".join(f"{100 * tol:g} %" for tol in sorted({t.tolerance for t in chosen}))
     blocks = [f"Problem sheet for student {student}",
               "Answer each part with a number in the unit asked (or an exact expression); "
-              "answers within 1 % are accepted. Submit under the answer ids shown."]
+              f"answers within {within} are accepted. Submit under the answer ids shown."]
     blocks += [f"Problem {i}. " + t.question(student, seed=seed)
                for i, t in enumerate(chosen, 1)]
     return "\n\n".join(blocks)
