@@ -69,7 +69,9 @@ from .excitation import (
 )
 from .transient import Peak, first_peak, overshoot, settling_time, shock_spectrum
 from .friction import CoulombDamped, HalfCycle, equivalent_viscous_damping
-from .mdof import MDOF, NumericMDOF, den_hartog
+from .mdof import MDOF
+from .mdof_numeric import NumericMDOF
+from .absorber import den_hartog
 from .system import System
 from .numeric import Evaluator, evaluator
 from . import loads, stiffness

@@ -7,9 +7,10 @@ mass-normalized mode shapes, the modal matrices, the free response by modal
 superposition (each modal coordinate an SDOF of unit mass, Eqs. 10 and 25),
 the harmonic steady state and the receptance matrix H(ω); Den Hartog's
 optimal damped absorber derived from the fixed points of the main mass's
-receptance. Numbers at scale: :class:`NumericMDOF` (``MDOF.numeric``) on
-float or scipy.sparse matrices, through ``scipy.linalg.eigh`` and
-``scipy.sparse.linalg.eigsh``, and numpy evaluators of the free response.
+receptance (:mod:`symvib.absorber`). Numbers at scale: :class:`NumericMDOF`
+(``MDOF.numeric``, :mod:`symvib.mdof_numeric`) on float or scipy.sparse
+matrices, through ``scipy.linalg.eigh`` and ``scipy.sparse.linalg.eigsh``, and
+numpy evaluators of the free response.
 
 Conventions, stated once: each mode shape column is mass-normalized,
 Φᵀ M Φ = I, and signed so that its first non-zero entry is positive (left as
@@ -20,12 +21,11 @@ ascend; a coordinate's phase φ is its lag behind the force, x = X sin(ω t - φ
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import mpmath
 import numpy as np
 import sympy as sp
-from sympy.polys.polyfuncs import symmetrize
 
 from ._sympify import sympify_strict
 from .errors import (
@@ -37,23 +37,20 @@ from .errors import (
     TimeVaryingModelError,
     VerificationError,
 )
+from .mdof_numeric import ModalResponse, NumericMDOF, NumericModes, StateSpaceResponse
 from .sdof import SDOF
-from .special import damped_pair_numpy
 from .symbols import coordinate as make_coordinate
 from .symbols import is_coordinate, omega, t
 
 __all__ = [
     "EXACT_LIMIT",
     "MDOF",
-    "MU",
-    "DenHartogTuning",
     "MDOFSteadyState",
     "ModalAnalysis",
     "ModalResponse",
     "NumericMDOF",
     "NumericModes",
     "StateSpaceResponse",
-    "den_hartog",
 ]
 
 #: Largest number of degrees of freedom of a numeric model solved exactly.
@@ -61,8 +58,6 @@ EXACT_LIMIT = 8
 
 _LAM = sp.Dummy("lambda")          # ω², the eigenvalue of K φ = λ M φ
 _J = sp.Dummy("j")                 # the imaginary unit as a polynomial variable, j² = -1
-#: The absorber's mass ratio μ = m_a/m, the default of :func:`den_hartog`.
-MU = sp.Symbol("mu", positive=True)
 
 
 # --- validation ------------------------------------------------------------
@@ -763,280 +758,3 @@ class MDOFSteadyState:
     amplitudes: tuple
     phases: tuple
     expressions: tuple
-
-
-# --- Den Hartog's damped absorber ------------------------------------------------
-
-@dataclass(frozen=True)
-class DenHartogTuning:
-    """The optimal damped absorber of mass ratio μ, as the fixed-point derivation gives it.
-
-    ``frequency_ratio`` f = ω_a/ω_n, ``damping_ratio`` ζ = c/(2 m_a ω_n),
-    ``fixed_points`` the two frequency ratios g = ω/ω_n where |X₁ k/F₀| does
-    not depend on ζ, ``height`` their common |X₁ k/F₀| at the optimum, and
-    ``fixed_point_damping`` (ζ_P², ζ_Q²) that make the curve flat at each.
-    """
-
-    mass_ratio: sp.Expr
-    frequency_ratio: sp.Expr
-    damping_ratio: sp.Expr
-    fixed_points: tuple
-    height: sp.Expr
-    fixed_point_damping: tuple
-    receptance_squared: sp.Expr = field(repr=False)
-    symbols: tuple = field(repr=False)
-
-
-def den_hartog(mu=None) -> DenHartogTuning:
-    """Derive Den Hartog's optimal tuning of a damped vibration absorber.
-
-    The main mass m on k carries an absorber μm on k_a and c_a (x_st = F₀/k,
-    ω_n = sqrt(k/m), f = ω_a/ω_n, g = ω/ω_n, ζ = c_a/(2 μ m ω_n)). From the
-    main mass's receptance H₁₁ of :meth:`MDOF.frf`, |H₁₁ k|² = (A + ζ² B)/(C + ζ² D):
-
-    1. the fixed points, where A/C = B/D, are the roots g² of A D - B C = 0;
-    2. equal heights B/D there, through Vieta's sums of those roots, fix f;
-    3. the slope of |H₁₁ k|² vanishes at a fixed point for the ζ² that solves
-       (A' + ζ² B') - (B/D)(C' + ζ² D') = 0 (linear there); the optimum takes
-       the mean of the two (Brock's rule).
-
-    Parameters
-    ----------
-    mu : expression, optional
-        The mass ratio μ = m_a/m > 0; the symbol ``MU`` (μ) by default.
-
-    Returns
-    -------
-    DenHartogTuning
-        f = 1/(1 + μ) and ζ = sqrt(3μ/(8(1 + μ)³)) as the derivation gives them.
-
-    Examples
-    --------
-    >>> tuning = den_hartog()
-    >>> tuning.frequency_ratio, tuning.damping_ratio
-    (1/(mu + 1), sqrt(6)*sqrt(mu)/(4*(mu + 1)**(3/2)))
-    """
-    mu = MU if mu is None else sympify_strict(mu, what="mass ratio mu")
-    if mu.is_positive is False:
-        raise ModelError(f"the mass ratio mu must be positive, got {mu}")
-    f, g, z, G = sp.symbols("f g zeta G", positive=True)
-    c = 2 * z * mu
-    model = MDOF([[1, 0], [0, mu]], [[c, -c], [-c, c]],
-                 [[1 + mu * f**2, -mu * f**2], [-mu * f**2, mu * f**2]])
-    num, den = sp.fraction(sp.together(model.frf()[0, 0].subs(omega, g)))
-    size2 = [sum(p**2 for p in _complex_parts(e.subs(sp.I, _J))) for e in (num, den)]
-    (A, B), (Cc, D) = ([sp.expand(s_).coeff(z, 0), sp.expand(s_).coeff(z, 2)] for s_ in size2)
-    A, B, Cc, D = (sp.expand(e.subs(g, sp.sqrt(G))) for e in (A, B, Cc, D))
-    fixed = sp.Poly(sp.factor(A * D - B * Cc), G)
-    quadratic = next(p for p, _ in fixed.factor_list()[1] if p.degree() == 2 and p.has(f))
-    a2, a1, a0 = quadratic.all_coeffs()
-    height = sp.cancel(B / D)
-    G1, G2 = sp.symbols("G_1 G_2")
-    equal = sp.numer(sp.cancel((height.subs(G, G1) - height.subs(G, G2)) / (G1 - G2)))
-    symmetric, remainder, defs = symmetrize(sp.expand(equal), G1, G2, formal=True)
-    if remainder != 0:
-        raise ModelError("the equal-height condition is not symmetric in the fixed points")
-    condition = symmetric.subs({defs[0][0]: -a1 / a2, defs[1][0]: a0 / a2})
-    tunings = [s_ for s_ in sp.solve(sp.numer(sp.factor(condition)), f) if s_.is_positive]
-    if len(tunings) != 1:
-        raise ModelError(f"the equal-height condition has {len(tunings)} positive tunings")
-    f_opt = sp.factor(tunings[0])
-    q_opt = sp.Poly(sp.cancel(quadratic.as_expr().subs(f, f_opt)), G)
-    b2, b1, b0 = (sp.factor(c_) for c_ in q_opt.all_coeffs())
-    centre, spread = sp.factor(-b1 / (2 * b2)), sp.sqrt(sp.factor((b1**2 - 4 * b2 * b0) / (4 * b2**2)))
-    points = (centre - spread, centre + spread)            # P below Q (the root is positive)
-    # ζ² that flattens the curve at a fixed point: a rational function of G there,
-    # reduced modulo the fixed-point quadratic to α + β G (no radicals), so that the
-    # mean over the two fixed points is 2α + β (G_P + G_Q) = 2α - β a1/a2 (Vieta)
-    h = height.subs(f, f_opt)
-    slope = [sp.diff(e, G).subs(f, f_opt) for e in (A, B, Cc, D)]
-    top, bottom = sp.fraction(sp.cancel(-(slope[0] - h * slope[2]) / (slope[1] - h * slope[3])))
-    domain = sp.QQ.frac_field(*sorted(mu.free_symbols, key=str)) if mu.free_symbols else sp.QQ
-    top, bottom, q_opt = (sp.Poly(e, G, domain=domain) for e in (top, bottom, q_opt.as_expr()))
-    reduced = (top * sp.invert(bottom, q_opt)).rem(q_opt)
-    alpha, beta = (reduced.as_expr().coeff(G, 0), reduced.as_expr().coeff(G, 1))
-    flat = tuple(sp.factor(alpha) + sp.factor(beta) * p_ for p_ in points)
-    zeta_opt = sp.sqrt(sp.factor(sp.cancel((2 * alpha - beta * b1 / b2) / 2)))
-    ratio = sp.sqrt(sp.factor(sp.cancel(height.subs(f, f_opt).subs(G, points[0]))))
-    return DenHartogTuning(mu, f_opt, zeta_opt, tuple(sp.sqrt(p) for p in points), ratio,
-                           flat, sp.cancel((A + z**2 * B) / (Cc + z**2 * D)), (f, G, z))
-
-
-# --- numbers at scale ---------------------------------------------------------------
-
-def _float_matrix(value, name: str, n: int | None):
-    from scipy import sparse
-
-    if value is None:
-        return None
-    if sparse.issparse(value):
-        A = sparse.csc_matrix(value, dtype=float)
-        data = A.data
-    else:
-        try:
-            A = np.asarray(value, dtype=float)
-        except (TypeError, ValueError):
-            raise SymvibTypeError(f"{name} must be a matrix of numbers, got {value!r}") from None
-        data = A
-    if A.ndim != 2 or A.shape[0] != A.shape[1] or A.shape[0] == 0:
-        raise ModelError(f"{name} must be a non-empty square matrix, got shape {A.shape}")
-    if n is not None and A.shape[0] != n:
-        raise ModelError(f"{name} must be {n}×{n} like M, got {A.shape[0]}×{A.shape[1]}")
-    if not np.all(np.isfinite(data)):
-        raise ModelError(f"{name} must be finite, got NaN or inf entries")
-    gap = abs(A - A.T)
-    scale = abs(A).max()
-    if gap.max() > 1e-12 * scale:
-        raise ModelError(f"{name} must be symmetric, got |{name} - {name}ᵀ| up to {gap.max():.3g}")
-    return A
-
-
-@dataclass(frozen=True, eq=False)
-class NumericMDOF:
-    """M x'' + C x' + K x = 0 on float matrices: numpy arrays or scipy.sparse.
-
-    Examples
-    --------
-    >>> model = MDOF.numeric([[1.0, 0.0], [0.0, 1.0]], [[2.0, -1.0], [-1.0, 2.0]])
-    >>> [round(float(w**2), 12) for w in model.modes().frequencies]
-    [1.0, 3.0]
-    """
-
-    M: object
-    K: object
-    C: object = None
-
-    def __post_init__(self) -> None:
-        M = _float_matrix(self.M, "M", None)
-        n = M.shape[0]
-        object.__setattr__(self, "M", M)
-        object.__setattr__(self, "K", _float_matrix(self.K, "K", n))
-        object.__setattr__(self, "C", _float_matrix(self.C, "C", n))
-
-    @property
-    def size(self) -> int:
-        return self.M.shape[0]
-
-    @property
-    def is_sparse(self) -> bool:
-        return not isinstance(self.K, np.ndarray) or not isinstance(self.M, np.ndarray)
-
-    def modes(self, k: int | None = None, *, sigma: float = 0.0) -> NumericModes:
-        """The lowest ``k`` modes (all by default), mass-normalized, signed like the exact ones.
-
-        Dense: ``scipy.linalg.eigh(K, M)`` (``subset_by_index`` for k). Sparse:
-        ``scipy.sparse.linalg.eigsh(K, k, M, sigma=sigma)``, shift-invert
-        about ``sigma`` (0: the lowest modes), k < n required.
-        """
-        import scipy.linalg
-        from scipy.sparse.linalg import eigsh
-
-        n = self.size
-        if k is not None and (not isinstance(k, (int, np.integer)) or not 0 < k <= n):
-            raise ModelError(f"k must be a number of modes in 1..{n}, got {k!r}")
-        if self.is_sparse:
-            if k is None or k >= n:
-                raise ModelError(f"a sparse model needs k < n = {n} modes (eigsh); convert to "
-                                 "dense for all of them")
-            lam, Phi = eigsh(self.K, k, M=self.M, sigma=sigma, which="LM")
-            order = np.argsort(lam)
-            lam, Phi = lam[order], Phi[:, order]
-            Phi = Phi / np.sqrt(np.einsum("ij,ij->j", Phi, self.M @ Phi))
-        else:
-            subset = None if k is None else [0, k - 1]
-            try:
-                lam, Phi = scipy.linalg.eigh(self.K, self.M, subset_by_index=subset,
-                                             check_finite=False)
-            except np.linalg.LinAlgError as error:
-                raise ModelError(f"the mass matrix M must be positive definite ({error})") from None
-        tol = 1e-9 * max(abs(lam).max(), 1e-300)
-        if lam.min() < -tol:
-            raise ModelError(f"K is not positive semi-definite: ω² = {lam.min():.6g} < 0, an "
-                             "unstable mode")
-        first = np.argmax(np.abs(Phi) > 1e-8 * np.abs(Phi).max(axis=0), axis=0)
-        Phi = Phi * np.sign(Phi[first, np.arange(Phi.shape[1])])
-        return NumericModes(np.sqrt(np.clip(lam, 0.0, None)), Phi)
-
-    def free_response(self, x0, v0, *, modes: int | None = None):
-        """A numpy evaluator ``f(times) -> x`` (shape n × len(times)) from x(0) = x0, x'(0) = v0.
-
-        Undamped or proportionally damped (Φᵀ C Φ diagonal to 1e-10): modal
-        superposition x = Φ q, qᵢ = q0 damped_cos + (q̇0 + σq0) damped_sinc,
-        σᵢ = (Φᵀ C Φ)ᵢᵢ/2 (:class:`ModalResponse`; ``modes`` truncates to the
-        lowest ones). Otherwise the complex modes of the state space
-        y' = [[0, I], [-M⁻¹K, -M⁻¹C]] y (``scipy.linalg.eig``,
-        :class:`StateSpaceResponse`).
-        """
-        n = self.size
-        x0 = np.asarray(x0, dtype=float).reshape(-1)
-        v0 = np.asarray(v0, dtype=float).reshape(-1)
-        if x0.shape != (n,) or v0.shape != (n,):
-            raise ModelError(f"x0 and v0 must have {n} entries, got {x0.size} and {v0.size}")
-        found = self.modes(modes) if modes is not None or not self.is_sparse else None
-        if found is None:
-            raise ModelError("a sparse model's free response needs modes=k (the lowest k modes)")
-        Phi, w = found.shapes, found.frequencies
-        sigma = np.zeros_like(w)
-        if self.C is not None:
-            modal = Phi.T @ (self.C @ Phi)
-            off = modal - np.diag(np.diag(modal))
-            if np.abs(off).max() > 1e-10 * max(np.abs(modal).max(), 1e-300):
-                return StateSpaceResponse.build(self, x0, v0)
-            sigma = np.diag(modal) / 2
-        q0, qd0 = Phi.T @ (self.M @ x0), Phi.T @ (self.M @ v0)
-        return ModalResponse(Phi, w, sigma, q0, qd0 + sigma * q0)
-
-
-@dataclass(frozen=True, eq=False)
-class NumericModes:
-    """Float natural frequencies (ascending, rad/s) and mass-normalized mode shapes (columns)."""
-
-    frequencies: np.ndarray
-    shapes: np.ndarray
-
-
-@dataclass(frozen=True, eq=False)
-class ModalResponse:
-    """x(t) = Φ q(t), qᵢ = a damped_cos(σᵢ, ωᵢ, t) + b damped_sinc(σᵢ, ωᵢ, t), in numpy."""
-
-    shapes: np.ndarray
-    frequencies: np.ndarray
-    decay_rates: np.ndarray
-    a: np.ndarray
-    b: np.ndarray
-
-    def __call__(self, times) -> np.ndarray:
-        times = np.asarray(times, dtype=float)
-        if not self.decay_rates.any() and self.frequencies.all():       # undamped: Eq. 10
-            phase = self.frequencies[:, None] * times.reshape(1, -1)
-            q = self.a[:, None] * np.cos(phase) + (self.b / self.frequencies)[:, None] * np.sin(phase)
-            return (self.shapes @ q).reshape((self.shapes.shape[0],) + times.shape)
-        q = damped_pair_numpy(self.decay_rates[:, None], self.frequencies[:, None],
-                              times.reshape(1, -1), self.a[:, None], self.b[:, None])
-        return (self.shapes @ q).reshape((self.shapes.shape[0],) + times.shape)
-
-
-@dataclass(frozen=True, eq=False)
-class StateSpaceResponse:
-    """x(t) = Re Σⱼ ψⱼ cⱼ e^{sⱼ t}, the complex modes of the first-order form (general damping)."""
-
-    eigenvalues: np.ndarray
-    vectors: np.ndarray
-    coefficients: np.ndarray
-
-    @classmethod
-    def build(cls, model: NumericMDOF, x0, v0) -> StateSpaceResponse:
-        import scipy.linalg
-
-        n = model.size
-        dense = [A.toarray() if hasattr(A, "toarray") else A for A in (model.M, model.K, model.C)]
-        Minv = np.linalg.inv(dense[0])
-        A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ dense[1], -Minv @ dense[2]]])
-        s_, psi = scipy.linalg.eig(A)
-        coefficients = np.linalg.solve(psi, np.concatenate([x0, v0]).astype(complex))
-        return cls(s_, psi[:n], coefficients)
-
-    def __call__(self, times) -> np.ndarray:
-        times = np.asarray(times, dtype=float)
-        modal = self.coefficients[:, None] * np.exp(self.eigenvalues[:, None] * times.reshape(1, -1))
-        return (self.vectors @ modal).real.reshape((self.vectors.shape[0],) + times.shape)

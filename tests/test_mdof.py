@@ -16,14 +16,9 @@ from symvib.errors import (
     SymvibTypeError,
     TimeVaryingModelError,
 )
-from symvib.mdof import (
-    EXACT_LIMIT,
-    MDOF,
-    ModalResponse,
-    NumericMDOF,
-    StateSpaceResponse,
-    den_hartog,
-)
+from symvib.absorber import den_hartog
+from symvib.mdof import EXACT_LIMIT, MDOF
+from symvib.mdof_numeric import ModalResponse, NumericMDOF, StateSpaceResponse
 
 m1, m2, k1, k2, c, F0, w = sp.symbols("m_1 m_2 k_1 k_2 c F_0 w", positive=True)
 CHAIN = MDOF([[m1, 0], [0, m2]], None, [[k1 + k2, -k2], [-k2, k2]])
