@@ -11,8 +11,11 @@ the lecture note's m ẍ + c ẋ + k x = F(t) (Eq. 15). The equilibria, the
 linearization about one of them, Rayleigh's frequency (T_max = V_max) and the
 linear model :class:`~symvib.SDOF` follow.
 
-The Lagrange code below works on a tuple of coordinates, so that several
-coordinates can come later; :class:`EnergyModel` takes one today.
+With several coordinates (``EnergyModel(T, V, [x_1, x_2], forcing=[Q_1, Q_2])``)
+Lagrange's equation holds for each, and the linear model is the
+:class:`~symvib.MDOF` of :meth:`EnergyModel.mdof`, the same the Newton route
+(:meth:`symvib.System.mdof`) gives; the equilibria, the linearization and
+Rayleigh's method stay with one coordinate.
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ from .errors import (
     TimeVaryingModelError,
 )
 from .latex import relation_latex
+from .mdof import MDOF
 from .sdof import SDOF
 from .symbols import is_coordinate, t
 
@@ -274,12 +278,60 @@ def _real_roots(balance: sp.Expr, u: sp.Symbol, shown: str) -> list:
     return _sorted(roots)
 
 
+# --- the coordinates and their generalized forces -------------------------------
+
+
+def _coordinates(given) -> tuple:
+    """One coordinate, or a sequence of distinct ones, as a tuple."""
+    several = isinstance(given, (tuple, list))
+    coords = tuple(given) if several else (given,)
+    if several and not coords:
+        raise SymvibTypeError("coordinate must be a coordinate or a non-empty list of them, got []")
+    for q in coords:
+        if not is_coordinate(q):
+            raise SymvibTypeError(
+                "coordinate must be an applied function of t such as "
+                f"symvib.coordinate('x'), got {q!r}"
+            )
+    if len(set(coords)) != len(coords):
+        raise ModelError(f"the coordinates must be distinct, got {list(coords)}")
+    return coords
+
+
+def _generalized_forces(given, coords: tuple):
+    """Q(t), or (Q_1(t), …) for several coordinates, each free of the coordinates."""
+    several = len(coords) > 1 or isinstance(given, (tuple, list))
+    if several and not isinstance(given, (tuple, list)):
+        if sympify_strict(given, what="the generalized force") != 0:
+            raise ModelError(
+                f"a model of {len(coords)} coordinates takes one generalized force per "
+                f"coordinate, forcing=[Q_1, …, Q_{len(coords)}], got {given}"
+            )
+        given = [0] * len(coords)
+    forces = tuple(given) if several else (given,)
+    if len(forces) != len(coords):
+        raise ModelError(f"forcing must hold {len(coords)} generalized forces, one per "
+                         f"coordinate, got {len(forces)}")
+    checked = []
+    for force in forces:
+        force = sympify_strict(force, what="the generalized force")
+        involved = [q for q in coords if force.has(q) or force.has(q.func)]
+        if involved:
+            raise ModelError(
+                f"the generalized force must be a function of t only, got {force}, which "
+                f"involves {involved[0]}; put a conservative force in the potential energy "
+                "and a viscous one in the dissipation function"
+            )
+        checked.append(force)
+    return tuple(checked) if several else checked[0]
+
+
 # --- the model -----------------------------------------------------------------
 
 
 @dataclass(frozen=True)
 class EnergyModel:
-    """One coordinate described by its energies, for Lagrange's equation.
+    """A model described by its energies, for Lagrange's equation.
 
     Parameters
     ----------
@@ -288,13 +340,14 @@ class EnergyModel:
         distributed mass, carried out when the model is built.
     potential : expression
         The potential energy V(q, t), a function of the position only.
-    coordinate : applied function
-        The generalized coordinate q(t), from :func:`symvib.coordinate`.
+    coordinate : applied function, or a list of them
+        The generalized coordinate q(t), from :func:`symvib.coordinate`; a
+        list ``[q_1, …, q_n]`` for several (then ``forcing`` is a list too).
     dissipation : expression
         Rayleigh's dissipation function D(q, q̇, t), ½ c q̇² for a viscous damper.
-    forcing : expression
+    forcing : expression, or a list of them
         The generalized force Q(t) of the loads not held in V or D, a function
-        of t only.
+        of t only; one per coordinate for several.
 
     Notes
     -----
@@ -327,18 +380,9 @@ class EnergyModel:
     forcing: sp.Expr = 0
 
     def __post_init__(self) -> None:
-        q = self.coordinate
-        if isinstance(q, (tuple, list)):
-            raise SymvibTypeError(
-                f"EnergyModel takes one coordinate, got the sequence {q!r}; several "
-                "coordinates are not supported yet"
-            )
-        if not is_coordinate(q):
-            raise SymvibTypeError(
-                "coordinate must be an applied function of t such as "
-                f"symvib.coordinate('x'), got {q!r}"
-            )
-        coords = (q,)
+        coords = _coordinates(self.coordinate)
+        if isinstance(self.coordinate, (tuple, list)):
+            object.__setattr__(self, "coordinate", coords)
         evaluated = {}
         for name, what, velocity in (("kinetic", "the kinetic energy", True),
                                      ("potential", "the potential energy", False),
@@ -351,22 +395,16 @@ class EnergyModel:
                                 lambda d: d.doit())
             _check_energy(done, coords, what, velocity=velocity)
             evaluated[name] = done
-        forcing = sympify_strict(self.forcing, what="the generalized force")
-        if forcing.has(q) or forcing.has(q.func):
-            raise ModelError(
-                f"the generalized force must be a function of t only, got {forcing}, which "
-                f"involves {q}; put a conservative force in the potential energy and a "
-                "viscous one in the dissipation function"
-            )
-        object.__setattr__(self, "forcing", forcing)
-        mass = sp.diff(evaluated["kinetic"], _velocity(q), 2)
-        if mass == 0:
-            raise ModelError(
-                f"the kinetic energy {evaluated['kinetic']} does not hold the square of the "
-                f"velocity {_velocity(q)}, so the model has no inertia"
-            )
-        if mass.is_nonpositive:
-            raise ModelError(f"the kinetic energy must be positive, but d²T/d{q}'² is {mass}")
+        object.__setattr__(self, "forcing", _generalized_forces(self.forcing, coords))
+        for q in coords:
+            mass = sp.diff(evaluated["kinetic"], _velocity(q), 2)
+            if mass == 0:
+                raise ModelError(
+                    f"the kinetic energy {evaluated['kinetic']} does not hold the square of the "
+                    f"velocity {_velocity(q)}, so the model has no inertia"
+                )
+            if mass.is_nonpositive:
+                raise ModelError(f"the kinetic energy must be positive, but d²T/d{q}'² is {mass}")
         object.__setattr__(self, "_energies", (evaluated["kinetic"], evaluated["potential"],
                                                evaluated["dissipation"]))
 
@@ -374,8 +412,22 @@ class EnergyModel:
 
     @property
     def coordinates(self) -> tuple:
-        """The generalized coordinates, ``(q,)``."""
-        return (self.coordinate,)
+        """The generalized coordinates, ``(q,)`` or ``(q_1, …, q_n)``."""
+        return self.coordinate if isinstance(self.coordinate, tuple) else (self.coordinate,)
+
+    @property
+    def forces(self) -> tuple:
+        """The generalized forces, one per coordinate."""
+        return self.forcing if isinstance(self.forcing, tuple) else (self.forcing,)
+
+    def _single(self, what: str) -> None:
+        """Refuse ``what`` for a model of several coordinates."""
+        if len(self.coordinates) > 1 or isinstance(self.coordinate, tuple):
+            raise ModelError(
+                f"{what} is for one coordinate; this model has {len(self.coordinates)} "
+                f"({', '.join(map(str, self.coordinates))}): use .equations_of_motion() "
+                "and .mdof()"
+            )
 
     @property
     def energies(self) -> tuple:
@@ -405,8 +457,40 @@ class EnergyModel:
         >>> EnergyModel(m * v**2 / 2, k * x**2 / 2, x, dissipation=c * v**2 / 2).equation_of_motion()
         Eq(c*Derivative(x(t), t) + k*x(t) + m*Derivative(x(t), (t, 2)), 0)
         """
+        self._single("equation_of_motion()")
+        return self.equations_of_motion()[0]
+
+    def equations_of_motion(self) -> list:
+        """Return Lagrange's equation for each coordinate, in the coordinates' order.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symvib import coordinate, t
+        >>> m, k = sp.symbols("m k", positive=True)
+        >>> x1, x2 = coordinate("x_1"), coordinate("x_2")
+        >>> T = m * (x1.diff(t)**2 + x2.diff(t)**2) / 2
+        >>> V = k * x1**2 / 2 + k * (x2 - x1)**2 / 2
+        >>> chain = EnergyModel(T, V, [x1, x2])
+        >>> chain.equations_of_motion()[1]
+        Eq(k*(-2*x_1(t) + 2*x_2(t))/2 + m*Derivative(x_2(t), (t, 2)), 0)
+        >>> chain.mdof().K
+        Matrix([
+        [2*k, -k],
+        [ -k,  k]])
+        """
         T, V, D = self.energies
-        return _lagrange_equations(T, V, D, (self.forcing,), self.coordinates)[0]
+        return list(_lagrange_equations(T, V, D, self.forces, self.coordinates))
+
+    def mdof(self) -> MDOF:
+        """Return the linear model :class:`~symvib.MDOF` of Lagrange's equations.
+
+        Raises
+        ------
+        NonlinearModelError
+            If an equation is not linear in the coordinates and their rates.
+        """
+        return MDOF.from_equations(self.equations_of_motion(), list(self.coordinates))
 
     def _static_balance(self, position: sp.Expr) -> sp.Expr:
         """The equation of motion at rest at ``position``, less the constant generalized force.
@@ -450,6 +534,7 @@ class EnergyModel:
         >>> EnergyModel(m * x.diff(t)**2 / 2, k * x**2 / 2 - m * g * x, x).equilibria()
         [g*m/k]
         """
+        self._single("equilibria()")
         q = self.coordinate
         u = sp.Dummy(str(q.func), real=True)
         balance = self._static_balance(u)
@@ -490,6 +575,7 @@ class EnergyModel:
         >>> duffing.linearized(about=sp.sqrt(k / k3)).potential
         k*x(t)**2
         """
+        self._single("linearized()")
         q = self.coordinate
         q_e = sympify_strict(about, what="the equilibrium to linearize about")
         if q_e.has(t) or q_e.has(q.func):
@@ -533,6 +619,7 @@ class EnergyModel:
         >>> EnergyModel(3 * m * x.diff(t)**2 / 4, k * x**2 / 2, x).sdof()  # a rolling cylinder
         SDOF(mass=3*m/2, damping=0, stiffness=k, forcing=0, coordinate=x(t))
         """
+        self._single("sdof()")
         try:
             return SDOF.from_equation(self.equation_of_motion(), self.coordinate)
         except NonlinearModelError as exc:
@@ -588,6 +675,7 @@ class EnergyModel:
         >>> EnergyModel(3 * m * x.diff(t)**2 / 4, k * x**2 / 2, x).rayleigh_frequency()
         sqrt(6)*sqrt(k)/(3*sqrt(m))
         """
+        self._single("rayleigh_frequency()")
         model = self.linearized(about)
         q = model.coordinate
         T2, V2, _ = model.energies
@@ -619,6 +707,7 @@ class EnergyModel:
         a true SymPy identity (the derivatives written out unevaluated on the
         left). ``Step(*row)`` of :mod:`symvib.derivation` builds each step.
         """
+        self._single("steps()")
         q, v = self.coordinate, _velocity(self.coordinate)
         T, V, D = self.energies
         lagrangian = T - V
@@ -662,6 +751,9 @@ class EnergyModel:
                  relation_latex(sp.Eq(_V, self.potential, evaluate=False))]
         if self.dissipation != 0:
             parts.append(relation_latex(sp.Eq(_D, self.dissipation, evaluate=False)))
-        if self.forcing != 0:
-            parts.append(relation_latex(sp.Eq(_Q, self.forcing, evaluate=False)))
+        several = len(self.forces) > 1
+        for i, force in enumerate(self.forces, 1):
+            if force != 0:
+                name = sp.Symbol(f"Q_{i}") if several else _Q
+                parts.append(relation_latex(sp.Eq(name, force, evaluate=False)))
         return "$\\displaystyle " + ", \\quad ".join(parts) + "$"
