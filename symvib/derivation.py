@@ -25,6 +25,7 @@ from .damping import DampingCase, Stability, cases_to_build
 from .errors import IndeterminateStabilityError, SymvibTypeError, VerificationError
 from .forces import is_torsional
 from .identification import damping_ratio_from_decrement, quality_factor
+from .mdof_derivation import is_several, mdof_rows
 from .latex import (
     Prose,
     derivation_document,
@@ -550,9 +551,10 @@ def derive(model, **initial_conditions) -> Derivation:
 
     Parameters
     ----------
-    model : FreeBody or SDOF
+    model : FreeBody or SDOF; System, MDOF or EnergyModel for several coordinates
     x0, v0 : expression, optional
-        Initial displacement and velocity (symbols x_0, v_0 if omitted).
+        Initial displacement and velocity (symbols x_0, v_0 if omitted); a
+        list of one per coordinate for several.
 
     Returns
     -------
@@ -561,6 +563,9 @@ def derive(model, **initial_conditions) -> Derivation:
     unknown = set(initial_conditions) - {"x0", "v0"}
     if unknown:
         raise SymvibTypeError(f"derive takes the initial conditions x0 and v0, got {sorted(unknown)}")
+    if is_several(model):          # several coordinates: symvib.mdof_derivation
+        title, rows = mdof_rows(model, **initial_conditions)
+        return Derivation(title, tuple(Step(*row) for row in rows), model)
     x0, v0 = initial_values(initial_conditions.get("x0"), initial_conditions.get("v0"))
     if isinstance(model, FreeBody):
         steps = _forces_steps(model)

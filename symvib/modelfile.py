@@ -100,6 +100,7 @@ from . import stiffness as equivalent
 from .forces import (Force, damper, harmonic_force, spring, torsional_damper, torsional_spring,
                      weight)
 from .latex import parameter_latex
+from .modelfile_mdof import read_system
 from .parsing import _FUNCTIONS, _SPECIAL, NAME, parse
 from .symbols import coordinate as make_coordinate
 from .symbols import is_angular, t
@@ -172,8 +173,9 @@ class ModelFile:
     source : str
         Where it was read from (a path, or the ``source`` given to :func:`read_model`).
     body : FreeBody
-        The free body as written, in its symbols.
-    numeric_body : FreeBody
+        The free body as written, in its symbols; a :class:`~symvib.System`
+        for a file of several coordinates (:mod:`symvib.modelfile_mdof`).
+    numeric_body : FreeBody or System
         The free body with the parameters' numeric values substituted (the same
         as ``body`` when no value is given).
     parameters : tuple of Parameter
@@ -668,6 +670,8 @@ class _Reader:
 
     # tables
     def read(self, data: dict) -> ModelFile:
+        if isinstance(data.get("model"), dict) and "coordinates" in data["model"]:
+            return ModelFile(**read_system(self, data))      # symvib.modelfile_mdof
         for key in data:
             if key not in _TOP:
                 close = difflib.get_close_matches(key, _TOP, n=1)
@@ -701,6 +705,11 @@ class _Reader:
         if not masses or len(masses) > _MAX_ITEMS:
             self.fail(f"[model] {inertia}", f"expected one {inertia} or a list of 1 to 100 "
                       + ("masses" if inertia == "mass" else "inertias"))
+        if len(masses) > 1:      # never summed silently: one rigid body, or several coordinates
+            self.fail(f"[model] {inertia}", f"a list of {len(masses)} on the one coordinate "
+                      f"{self.x}; for one rigid body write their sum ({inertia} = "
+                      f"\"{' + '.join(map(str, masses))}\"), for a body on each coordinate "
+                      f"write coordinates = [\"x_1\", \"x_2\", ...] (symvib.modelfile_mdof)")
         mass = [self.expression(m, f"[model] {inertia}") for m in masses]
         elements = [self.element(i, raw) for i, raw in enumerate(self.items(data, "forces"), 1)]
         attached = [self.attached(i, raw) for i, raw in enumerate(self.items(data, "attached"), 1)]

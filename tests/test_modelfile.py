@@ -161,9 +161,9 @@ stiffness = '\\frac{k}{2}'
 """, FreeBody(m, x, [Force("drag", -cn * x.diff(t) - k * x),
                      spring(k / 2, x).__class__("soft spring", -k / 2 * x, stiffness=k / 2)])),
     # several masses, and another coordinate name
-    ('[model]\ncoordinate = "q"\nmass = ["m_1", "m_2"]\n[symbols]\nm_1 = "positive"\n'
+    ('[model]\ncoordinate = "q"\nmass = "m_1 + m_2"\n[symbols]\nm_1 = "positive"\n'
      'm_2 = "positive"\nk = "positive"\n' + SPRING,
-     FreeBody([sp.Symbol("m_1", positive=True), sp.Symbol("m_2", positive=True)],
+     FreeBody(sp.Symbol("m_1", positive=True) + sp.Symbol("m_2", positive=True),
               coordinate("q"), [spring(k, coordinate("q"))])),
     # the unbalance element is the attached mass of models.unbalance (Eq. 37) ...
     ('[model]\nmass = "M - m"\n[symbols]\nM = "positive"\nm = "positive"\ne = "positive"\n'
