@@ -25,7 +25,7 @@ Examples
 >>> chain = System([FreeBody(1, x1, [spring(2, x1), spring(1, x1 - x2)]), FreeBody(1, x2, [])])
 >>> title, rows = mdof_rows(chain, x0=[1, 0], v0=[0, 0])
 >>> [row[0] for row in rows][:4]
-['Newton\\'s second law for the body on x₁', "Newton's second law for the body on x₂", 'Matrix form', 'Mass matrix']
+["Newton's second law for the body on x₁", "Newton's second law for the body on x₂", 'Matrix form', 'Mass matrix']
 >>> next(row[1] for row in rows if row[0] == "Natural frequency 1")
 Eq(omega_1, sqrt(2 - sqrt(2)))
 """

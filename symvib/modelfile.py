@@ -959,7 +959,7 @@ def example_path(name: str) -> Path:
     >>> example_path("nope")
     Traceback (most recent call last):
     ...
-    symvib.errors.ModelFileError: no model file or shipped example named 'nope'; the examples are undamped, damped, forced, harmonic, unbalance, compound_pendulum, inverted_pendulum, pendulum_spring, simple_pendulum, springs_series, torsional (see symvib models)
+    symvib.errors.ModelFileError: no model file or shipped example named 'nope'; the examples are undamped, damped, forced, harmonic, unbalance, absorber, chain_2dof, compound_pendulum, inverted_pendulum, pendulum_spring, quarter_car, shear_building, simple_pendulum, springs_series, torsional (see symvib models)
     """
     found = examples()
     if not isinstance(name, str) or name not in found:

@@ -24,7 +24,7 @@ linearize_about), so :meth:`StandardModel.build` gives the linear body, and
 Examples
 --------
 >>> list(MODELS)
-['undamped', 'damped', 'forced', 'harmonic', 'unbalance', 'compound_pendulum', 'inverted_pendulum', 'pendulum_spring', 'simple_pendulum', 'springs_series', 'torsional']
+['undamped', 'damped', 'forced', 'harmonic', 'unbalance', 'absorber', 'chain_2dof', 'compound_pendulum', 'inverted_pendulum', 'pendulum_spring', 'quarter_car', 'shear_building', 'simple_pendulum', 'springs_series', 'torsional']
 >>> damped().equation_of_motion()
 Eq(m*Derivative(x(t), (t, 2)), -c*Derivative(x(t), t) + g*m - k*(Delta + x(t)))
 """
@@ -40,12 +40,15 @@ import sympy as sp
 
 from .body import FreeBody
 from .errors import ModelError, SymvibTypeError
+from .forces import spring
 from .modelfile import ModelFile, examples, load_model
 from .symbols import coordinate, g, omega
+from .system import System
 
 __all__ = ["StandardModel", "MODELS", "get_model", "undamped", "damped", "forced", "harmonic",
            "unbalance", "simple_pendulum", "compound_pendulum", "pendulum_spring",
            "inverted_pendulum", "torsional", "springs_series",
+           "chain_2dof", "absorber", "quarter_car", "shear_building",
            "m", "c", "k", "g", "Delta", "F0", "M", "e", "omega", "x", "theta"]
 
 #: The symbols the standard model files declare (all positive), for building on them.
@@ -104,6 +107,8 @@ class StandardModel:
     def build(self, *, linearized: bool = True) -> FreeBody:
         """Return the free body as the file derives it (its numbers substituted, if any).
 
+        A file of several coordinates gives its :class:`~symvib.System`.
+
         A file that asks for a linearization ([derive] linearize_about) gives
         the linearized body; ``linearized=False`` the body as written.
         """
@@ -138,7 +143,7 @@ def get_model(name: str) -> StandardModel:
     >>> get_model("dampd")
     Traceback (most recent call last):
     ...
-    symvib.errors.ModelError: no standard model named 'dampd' (did you mean 'damped'?); the standard models are undamped, damped, forced, harmonic, unbalance, compound_pendulum, inverted_pendulum, pendulum_spring, simple_pendulum, springs_series, torsional (see symvib models)
+    symvib.errors.ModelError: no standard model named 'dampd' (did you mean 'damped'?); the standard models are undamped, damped, forced, harmonic, unbalance, absorber, chain_2dof, compound_pendulum, inverted_pendulum, pendulum_spring, quarter_car, shear_building, simple_pendulum, springs_series, torsional (see symvib models)
     """
     if not isinstance(name, str):
         raise SymvibTypeError(f"a model name must be a string, got {type(name).__name__} {name!r}")
@@ -261,3 +266,61 @@ def springs_series() -> FreeBody:
     sqrt(k_1)*sqrt(k_2)/(sqrt(m)*sqrt(k_1 + k_2))
     """
     return MODELS["springs_series"].build()
+
+
+# --- several degrees of freedom ---------------------------------------------------------
+
+def chain_2dof() -> System:
+    """Two masses m between two walls on three springs k: ωᵢ = sqrt(k/m), sqrt(3k/m).
+
+    Examples
+    --------
+    >>> chain_2dof().mdof().natural_frequencies()
+    (10, 10*sqrt(3))
+    """
+    return MODELS["chain_2dof"].build()
+
+
+def absorber() -> System:
+    """The undamped vibration absorber tuned to its drive: the main mass stands still.
+
+    Examples
+    --------
+    >>> absorber().mdof().steady_state().amplitudes
+    (0, 1/10)
+    """
+    return MODELS["absorber"].build()
+
+
+def quarter_car() -> System:
+    """A quarter car: sprung mass on the suspension, unsprung mass on the tyre, road input."""
+    return MODELS["quarter_car"].build()
+
+
+def shear_building(storeys: int | None = None, *, mass=m, stiffness=k) -> System:
+    """A shear building: ``storeys`` rigid floors of ``mass`` on columns of ``stiffness``.
+
+    Without ``storeys``, the shipped file (three storeys, with its numbers);
+    otherwise floor i on coordinate x_i, storey i the spring between floors i-1
+    and i (the ground for the first), in the given symbols or numbers.
+
+    Raises
+    ------
+    ModelError
+        If ``storeys`` is not a whole number from 1 to 1000.
+
+    Examples
+    --------
+    >>> shear_building(2).mdof().K
+    Matrix([
+    [2*k, -k],
+    [ -k,  k]])
+    """
+    if storeys is None:
+        return MODELS["shear_building"].build()
+    if isinstance(storeys, bool) or not isinstance(storeys, int) or not 1 <= storeys <= 1000:
+        raise ModelError(f"storeys must be a whole number from 1 to 1000, got {storeys!r}")
+    floors = [coordinate(f"x_{i}") for i in range(1, storeys + 1)]
+    below = [0, *floors[:-1]]
+    return System([FreeBody(mass, x, [spring(stiffness, x - under)])
+                   for x, under in zip(floors, below)])

@@ -74,7 +74,8 @@ def test_harmonic_example_is_a_numeric_spring_mass_damper():
 def test_examples_are_listed_in_figure_order_and_installed_as_package_data():
     found = examples()
     assert list(found) == ["undamped", "damped", "forced", "harmonic", "unbalance",
-                           "compound_pendulum", "inverted_pendulum", "pendulum_spring",
+                           "absorber", "chain_2dof", "compound_pendulum", "inverted_pendulum",
+                           "pendulum_spring", "quarter_car", "shear_building",
                            "simple_pendulum", "springs_series", "torsional"]
     assert all(path.is_file() and path.parent.name == "examples" for path in found.values())
 
