@@ -25,7 +25,7 @@ Examples
 >>> chain = System([FreeBody(1, x1, [spring(2, x1), spring(1, x1 - x2)]), FreeBody(1, x2, [])])
 >>> title, rows = mdof_rows(chain, x0=[1, 0], v0=[0, 0])
 >>> [row[0] for row in rows][:4]
-["Newton's second law for the body on x₁", "Newton's second law for the body on x₂", 'Matrix form', 'Mass matrix']
+["Newton's second law, body 1", "Newton's second law, body 2", 'Matrix form', 'Mass matrix']
 >>> next(row[1] for row in rows if row[0] == "Natural frequency 1")
 Eq(omega_1, sqrt(2 - sqrt(2)))
 """
@@ -46,6 +46,11 @@ __all__ = ["is_several", "mdof_rows", "several_initial"]
 #: Largest model whose exact free response the derivation writes out.
 _RESPONSE_LIMIT = 3
 _M, _C, _K = sp.symbols("M C K")
+#: Matrix relations of the prose, as (text, LaTeX).
+_EOM = ("M ẍ + C ẋ + K x = F(t)", r"M \ddot{x} + C \dot{x} + K x = F(t)")
+_FREE = ("M ẍ + C ẋ + K x = 0", r"M \ddot{x} + C \dot{x} + K x = 0")
+_MODAL = ("x = Φ q", r"x = \Phi q")
+_RECEPTANCE = ("H(ω) = (K − ω² M + iωC)⁻¹", r"H(\omega) = (K - \omega^{2} M + i \omega C)^{-1}")
 
 
 def is_several(model) -> bool:
@@ -71,14 +76,13 @@ def _row(title, relation, prose: Prose, equation=None) -> tuple:
 
 def _body_rows(system: System) -> list:
     rows = []
-    for body in system.free_bodies():
+    for index, body in enumerate(system.free_bodies(), 1):
         x = body.x
         turning = is_angular(x)
         labels = ", ".join(f.label for f in body.forces) or "no force of its own"
-        name = Prose(x).text
         what = "moments" if turning else "forces"
         rows.append(_row(
-            f"Newton's second law{' for rotation' if turning else ''} for the body on {name}",
+            f"Newton's second law{' for rotation' if turning else ''}, body {index}",
             body.equation_of_motion(),
             Prose(f"The {'inertia' if turning else 'mass'} ", body.total_mass, " times ",
                   x.diff(t, 2), f" equals the sum of the {what} on it ({labels}), each positive "
@@ -104,8 +108,8 @@ def _energy_rows(model: EnergyModel) -> list:
     if D != 0:
         rows.append(_row("Dissipation function", sp.Eq(sp.Symbol("D"), D, evaluate=False),
                          Prose("Rayleigh's dissipation function of the dampers.")))
-    for q, equation in zip(model.coordinates, model.equations_of_motion()):
-        rows.append(_row(f"Lagrange's equation for {Prose(q).text}", equation,
+    for i, (q, equation) in enumerate(zip(model.coordinates, model.equations_of_motion()), 1):
+        rows.append(_row(f"Lagrange's equation, coordinate {i}", equation,
                          Prose("d/dt ∂T/∂q̇ − ∂T/∂q + ∂V/∂q + ∂D/∂q̇ = Q for q = ", q, ".")))
     return rows
 
@@ -119,7 +123,7 @@ def _matrix_rows(model: MDOF) -> list:
     rows = [_row("Matrix form", sp.Eq(sp.MatAdd(*terms, evaluate=False), model.forcing,
                                       evaluate=False),
                  Prose("Collect the equations by the accelerations, velocities and "
-                       "displacements: M x'' + C x' + K x = F(t)."), "Eq. 15"),
+                       "displacements: ", _EOM, "."), "Eq. 15"),
             _row("Mass matrix", sp.Eq(_M, model.M, evaluate=False),
                  Prose("The coefficients of the accelerations, row i from the equation of "
                        "coordinate i; symmetric."))]
@@ -166,7 +170,8 @@ def _mode_rows(model: MDOF) -> list:
         rows.append(_row(f"Mode shape {i + 1}", sp.Eq(sp.Symbol(f"phi_{i + 1}"), column,
                                                       evaluate=False),
                          Prose("A null vector of K − ω² M at ", sp.Symbol(f"omega_{i + 1}"),
-                               ", scaled so that φᵀ M φ = 1 (mass-normalized).")))
+                               ", scaled so that ", ("φᵀ M φ = 1", r"\phi^{T} M \phi = 1"),
+                               " (mass-normalized).")))
     Phi_, M_, K_ = (sp.MatrixSymbol(name, n, n) for name in ("Phi", "M", "K"))
     rows += [
         _row("Orthogonality, mass", sp.Eq(Phi_.T * M_ * Phi_, modal.mass, evaluate=False),
@@ -180,12 +185,13 @@ def _mode_rows(model: MDOF) -> list:
     rows.append(_row("Modal coordinates", sp.Eq(sp.ImmutableMatrix(model.coordinates),
                                                 sp.MatMul(Phi_, q, evaluate=False),
                                                 evaluate=False),
-                     Prose("Write the motion as a sum of the modes, x = Φ q: each modal "
+                     Prose("Write the motion as a sum of the modes, ", _MODAL, ": each modal "
                            "coordinate moves on its own.")))
     if modal.proportional and not cubic:
         for i, equation in enumerate(modal.equations(), 1):
             rows.append(_row(f"Modal equation {i}", equation,
-                             Prose("Φᵀ (M x'' + C x' + K x = F): a single degree of freedom of "
+                             Prose("Multiply ", _EOM, " by ", ("Φᵀ", r"\Phi^{T}"),
+                                   ": a single degree of freedom of "
                                    "unit mass, ", sp.Symbol(f"omega_{i}"), " its natural "
                                    "frequency."), "Eq. 15"))
     return rows
@@ -193,8 +199,9 @@ def _mode_rows(model: MDOF) -> list:
 
 def _response_rows(model: MDOF, x0, v0) -> list:
     symbolic = model.M.free_symbols | model.C.free_symbols | model.K.free_symbols
-    if symbolic and x0 is None:
-        return []          # the modal superposition in symbols is pages long; give x0 for it
+    forced = any(f != 0 for f in model.forcing)
+    if (symbolic or forced) and x0 is None:
+        return []          # in symbols, pages long; forced, the steady state is the point
     if model.size > _RESPONSE_LIMIT or not model.is_proportionally_damped():
         return []
     n = model.size
@@ -203,10 +210,12 @@ def _response_rows(model: MDOF, x0, v0) -> list:
     if any(sp.sympify(v).has(sp.CRootOf) for v in model.natural_frequencies()):
         return []
     rows = []
-    for equation in model.free_response(x0, v0):
-        rows.append(_row(f"Free response of {Prose(equation.lhs).text}", equation,
-                         Prose("Each modal coordinate from q(0) = Φᵀ M x(0), q'(0) = Φᵀ M x'(0), "
-                               "then x = Φ q; substituted into M x'' + C x' + K x = 0 and the "
+    for i, equation in enumerate(model.free_response(x0, v0), 1):
+        rows.append(_row(f"Free response, coordinate {i}", equation,
+                         Prose("Each modal coordinate from ",
+                               ("q(0) = Φᵀ M x(0)", r"q(0) = \Phi^{T} M x(0)"), " and ",
+                               ("q̇(0) = Φᵀ M ẋ(0)", r"\dot{q}(0) = \Phi^{T} M \dot{x}(0)"),
+                               ", then ", _MODAL, "; substituted into ", _FREE, " and the "
                                "initial conditions (verified)."), "Eq. 10"))
     return rows
 
@@ -220,23 +229,24 @@ def _forced_rows(model: MDOF) -> list:
         return []
     rows = []
     for i, (x, amplitude) in enumerate(zip(model.coordinates, state.amplitudes), 1):
-        rows.append(_row(f"Steady-state amplitude of {Prose(x).text}",
+        rows.append(_row(f"Steady-state amplitude, coordinate {i}",
                          sp.Eq(sp.Symbol(f"X_{i}"), amplitude, evaluate=False),
-                         Prose("X = (K − ω² M + iωC)⁻¹ F₀ under F₀ sin ωt, its modulus "
+                         Prose(_RECEPTANCE, " times F₀ under F₀ sin ωt, its modulus "
                                "(verified by substitution)."), "Eq. 30"))
     H = model.frf()
     numerator = sp.numer(sp.together(H[0, 0]))
     rows.append(_row("Receptance of the first coordinate",
                      sp.Eq(sp.Symbol("H_11"), H[0, 0], evaluate=False),
-                     Prose("H(ω) = (K − ω² M + iωC)⁻¹: the amplitude of ", model.coordinates[0],
+                     Prose(_RECEPTANCE, ": the amplitude of ", model.coordinates[0],
                            " per unit force on it.")))
     if model.C == sp.zeros(model.size, model.size) and numerator.has(omega):
         zeros = [z for z in sp.solve(numerator, omega) if z.is_positive is not False]
         if len(zeros) == 1:
             rows.append(_row("Anti-resonance", sp.Eq(sp.Symbol("omega_a"), zeros[0],
                                                      evaluate=False),
-                             Prose("The numerator of H₁₁ vanishes: driven at this frequency the "
-                                   "first mass stands still (the undamped vibration absorber).")))
+                             Prose("The numerator of ", sp.Symbol("H_11"), " vanishes: driven "
+                                   "at this frequency the first mass stands still (the undamped "
+                                   "vibration absorber).")))
     return rows
 
 

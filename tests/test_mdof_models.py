@@ -144,7 +144,7 @@ def test_shear_building_frequencies_against_the_closed_form_and_eigh(n):
 
 def test_the_shipped_building_is_the_function_of_three_storeys():
     assert models.shear_building().mdof() == models.shear_building(
-        3, mass=1000, stiffness=10**6).mdof()
+        3, mass=1, stiffness=1000).mdof()
     assert models.shear_building(2).mdof().K == sp.Matrix([[2 * k, -k], [-k, k]])
 
 
