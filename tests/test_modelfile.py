@@ -9,6 +9,7 @@ import sympy as sp
 from symvib import (SDOF, BaseExcitation, Force, FreeBody, ModelError, NonlinearModelError,
                     SymvibError, coordinate, damper, harmonic_force, models, spring, t, weight)
 from symvib.errors import ModelFileError
+from symvib.system import System
 from symvib.latex import relation_latex
 from symvib.modelfile import (ModelFile, Parameter, example_path, examples, load_model,
                               read_model)
@@ -82,7 +83,9 @@ def test_examples_are_listed_in_figure_order_and_installed_as_package_data():
 
 @pytest.fixture(scope="module")
 def shipped_derivations():
-    return [(name, load_model(path).derive()) for name, path in examples().items()]
+    # one coordinate: parse and from_srepr do not read the matrices of several (test_mdof_*)
+    return [(name, model.derive()) for name, path in examples().items()
+            for model in [load_model(path)] if not isinstance(model.body, System)]
 
 
 def _coordinate(derivation):
@@ -379,7 +382,7 @@ def test_load_model_errors(content, message, tmp_path):
 def test_an_unknown_example_is_named():
     with pytest.raises(ModelFileError, match=r"no model file or shipped example named 'nope'; "
                        r"the examples are undamped, damped, forced, harmonic, unbalance, "
-                       r"compound_pendulum, "):
+                       r"absorber, chain_2dof, compound_pendulum, "):
         example_path("nope")
 
 

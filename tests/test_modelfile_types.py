@@ -142,7 +142,7 @@ def test_the_walk_reaches_every_key_of_every_table():
             "simple_pendulum:model.inertia", "simple_pendulum:derive.linearize_about",
             "torsional:forces.0.stiffness.shaft.G", "springs_series:forces.0.stiffness.series",
             "pendulum_spring:forces.1.expr"} <= places
-    assert len(places) == 369
+    assert len(places) == 556
 
 
 def _outcome(data, path) -> str | None:

@@ -66,7 +66,8 @@ def test_models_are_the_shipped_model_files_in_figure_order():
     assert list(MODELS) == list(examples())
     assert {name: entry.path for name, entry in MODELS.items()} == examples()
     assert {name: entry.figure for name, entry in MODELS.items()} == \
-        {name: figure for name, figure, *_ in SEED} | {name: None for name, *_ in COURSE}
+        {name: figure for name, figure, *_ in SEED} | {name: None for name, *_ in COURSE} \
+        | {name: None for name in ("absorber", "chain_2dof", "quarter_car", "shear_building")}
 
 
 @pytest.mark.parametrize("name, figure, lhs, rhs", SEED)
@@ -175,8 +176,9 @@ def test_get_model_returns_the_table_entry():
     [
         ("nope", ModelError,
          r"^no standard model named 'nope'; the standard models are undamped, damped, forced, "
-         r"harmonic, unbalance, compound_pendulum, inverted_pendulum, pendulum_spring, "
-         r"simple_pendulum, springs_series, torsional \(see symvib models\)$"),
+         r"harmonic, unbalance, absorber, chain_2dof, compound_pendulum, inverted_pendulum, "
+         r"pendulum_spring, quarter_car, shear_building, simple_pendulum, springs_series, "
+         r"torsional \(see symvib models\)$"),
         ("Damped", ModelError, r"^no standard model named 'Damped' \(did you mean 'damped'\?\)"),
         ("harmonik", ModelError, r"named 'harmonik' \(did you mean 'harmonic'\?\)"),
         ("", ModelError, r"^no standard model named ''; "),

@@ -230,8 +230,9 @@ def test_latex_detection_and_override():
 
 @pytest.fixture(scope="module")
 def derivation_steps():
-    return [(name, step, body.x) for name in models.MODELS
-            for body in [models.get_model(name).build()] for step in derive(body)]
+    return [(name, step, body.x) for name in models.MODELS      # one coordinate: no matrices
+            for body in [models.get_model(name).build()] if hasattr(body, "x")
+            for step in derive(body)]
 
 
 def test_every_derivation_step_parses_back_from_its_latex(derivation_steps):
