@@ -157,3 +157,50 @@ def test_shear_building_refuses_a_bad_number_of_storeys(storeys):
 def test_every_mdof_model_is_listed_and_builds_a_system():
     for name in ("chain_2dof", "absorber", "quarter_car", "shear_building"):
         assert isinstance(models.get_model(name).build(), System)
+
+
+def test_two_discs_on_a_shaft_from_a_file_of_angular_coordinates():
+    text = '''
+[model]
+coordinates = ["theta_1", "theta_2"]
+angular = true
+inertia = ["J_1", "J_2"]
+[symbols]
+J_1 = "positive"
+J_2 = "positive"
+k_1 = "positive"
+k_2 = "positive"
+[[forces]]
+kind = "torsional_spring"
+stiffness = "k_1"
+on = "theta_1"
+[[forces]]
+kind = "torsional_spring"
+stiffness = "k_2"
+on = "theta_2"
+to = "theta_1"
+'''
+    J1, J2, k1, k2 = sp.symbols("J_1 J_2 k_1 k_2", positive=True)
+    model = read_model(text).body.mdof()
+    assert model.M == sp.diag(J1, J2)
+    assert model.K == sp.Matrix([[k1 + k2, -k2], [-k2, k2]])
+    steps = [s.title for s in read_model(text).derive()]
+    assert steps[:2] == ["Newton's second law for rotation, body 1",
+                         "Newton's second law for rotation, body 2"]
+
+
+def test_weights_on_a_hanging_chain_drop_out_about_the_static_equilibrium():
+    """Two masses hanging on two springs: rest at x₁ = (m₁+m₂)g/k₁, x₂ = x₁ + m₂g/k₂."""
+    text = CHAIN.replace('[[forces]]', '[[forces]]\nkind = "weight"\nmass = "m_1"\non = "x_1"\n'
+                         '[[forces]]\nkind = "weight"\nmass = "m_2"\non = "x_2"\n[[forces]]', 1)
+    text = text.replace('c_2 = "positive"', 'c_2 = "positive"\ng = "positive"')
+    m1, m2, k1, k2, g = sp.symbols("m_1 m_2 k_1 k_2 g", positive=True)
+    model = read_model(text)
+    rest = model.body.static_equilibrium()
+    assert sp.simplify(rest[x1] - (m1 + m2) * g / k1) == 0
+    assert sp.simplify(rest[x2] - ((m1 + m2) * g / k1 + m2 * g / k2)) == 0
+    assert model.body.mdof().forcing == sp.zeros(2, 1)
+    equilibrium = {s.title: s for s in model.derive()}["Static equilibrium"].relation
+    assert equilibrium.lhs == sp.Matrix([x1, x2])
+    assert (equilibrium.rhs - sp.Matrix([rest[x1], rest[x2]])).applyfunc(sp.simplify) == \
+        sp.zeros(2, 1)
