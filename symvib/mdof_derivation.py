@@ -165,13 +165,18 @@ def _mode_rows(model: MDOF) -> list:
                                + "."), "Eq. 7" if n == 1 else None))
     modal = model.modal()
     Phi = modal.shapes
+    undamped = "" if modal.proportional else \
+        ", a mode of the undamped system (this damping does not decouple the modes)"
     for i in range(n):
         column = Phi[:, i].applyfunc(_shown) if cubic else Phi[:, i]
+        plain = all(v.is_Rational or v.is_Float or v.free_symbols for v in column)
+        digits = "" if plain else "; to four significant digits (" + ", ".join(
+            f"{float(v):.4g}" for v in column) + ")"
         rows.append(_row(f"Mode shape {i + 1}", sp.Eq(sp.Symbol(f"phi_{i + 1}"), column,
                                                       evaluate=False),
                          Prose("A null vector of K − ω² M at ", sp.Symbol(f"omega_{i + 1}"),
                                ", scaled so that ", ("φᵀ M φ = 1", r"\phi^{T} M \phi = 1"),
-                               " (mass-normalized).")))
+                               f" (mass-normalized){undamped}{digits}.")))
     Phi_, M_, K_ = (sp.MatrixSymbol(name, n, n) for name in ("Phi", "M", "K"))
     rows += [
         _row("Orthogonality, mass", sp.Eq(Phi_.T * M_ * Phi_, modal.mass, evaluate=False),
