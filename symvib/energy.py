@@ -14,8 +14,9 @@ linear model :class:`~symvib.SDOF` follow.
 With several coordinates (``EnergyModel(T, V, [x_1, x_2], forcing=[Q_1, Q_2])``)
 Lagrange's equation holds for each, and the linear model is the
 :class:`~symvib.MDOF` of :meth:`EnergyModel.mdof`, the same the Newton route
-(:meth:`symvib.System.mdof`) gives; the equilibria, the linearization and
-Rayleigh's method stay with one coordinate.
+(:meth:`symvib.System.mdof`) gives; ``linearized(about=[…])`` expands a
+nonlinear model (a double pendulum) about an equilibrium first. The list of
+equilibria and Rayleigh's method stay with one coordinate.
 """
 
 from __future__ import annotations
@@ -575,7 +576,8 @@ class EnergyModel:
         >>> duffing.linearized(about=sp.sqrt(k / k3)).potential
         k*x(t)**2
         """
-        self._single("linearized()")
+        if isinstance(self.coordinate, tuple):
+            return self._linearized_several(about)
         q = self.coordinate
         q_e = sympify_strict(about, what="the equilibrium to linearize about")
         if q_e.has(t) or q_e.has(q.func):
@@ -600,6 +602,32 @@ class EnergyModel:
         if sp.simplify(linear_V - linear_T) == 0:   # the balance at q_e, written in T and V
             T2, V2 = sp.expand(T2 - linear_T), sp.expand(V2 - linear_V)
         return EnergyModel(T2, V2, q, dissipation=D2, forcing=sp.expand(self.forcing - steady))
+
+    def _linearized_several(self, about) -> EnergyModel:
+        """:meth:`linearized` for several coordinates, ``about`` one position per coordinate."""
+        coords = self.coordinates
+        about = [0] * len(coords) if about == 0 else about
+        if not isinstance(about, (list, tuple)) or len(about) != len(coords):
+            raise ModelError(f"about must hold {len(coords)} positions, one per coordinate, "
+                             f"got {about!r}")
+        about = tuple(sympify_strict(a, what="the equilibrium to linearize about") for a in about)
+        if any(a.has(t) or any(a.has(q.func) for q in coords) for a in about):
+            raise ModelError(f"about must hold constant positions, got {list(about)}")
+        for q, equation in zip(coords, self.equations_of_motion()):
+            at_rest = sp.expand(_rest(equation.lhs - equation.rhs, coords, about))
+            residual = sp.simplify(at_rest.as_independent(t, as_Add=True)[0])
+            if residual != 0:
+                raise NoEquilibriumError(f"{list(about)} is not an equilibrium: the balance of "
+                                         f"{q} at rest there is {residual}, not 0")
+        steady = [sp.expand(f).as_independent(t, as_Add=True)[0] for f in self.forces]
+        T, V, D = self.energies
+        T2, V2, D2 = (_second_order(e, coords, about) for e in
+                      (T, V - sum(f * q for f, q in zip(steady, coords)), D))
+        linear_T, linear_V = _linear_part(T2, coords), _linear_part(V2, coords)
+        if sp.simplify(linear_V - linear_T) == 0:
+            T2, V2 = sp.expand(T2 - linear_T), sp.expand(V2 - linear_V)
+        return EnergyModel(T2, V2, list(coords), dissipation=D2,
+                           forcing=[sp.expand(f - f0) for f, f0 in zip(self.forces, steady)])
 
     def sdof(self) -> SDOF:
         """Return the linear model :class:`~symvib.SDOF` of the equation of motion.

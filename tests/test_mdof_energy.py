@@ -9,7 +9,7 @@ import pytest
 import sympy as sp
 
 from symvib import (
-    EnergyModel, FreeBody, ModelError, NonlinearModelError, System, SymvibTypeError, coordinate,
+    MDOF, EnergyModel, NoEquilibriumError, FreeBody, ModelError, NonlinearModelError, System, SymvibTypeError, coordinate,
     damper, harmonic_force, spring, t, torsional_damper, torsional_spring,
 )
 
@@ -113,7 +113,7 @@ def test_a_list_of_one_coordinate_is_accepted():
 
 def test_several_coordinates_refuse_the_one_coordinate_methods():
     _, energy = chain_pair()
-    for call in (energy.equation_of_motion, energy.equilibria, energy.linearized, energy.sdof,
+    for call in (energy.equation_of_motion, energy.equilibria, energy.sdof,
                  energy.rayleigh_frequency, energy.steps):
         with pytest.raises(ModelError, match=r"is for one coordinate; this model has 2 \(x_1\(t\), "
                                              r"x_2\(t\)\): use \.equations_of_motion\(\)"):
@@ -148,3 +148,54 @@ def test_a_nonlinear_two_coordinate_model_names_its_term():
     with pytest.raises(NonlinearModelError, match=r"x_1\(t\)\*\*3"):
         EnergyModel(m1 * v(x1)**2 / 2 + m2 * v(x2)**2 / 2,
                     k1 * x1**4 / 4 + k2 * (x1 - x2)**2 / 2, [x1, x2]).mdof()
+
+
+def test_the_double_pendulum_linearized_by_hand():
+    """Two masses on two rods: about hanging straight down,
+    M = [[(m₁+m₂)l₁², m₂l₁l₂], [m₂l₁l₂, m₂l₂²]], K = diag((m₁+m₂)g l₁, m₂ g l₂)."""
+    l1, l2, g = sp.symbols("l_1 l_2 g", positive=True)
+    a, b = th1, th2
+    xa, ya = l1 * sp.sin(a), -l1 * sp.cos(a)
+    xb, yb = xa + l2 * sp.sin(b), ya - l2 * sp.cos(b)
+    T = (m1 * (xa.diff(t)**2 + ya.diff(t)**2) + m2 * (xb.diff(t)**2 + yb.diff(t)**2)) / 2
+    V = g * (m1 * ya + m2 * yb)
+    pendulum = EnergyModel(T, V, [a, b])
+    with pytest.raises(NonlinearModelError):
+        pendulum.mdof()
+    model = pendulum.linearized(about=[0, 0]).mdof()
+    assert (model.M - sp.Matrix([[(m1 + m2) * l1**2, m2 * l1 * l2],
+                                 [m2 * l1 * l2, m2 * l2**2]])).applyfunc(sp.expand) == sp.zeros(2, 2)
+    assert (model.K - sp.diag((m1 + m2) * g * l1, m2 * g * l2)).applyfunc(sp.expand) == \
+        sp.zeros(2, 2)
+    # equal masses and rods: ω² = (2 ∓ √2) g/l, the textbook's double pendulum
+    equal = model.M.subs({m2: m1, l2: l1}), model.K.subs({m2: m1, l2: l1})
+    w = MDOF(equal[0], None, equal[1]).natural_frequencies()
+    assert [sp.simplify(v**2 - (2 + s * sp.sqrt(2)) * g / l1) for v, s in zip(w, (-1, 1))] == [0, 0]
+
+
+def test_a_weight_on_two_coordinates_is_measured_from_its_equilibrium():
+    g = sp.Symbol("g", positive=True)
+    model = EnergyModel(m1 * v(x1)**2 / 2 + m2 * v(x2)**2 / 2,
+                        k1 * x1**2 / 2 + k2 * (x2 - x1)**2 / 2, [x1, x2],
+                        forcing=[m1 * g, m2 * g])
+    rest = [(m1 + m2) * g / k1, (m1 + m2) * g / k1 + m2 * g / k2]
+    linear = model.linearized(about=rest)
+    assert linear.mdof().forcing == sp.zeros(2, 1)
+    assert linear.mdof().K == sp.Matrix([[k1 + k2, -k2], [-k2, k2]])
+
+
+@pytest.mark.parametrize("about, match", [
+    ([0], r"about must hold 2 positions, one per coordinate, got \[0\]"),
+    ([t, 0], r"about must hold constant positions"),
+])
+def test_linearizing_two_coordinates_about_a_bad_point_is_named(about, match):
+    _, energy = chain_pair()
+    with pytest.raises(ModelError, match=match):
+        energy.linearized(about=about)
+
+
+def test_linearizing_two_coordinates_off_equilibrium_names_the_balance():
+    _, energy = chain_pair()
+    with pytest.raises(NoEquilibriumError, match=r"\[1, 0\] is not an equilibrium: the balance "
+                                                 r"of x_1\(t\) at rest there is k_1"):
+        energy.linearized(about=[1, 0])
