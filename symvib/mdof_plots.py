@@ -106,13 +106,20 @@ def mode_shapes(model, *, values=None, modes: int | None = None, building: bool 
     return fig
 
 
-def receptances(model, *, values=None, omega_max: float | None = None, num: int = 2000):
-    """Draw |H_i1(ω)|, every coordinate's amplitude per unit force on the first, on a log scale.
+def receptances(model, *, values=None, force_on: int = 0, omega_max: float | None = None,
+                num: int = 2000):
+    """Draw |H_ij(ω)|, every coordinate's amplitude per unit force on coordinate j, log scale.
 
-    The natural frequencies are marked (dotted); for an undamped model whose
-    H₁₁ has a zero, the anti-resonance of the first coordinate is marked too.
+    ``force_on`` is j, counted from 0 (the first coordinate by default). The
+    natural frequencies are marked (dotted); for an undamped model whose H_jj
+    has a zero, the anti-resonance of coordinate j is marked too.
     """
     model = _model(model, values)
+    if isinstance(force_on, bool) or not isinstance(force_on, int) or \
+            not 0 <= force_on < model.size:
+        raise ModelError(f"force_on must be a coordinate index in 0..{model.size - 1}, "
+                         f"got {force_on!r}")
+    j = force_on
     frequencies, _ = _numeric_modes(model)
     top = float(omega_max) if omega_max is not None else 1.6 * float(frequencies[-1])
     grid = np.linspace(top / num, top, num)
@@ -121,22 +128,22 @@ def receptances(model, *, values=None, omega_max: float | None = None, num: int 
     fig = mpl.figure.Figure(figsize=(7, 4.2), layout="constrained")
     ax = fig.add_subplot()
     for i, x in enumerate(model.coordinates):
-        curve = sp.lambdify(omega, H[i, 0], "numpy")
+        curve = sp.lambdify(omega, H[i, j], "numpy")
         with np.errstate(divide="ignore", invalid="ignore"):
             amplitude = np.abs(np.broadcast_to(curve(grid.astype(complex)), grid.shape))
-        ax.semilogy(grid, amplitude, lw=1.6, label=f"$|H_{{{i + 1}1}}|$, ${_name(x)}$")
+        ax.semilogy(grid, amplitude, lw=1.6, label=f"$|H_{{{i + 1}{j + 1}}}|$, ${_name(x)}$")
     for w in frequencies:
         ax.axvline(w, color="0.5", ls=":", lw=1)
-    numerator = sp.numer(sp.together(H[0, 0]))
+    numerator = sp.numer(sp.together(H[j, j]))
     if model.C.is_zero_matrix and numerator.has(omega):
         for z in sp.solve(numerator, omega):
             if z.is_positive:
                 ax.axvline(float(z), color="C3", ls="--", lw=1.2,
-                           label=f"anti-resonance of ${_name(model.coordinates[0])}$, "
+                           label=f"anti-resonance of ${_name(model.coordinates[j])}$, "
                                  f"$\\omega$ = {float(z):.4g}")
     ax.set_xlabel(r"forcing frequency $\omega$ (rad/s)")
     ax.set_ylabel("receptance amplitude")
-    ax.set_title("Receptances for a force on the first coordinate")
+    ax.set_title(f"Receptances for a force on ${_name(model.coordinates[j])}$")
     ax.legend(fontsize=8)
     return fig
 

@@ -47,9 +47,18 @@ def test_the_receptances_and_the_absorbers_anti_resonance():
     assert len(anti) == 1 and anti[0].get_xdata()[0] == pytest.approx(np.sqrt(100 / 1), rel=1e-12)
 
 
-def test_a_damped_model_draws_no_anti_resonance():
-    fig = receptances(models.quarter_car())
-    assert not [line for line in fig.axes[0].lines if "anti-resonance" in str(line.get_label())]
+def test_a_damped_model_draws_no_anti_resonance_and_the_road_acts_on_the_wheel():
+    car = models.quarter_car().mdof()
+    M, C, K = _matrices(car)
+    fig = receptances(car, force_on=1, num=300)
+    ax = fig.axes[0]
+    assert not [line for line in ax.lines if "anti-resonance" in str(line.get_label())]
+    w = ax.lines[0].get_xdata()
+    solved = np.array([np.linalg.solve(K - v**2 * M + 1j * v * C, [0.0, 1.0]) for v in w])
+    np.testing.assert_allclose(ax.lines[0].get_ydata(), np.abs(solved[:, 0]), rtol=1e-9)
+    assert ax.lines[0].get_label() == "$|H_{12}|$, $x_{s}$"
+    with pytest.raises(ModelError, match=r"force_on must be a coordinate index in 0\.\.1, got 2"):
+        receptances(car, force_on=2)
 
 
 def test_den_hartogs_fixed_points_are_equally_high_at_the_optimum():
