@@ -35,10 +35,11 @@ else:                                   # pragma: no cover
 
 from .checking import QUANTITIES, check, check_steps, grade
 from .checking.candidate import read_text
-from .errors import SymvibError, SymvibTypeError
+from .errors import ModelError, SymvibError, SymvibTypeError
 from .latex import inline_text, parameter_latex, unit_text
 from .modelfile import ModelFile, example_path, load_model
 from .models import MODELS
+from .system import System
 
 __all__ = ["main", "COMMANDS"]
 
@@ -376,6 +377,10 @@ def _run_check_command(candidate: str | None, reference: str | None, *, model_pa
         if quantity is None:
             raise SymvibTypeError(f"--model needs --quantity, one of {', '.join(QUANTITIES)}")
         model = _model(str(model_path))
+        if isinstance(model.body, System):        # several coordinates: symvib.modelfile_mdof
+            raise ModelError(f"check --model takes a model of one coordinate; {model_path} has "
+                             f"{len(model.body.coordinates)}: symvib derive {model_path} "
+                             "derives its frequencies and modes")
         keep = _written(candidate, model)
         initial = model.initial_conditions(keep=keep)
         x0 = x0 if x0 is not None else initial[0]

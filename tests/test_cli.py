@@ -12,6 +12,7 @@ from symvib import Stability, models
 from symvib.cli import main
 from symvib.derivation import derive
 from symvib.modelfile import example_path, load_model
+from symvib.system import System
 from symvib.srepr import from_srepr
 
 SPRING_MASS = """
@@ -192,8 +193,9 @@ def test_models_lists_the_shipped_examples():
     assert done.returncode == 0, done.stderr
     rows = [line.split() for line in done.stdout.splitlines()]
     assert [row[0] for row in rows] == ["undamped", "damped", "forced", "harmonic", "unbalance",
-                                        "compound_pendulum", "inverted_pendulum",
-                                        "pendulum_spring", "simple_pendulum", "springs_series",
+                                        "absorber", "chain_2dof", "compound_pendulum",
+                                        "inverted_pendulum", "pendulum_spring", "quarter_car",
+                                        "shear_building", "simple_pendulum", "springs_series",
                                         "torsional"]
     assert rows[1][1:3] == ["Fig.", "3"]
     assert "Viscously damped spring-mass system" in done.stdout.splitlines()[1]
@@ -218,6 +220,11 @@ def test_every_listed_model_works_in_every_subcommand(capsys):
         status, out, err = _in_process(capsys, "derive", name)
         assert (status, err) == (0, ""), name
         assert out.startswith(f"{entry.model_file.heading()}\n\n")
+        if isinstance(entry.build(), System):     # several coordinates: derived, not checked
+            status, out, err = _in_process(capsys, "check", "1", "--model", name,
+                                           "--quantity", "natural_frequency")
+            assert status == 2 and "check --model takes a model of one coordinate" in err
+            continue
         linear = entry.build().sdof()
         omega_n = sp.sstr(linear.natural_frequency)                         # Eq. 7
         if linear.stability() is Stability.UNSTABLE:    # the inverted pendulum: no ωn to check
@@ -295,12 +302,14 @@ def test_check_the_harmonic_example_symbolically_and_with_numbers(candidate, sta
 @pytest.mark.parametrize("args, message", [
     (("derive", "harmonik"), "symvib: error: no model file or shipped example named "
      "'harmonik'; the examples are undamped, damped, forced, harmonic, unbalance, "
-     "compound_pendulum, inverted_pendulum, pendulum_spring, simple_pendulum, springs_series, "
+     "absorber, chain_2dof, compound_pendulum, inverted_pendulum, pendulum_spring, "
+     "quarter_car, shear_building, simple_pendulum, springs_series, "
      "torsional (see symvib models)\n"),
     (("check", "1", "--model", "harmonik", "--quantity", "period"),
      "symvib: error: no model file or shipped example named 'harmonik'; the examples are "
-     "undamped, damped, forced, harmonic, unbalance, compound_pendulum, inverted_pendulum, "
-     "pendulum_spring, simple_pendulum, springs_series, torsional (see symvib models)\n"),
+     "undamped, damped, forced, harmonic, unbalance, absorber, chain_2dof, compound_pendulum, "
+     "inverted_pendulum, pendulum_spring, quarter_car, shear_building, simple_pendulum, "
+     "springs_series, torsional (see symvib models)\n"),
     (("check", "1", "--model", "no/such.toml", "--quantity", "period"),
      "symvib: error: cannot read the model file 'no/such.toml': No such file or directory\n"),
 ])
