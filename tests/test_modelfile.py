@@ -9,6 +9,7 @@ import sympy as sp
 from symvib import (SDOF, BaseExcitation, Force, FreeBody, ModelError, NonlinearModelError,
                     SymvibError, coordinate, damper, harmonic_force, models, spring, t, weight)
 from symvib.errors import ModelFileError
+from symvib.system import System
 from symvib.latex import relation_latex
 from symvib.modelfile import (ModelFile, Parameter, example_path, examples, load_model,
                               read_model)
@@ -74,14 +75,17 @@ def test_harmonic_example_is_a_numeric_spring_mass_damper():
 def test_examples_are_listed_in_figure_order_and_installed_as_package_data():
     found = examples()
     assert list(found) == ["undamped", "damped", "forced", "harmonic", "unbalance",
-                           "compound_pendulum", "inverted_pendulum", "pendulum_spring",
+                           "absorber", "chain_2dof", "compound_pendulum", "inverted_pendulum",
+                           "pendulum_spring", "quarter_car", "shear_building",
                            "simple_pendulum", "springs_series", "torsional"]
     assert all(path.is_file() and path.parent.name == "examples" for path in found.values())
 
 
 @pytest.fixture(scope="module")
 def shipped_derivations():
-    return [(name, load_model(path).derive()) for name, path in examples().items()]
+    # one coordinate: parse and from_srepr do not read the matrices of several (test_mdof_*)
+    return [(name, model.derive()) for name, path in examples().items()
+            for model in [load_model(path)] if not isinstance(model.body, System)]
 
 
 def _coordinate(derivation):
@@ -161,9 +165,9 @@ stiffness = '\\frac{k}{2}'
 """, FreeBody(m, x, [Force("drag", -cn * x.diff(t) - k * x),
                      spring(k / 2, x).__class__("soft spring", -k / 2 * x, stiffness=k / 2)])),
     # several masses, and another coordinate name
-    ('[model]\ncoordinate = "q"\nmass = ["m_1", "m_2"]\n[symbols]\nm_1 = "positive"\n'
+    ('[model]\ncoordinate = "q"\nmass = "m_1 + m_2"\n[symbols]\nm_1 = "positive"\n'
      'm_2 = "positive"\nk = "positive"\n' + SPRING,
-     FreeBody([sp.Symbol("m_1", positive=True), sp.Symbol("m_2", positive=True)],
+     FreeBody(sp.Symbol("m_1", positive=True) + sp.Symbol("m_2", positive=True),
               coordinate("q"), [spring(k, coordinate("q"))])),
     # the unbalance element is the attached mass of models.unbalance (Eq. 37) ...
     ('[model]\nmass = "M - m"\n[symbols]\nM = "positive"\nm = "positive"\ne = "positive"\n'
@@ -378,7 +382,7 @@ def test_load_model_errors(content, message, tmp_path):
 def test_an_unknown_example_is_named():
     with pytest.raises(ModelFileError, match=r"no model file or shipped example named 'nope'; "
                        r"the examples are undamped, damped, forced, harmonic, unbalance, "
-                       r"compound_pendulum, "):
+                       r"absorber, chain_2dof, compound_pendulum, "):
         example_path("nope")
 
 
