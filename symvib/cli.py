@@ -35,9 +35,11 @@ else:                                   # pragma: no cover
 
 from .checking import QUANTITIES, check, check_steps, grade
 from .checking.candidate import read_text
+from .decimals import DEFAULT_DIGITS
 from .errors import SymvibError, SymvibTypeError
 from .latex import inline_text, parameter_latex, unit_text
 from .modelfile import ModelFile, example_path, load_model
+from .units import as_written
 from .models import MODELS
 
 __all__ = ["main", "COMMANDS"]
@@ -119,6 +121,9 @@ def _add_derive(commands) -> None:
                         f"({', '.join(MODELS)}); default: {_DEFAULT_MODEL} (Fig. 3)")
     d.add_argument("--x0", type=_number, help="initial displacement (a number)")
     d.add_argument("--v0", type=_number, help="initial velocity (a number)")
+    d.add_argument("--digits", type=int, default=DEFAULT_DIGITS, metavar="N",
+                   help="significant figures of the decimals (with units) that a numeric "
+                        f"model's results also get (1 to 30; default {DEFAULT_DIGITS})")
     output = d.add_mutually_exclusive_group()
     output.add_argument("--format", choices=_FORMATS, default="text",
                         help="text (default, wrapped to the terminal), latex (the whole "
@@ -152,7 +157,7 @@ def _derive(args) -> int:
     pdflatex = _pdflatex() if args.pdf else None
     model = _model(args.model)
     try:
-        derivation = model.derive(x0=args.x0, v0=args.v0)
+        derivation = model.derive(x0=args.x0, v0=args.v0, digits=args.digits)
     except SymvibError as exc:
         raise _Failure(f"{args.model}: {exc}") from exc
     if args.pdf:
@@ -172,7 +177,8 @@ def _derive(args) -> int:
     elif args.format == "markdown":
         text = derivation.to_markdown(
             heading=model.heading(),
-            parameters=[parameter_latex(p.symbol, p.value, p.unit, p.description)
+            parameters=[parameter_latex(p.symbol, None if p.value is None else
+                                        as_written(p.value), p.unit, p.description)
                         for p in model.parameters])
     else:
         text = _json(model, derivation)
@@ -183,7 +189,7 @@ def _derive(args) -> int:
 def _parameter_text(parameter) -> str:
     """``k = 50 N/m``, the name and unit as a textbook prints them (``F₀``, ``kg·m²``)."""
     unit = f" {unit_text(parameter.unit)}" if parameter.unit else ""
-    return f"{inline_text(parameter.symbol)} = {parameter.value}{unit}"
+    return f"{inline_text(parameter.symbol)} = {as_written(parameter.value)}{unit}"
 
 
 def _json(model: ModelFile, derivation) -> str:

@@ -22,7 +22,8 @@ from ._verify import is_identically_zero, require_zero
 from .body import FreeBody
 from .curves import unbalance_ratio
 from .damping import DampingCase, Stability, cases_to_build
-from .errors import IndeterminateStabilityError, SymvibTypeError, VerificationError
+from .errors import (IndeterminateStabilityError, ResonanceError, SymvibTypeError,
+                     VerificationError)
 from .forces import is_torsional
 from .identification import damping_ratio_from_decrement, quality_factor
 from .latex import (
@@ -35,6 +36,7 @@ from .latex import (
     text_latex,
 )
 from .sdof import SDOF
+from .units import Approximation
 from .symbols import is_angular, omega, omega_d, omega_n, s, t, zeta
 from .symbols import r as r_symbol
 from .symbols import zeta as zeta_symbol
@@ -57,6 +59,9 @@ class Step:
     justification: str
     equation: str | None = None   # the lecture note's equation number(s), e.g. "Eq. 18"
     justification_latex: str | None = field(default=None, compare=False)
+    #: The result as a decimal with its unit (:class:`symvib.units.Approximation`), for a
+    #: numeric model read from a file with units (:meth:`symvib.ModelFile.derive`).
+    approximation: Approximation | None = field(default=None, compare=False)
 
     @classmethod
     def said(cls, title: str, relation: sp.Basic, prose: Prose,
@@ -104,6 +109,9 @@ class Derivation:
                                    subsequent_indent="   ")
             pretty = relation_text(step.relation, width=width - 5)
             lines.extend("     " + line for line in pretty.splitlines())
+            if step.approximation is not None:
+                shown = step.approximation.text(width=width - 5)
+                lines.extend("     " + line for line in shown.splitlines())
             lines.append("")
         return "\n".join(lines)
 
@@ -132,7 +140,11 @@ class Derivation:
             "steps": [
                 {"number": i, "title": st.title, "justification": st.justification,
                  "justification_latex": st.justification_tex, "equation": st.equation, "latex": relation_latex(st.relation),
-                 "srepr": sp.srepr(st.relation)}
+                 "srepr": sp.srepr(st.relation),
+                 **({} if st.approximation is None else {
+                     "decimal": sp.sstr(st.approximation.value),
+                     "unit": st.approximation.unit or None,
+                     "decimal_latex": st.approximation.latex()})}
                 for i, st in enumerate(self.steps, 1)
             ],
         }, indent=2, ensure_ascii=False)
@@ -451,13 +463,16 @@ def _model_steps(model: SDOF, x0, v0, *, rotational: bool | None = None,
     if not c.is_zero and DampingCase.UNDERDAMPED in cases:
         steps += _decay_steps(model)
     if model.forcing != 0:
-        steps += [Step(*row) for row in _forced_steps(model, words)]
+        rows = _forced_steps(model, words)
+        steps += [Step(*row) for row in rows]
+        secular = any(row[0].startswith("Response at resonance") for row in rows)
         for case in cases:
             total = model.response(x0, v0, case=case)
             condition = "" if len(cases) == 1 else f" ({_ZETA_TEXT[case]})"
             steps.append(Step.said(
                 f"Total response, {case.value}{condition}", total,
-                Prose("The free vibration of the damping case plus the steady state, with "
+                Prose("The free vibration of the damping case plus the "
+                      f"{'secular response' if secular else 'steady state'}, with "
                       "constants that meet ", start, "."), "Eqs. 29-30"))
     return steps
 
@@ -479,7 +494,10 @@ def _forced_steps(model, words: _Words | None = None) -> list[tuple]:
     if model.forcing == 0:
         return []
     words = words or _Words(is_angular(model.coordinate))
-    state = model.steady_state()
+    try:
+        state = model.steady_state()
+    except ResonanceError:
+        return _secular_rows(model, words)
     X, phi = sp.Symbol("X"), sp.Symbol("phi")
     x_p = sp.Symbol(f"{model.coordinate.func.__name__}_p")
     single = len(state.components) == 1
@@ -535,6 +553,34 @@ def _forced_steps(model, words: _Words | None = None) -> list[tuple]:
                       sp.Eq(c * omega / k, 2 * zeta * r_symbol, evaluate=False), "."), cite[3]),
         ]
     return rows
+
+
+def _secular_rows(model, words: _Words) -> list[tuple]:
+    """The undamped model driven at ω = ωn: the secular particular solution t(A cos ωn t +
+    B sin ωn t), its constants solved from the equation of motion and verified there."""
+    wn = model.natural_frequency
+    A, B = sp.Symbol("A"), sp.Symbol("B")
+    x_p = sp.Symbol(f"{model.coordinate.func.__name__}_p")
+    trial = t * (A * sp.cos(omega_n * t) + B * sp.sin(omega_n * t))
+    guess = trial.subs(omega_n, wn)
+    residual = model.mass * guess.diff(t, 2) + model.stiffness * guess - model.forcing
+    # the t-growing parts cancel (ωn is a root), leaving α cos ωn t + β sin ωn t = 0
+    solved = sp.solve([residual.subs(t, 0), residual.subs(t, sp.pi / (2 * wn))], [A, B],
+                      dict=True)
+    if len(solved) != 1:
+        raise VerificationError("the secular response at resonance has no unique constants")
+    particular = sp.simplify(guess.subs(solved[0]))
+    require_zero(sp.expand(model.mass * particular.diff(t, 2) + model.stiffness * particular
+                           - model.forcing), what="derivation step 'Response at resonance'")
+    prose = Prose(f"The undamped model is driven at its natural frequency, ",
+                  sp.Eq(omega, omega_n, evaluate=False), " (", sp.Eq(omega_n, wn, evaluate=False),
+                  "), so "
+                  "the harmonic trial solves only the homogeneous equation; try ",
+                  sp.Eq(x_p, trial, evaluate=False), " and match the terms. The amplitude "
+                  "grows in proportion to the time: there is no steady state. Checked in the "
+                  "equation of motion.")
+    return [("Response at resonance (secular)", sp.Eq(x_p, particular, evaluate=False),
+             prose.text, None, prose.latex)]
 
 
 def _is_unstable(model) -> bool:

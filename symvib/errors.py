@@ -21,6 +21,7 @@ __all__ = [
     "ResonanceError",
     "ParseError",
     "ModelFileError",
+    "UnitError",
     "EvaluatorError",
     "CheckTimeout",
 ]
@@ -161,6 +162,10 @@ class ModelFileError(ModelError):
     the line and column of a TOML syntax error), then names the problem and what
     is allowed. Raised by :func:`symvib.modelfile.load_model`.
     """
+
+
+class UnitError(SymvibError, ValueError):
+    """A unit or quantity that cannot be read, or units that do not agree ("kg" for a stiffness)."""
 
 
 class EvaluatorError(SymvibError, ValueError):

@@ -372,12 +372,19 @@ def parameter_latex(symbol: sp.Symbol, value=None, unit: str | None = None,
     return text + (f", {text_latex(description)}" if description else "")
 
 
+def _shown(step) -> str:
+    """The step's relation as LaTeX, with its decimal and unit when it has one."""
+    shown = relation_latex(step.relation)
+    approximation = getattr(step, "approximation", None)
+    return shown if approximation is None else f"{shown} {approximation.latex()}"
+
+
 def derivation_latex(derivation) -> str:
     """An ``align`` environment, one numbered, labelled line per step."""
     rows = []
     for number, step in enumerate(derivation.steps, 1):
         tag = f"\\text{{{text_latex(step.title)}}}"
-        rows.append(f"  {relation_latex(step.relation)} && {tag} \\label{{eq:step{number}}}")
+        rows.append(f"  {_shown(step)} && {tag} \\label{{eq:step{number}}}")
     return "\\begin{align}\n" + " \\\\\n".join(rows) + "\n\\end{align}"
 
 
@@ -395,7 +402,7 @@ def derivation_markdown(derivation, *, heading: str | None = None,
     for number, step in enumerate(derivation.steps, 1):
         cite = f" ({step.equation})" if step.equation else ""
         parts += [f"**{number}. {step.title}**{cite}. {step.justification_tex}", "",
-                  f"$$ {relation_latex(step.relation)} $$", ""]
+                  f"$$ {_shown(step)} $$", ""]
     return "\n".join(parts)
 
 
@@ -453,7 +460,7 @@ def derivation_document(derivation, *, title: str | None = None,
         lines += [
             f"\\paragraph{{{number}. {text_latex(step.title)}{cite}.}} {step.justification_tex}",
             f"\\begin{{dmath}}[label={{eq:step{number}}}]",
-            relation_latex(step.relation),
+            _shown(step),
             r"\end{dmath}",
         ]
     lines.append(r"\end{document}")

@@ -77,6 +77,7 @@ from __future__ import annotations
 
 import difflib
 import keyword
+import math
 import re
 import sys
 from collections.abc import Callable, Mapping
@@ -93,16 +94,18 @@ import sympy as sp
 
 from ._sympify import sympify_strict
 from .body import FreeBody
+from .decimals import DEFAULT_DIGITS, check_digits, with_decimals
 from .derivation import Derivation, derive
-from .errors import ModelFileError, ParseError, SymvibError
+from .errors import ModelFileError, ParseError, SymvibError, UnitError
 from .excitation import BaseExcitation
 from . import stiffness as equivalent
 from .forces import (Force, damper, harmonic_force, spring, torsional_damper, torsional_spring,
                      weight)
 from .latex import parameter_latex
-from .parsing import _FUNCTIONS, _SPECIAL, NAME, parse
+from .parsing import _FUNCTIONS, _SPECIAL, NAME, Limits, parse
 from .symbols import coordinate as make_coordinate
 from .symbols import is_angular, t
+from .units import as_written, coherent_unit, conversion_factor, parse_unit, split_quantity, system_for
 
 __all__ = ["ModelFile", "Parameter", "load_model", "read_model", "examples", "example_path",
            "ASSUMPTIONS", "KINDS", "STIFFNESSES"]
@@ -136,9 +139,13 @@ class Parameter:
     value : Expr or None
         Its exact numeric value, if the file gives one.
     unit : str or None
-        Its unit, as written (``"N/m"``); for display only.
+        Its unit, as written (``"N/m"``, ``"lbf/in"``; read by :mod:`symvib.units`).
     description : str or None
         What it is (``"spring stiffness"``); for display only.
+    system_value : Expr or None
+        The value in the model's coherent unit system (:func:`symvib.units.system_for`),
+        the one derivations substitute: ``value`` itself when the unit is already
+        coherent (N/m with kg, lbf/in with lbf·s²/in) or not given.
     """
 
     symbol: sp.Symbol
@@ -146,6 +153,7 @@ class Parameter:
     value: sp.Expr | None = None
     unit: str | None = None
     description: str | None = None
+    system_value: sp.Expr | None = field(default=None, compare=False)
 
     def describe(self) -> str:
         """Return ``name = value unit`` (or ``name``) as one line of text.
@@ -205,7 +213,8 @@ class ModelFile:
     @property
     def values(self) -> dict[sp.Symbol, sp.Expr]:
         """The numeric values the file gives, ``{symbol: value}``."""
-        return {p.symbol: p.value for p in self.parameters if p.value is not None}
+        return {p.symbol: p.value if p.system_value is None else p.system_value
+                for p in self.parameters if p.value is not None}
 
     def substituted(self, *, substitute: bool | None = None, keep=()) -> dict:
         """Return the values that are substituted: ``{symbol: value}``.
@@ -278,7 +287,8 @@ class ModelFile:
         values = self.substituted(substitute=substitute, keep=keep)
         return tuple(None if v is None else v.xreplace(values) for v in (self.x0, self.v0))
 
-    def derive(self, *, substitute: bool | None = None, x0=None, v0=None) -> Derivation:
+    def derive(self, *, substitute: bool | None = None, x0=None, v0=None,
+               digits: int = DEFAULT_DIGITS) -> Derivation:
         """Return :func:`symvib.derive` of the model, step by step.
 
         Parameters
@@ -286,7 +296,11 @@ class ModelFile:
         substitute : bool, optional
             Substitute the numeric values (default: the file's [derive] option).
         x0, v0 : expression, optional
-            Initial conditions, overriding the file's [initial] ones.
+            Initial conditions, overriding the file's [initial] ones (in the
+            model's coherent units, like the file's: m and m/s in SI).
+        digits : int
+            Significant figures of the decimals a numeric model's results also
+            get, with their units (:func:`symvib.decimals.with_decimals`).
 
         Raises
         ------
@@ -305,7 +319,11 @@ class ModelFile:
         conditions = {name: value for name, value in
                       (("x0", initial[0] if x0 is None else x0),
                        ("v0", initial[1] if v0 is None else v0)) if value is not None}
-        return derive(self.free_body(substitute=substitute), **conditions)
+        derivation = derive(self.free_body(substitute=substitute), **conditions)
+        check_digits(digits)
+        if not substitute or not self.values:
+            return derivation
+        return with_decimals(derivation, self, digits=digits)
 
     def heading(self) -> str:
         """Return the title, with the figure if there is one: ``"Rotating unbalance (Fig. 10)"``."""
@@ -320,7 +338,7 @@ class ModelFile:
         """
         derivation = self.derive() if derivation is None else derivation
         source = derivation.to_document(title=self.heading())
-        items = [f"\\item {parameter_latex(p.symbol, p.value, p.unit, p.description)}"
+        items = [f"\\item {parameter_latex(p.symbol, None if p.value is None else as_written(p.value), p.unit, p.description)}"
                  for p in self.parameters]
         if not items:
             return source
@@ -646,6 +664,11 @@ class _Reader:
         """``raw`` read by :func:`symvib.parse` with ``table``, or a TOML number made exact."""
         if isinstance(raw, int) and len(str(abs(raw))) > 50:
             self.fail(where, "an integer of more than 50 digits is not accepted")
+        bound = Limits().magnitude          # the bounds of parse, for TOML's own floats
+        if isinstance(raw, float) and raw and math.isfinite(raw) and not \
+                10.0**-bound <= abs(raw) <= 10.0**bound:
+            self.fail(where, f"the number {raw!r} is beyond the bounds: sizes from 1e-{bound} "
+                             f"to 1e{bound} (and 0) are accepted")
         try:
             if isinstance(raw, str):
                 return parse(raw, symbols=table, coordinate=self.x, imaginary_unit=None)
@@ -654,6 +677,32 @@ class _Reader:
             self.fail(where, f"cannot use {raw!r}: {exc}")
         except SymvibError as exc:
             self.fail(where, str(exc))
+
+    def unit(self, raw, where: str) -> str:
+        """A unit, read by :func:`symvib.units.parse_unit`: ``"N/m"``, ``"lbf/in"``, ``"kg m^2"``."""
+        text = self.text(raw, where, limit=40)
+        try:
+            parse_unit(text)
+        except UnitError as exc:
+            self.fail(where, str(exc))
+        return text
+
+    def quantity(self, raw, where: str, unit: str | None) -> tuple:
+        """A value, with its unit if written in it (``"2 kg"``): ``(value, unit)``.
+
+        A value with a unit is converted to the declared ``unit``, if one is declared.
+        """
+        written = split_quantity(raw)[1] if isinstance(raw, str) else None
+        if written is None:
+            return self.number(raw, where), unit
+        number = raw.strip()[: len(raw.strip()) - len(written)].strip()
+        value = self.number(number, where)
+        if unit is None:
+            return value, written
+        try:
+            return value * conversion_factor(written, unit), unit
+        except UnitError as exc:
+            self.fail(where, f"{raw!r} is not in the declared unit {unit}: {exc}")
 
     def number(self, raw, where: str) -> sp.Expr:
         """A numeric value: a TOML number, or a string such as "1/2" or "2*pi"."""
@@ -694,7 +743,9 @@ class _Reader:
         figure = self.text(model["figure"], "[model] figure", limit=40) \
             if "figure" in model else None
         parameters = self.symbols(data.get("symbols", {}))
-        values = {p.symbol: p.value for p in parameters if p.value is not None}
+        parameters = _in_system(parameters)
+        values = {p.symbol: p.value if p.system_value is None else p.system_value
+                  for p in parameters if p.value is not None}
 
         raw_mass = model[inertia]
         masses = raw_mass if isinstance(raw_mass, list) else [raw_mass]
@@ -775,13 +826,14 @@ class _Reader:
                 self.fail(said, f"unknown assumption {assumption!r}{hint}; choose one of "
                                 f"{', '.join(ASSUMPTIONS)}")
             symbol = sp.Symbol(name, **ASSUMPTIONS[assumption])
-            value = self.number(spec["value"], f"{where} value") if "value" in spec else None
+            unit = self.unit(spec["unit"], f"{where} unit") if "unit" in spec else None
+            value, unit = self.quantity(spec["value"], f"{where} value", unit) \
+                if "value" in spec else (None, unit)
             if value is not None:
                 holds = {"positive": value.is_positive, "nonnegative": value.is_nonnegative,
                          "real": value.is_real}[assumption]
                 if not holds:
                     self.fail(where, f"the value {value} contradicts the assumption {assumption}")
-            unit = self.text(spec["unit"], f"{where} unit", limit=40) if "unit" in spec else None
             note = self.text(spec["description"], f"{where} description") \
                 if "description" in spec else None
             declared.append(Parameter(symbol, assumption, value, unit, note))
@@ -912,6 +964,19 @@ class _Reader:
         except SymvibError as exc:
             self.fail("[model]" if self.inertia == "mass" else "[model] inertia",
                       _with_values(exc, values))
+
+
+def _in_system(parameters: tuple) -> tuple:
+    """The parameters with ``system_value`` set: each value with a unit in the model's
+    coherent unit system (SI unless the file is written in US customary units)."""
+    system = system_for(p.unit for p in parameters if p.unit)
+    converted = []
+    for p in parameters:
+        if p.value is not None and p.unit:
+            factor = conversion_factor(p.unit, coherent_unit(p.unit, system) or "dimensionless")
+            p = replace(p, system_value=p.value * factor)
+        converted.append(p)
+    return tuple(converted)
 
 
 def _with_values(exc: Exception, values: Mapping) -> str:
