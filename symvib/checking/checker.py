@@ -92,6 +92,7 @@ from .candidate import (
     with_assumptions,
 )
 from .compare import compare
+from .units import check_quantity, reference_unit
 from .verdict import Counterexample, StepsVerdict, Verdict
 from .domain import Job, Outcome
 from .._sympify import sympify_strict
@@ -403,7 +404,8 @@ def _reference(reference, quantity, x0, v0, case) -> _Reference:
 def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None, case=None,
           assumptions: Mapping | None = None, domain: Mapping | None = None,
           definitions: Mapping | None = None, ode=None, tolerance: float | None = None,
-          timeout: float | None = None, pool: sandbox.Pool | None = None) -> Verdict:
+          timeout: float | None = None, pool: sandbox.Pool | None = None,
+          unit: str | None = None) -> Verdict:
     r"""Check a candidate result against a reference and say how it differs.
 
     Parameters
@@ -442,6 +444,11 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
     pool : symvib.checking.sandbox.Pool, optional
         The worker processes that run the comparison (the shared pool of
         ``os.cpu_count()`` workers by default); :func:`symvib.grade` passes its own.
+    unit : str, optional
+        The reference's unit (``"rad/s"``); a reference written with its unit
+        (``"24.76 rad/s"``) gives it too. A numeric candidate must then carry a
+        unit of the same kind (``"3.94 Hz"``), converted exactly; unit mistakes
+        are named (:mod:`symvib.checking.units`).
 
     Returns
     -------
@@ -474,6 +481,16 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
     >>> check("atan(2*zeta*r/(1 - r^2))", "atan2(2*zeta*r, 1 - r^2)").diagnosis
     'quadrant'
     """
+    reference, unit = reference_unit(reference, unit)
+    if unit is not None:
+        def plain(answer, value):
+            return check(answer, value, quantity=quantity, x0=x0, v0=v0, case=case,
+                         assumptions=assumptions, domain=domain, definitions=definitions,
+                         ode=ode, tolerance=tolerance, timeout=timeout, pool=pool)
+        if quantity is not None:
+            reference = _reference(reference, quantity, x0, v0, case).value
+            quantity = x0 = v0 = None
+        return check_quantity(candidate, reference, unit, compare=plain)
     timeout = _timeout(default_timeout() if timeout is None else timeout)
     tolerance = _tolerance(tolerance)
     assumed = _assumptions(assumptions)

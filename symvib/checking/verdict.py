@@ -91,6 +91,12 @@ class Verdict:
         ``"region"``, ``"offset"``, ``"initial conditions"``,
         ``"equation of motion"``, ``"extra symbols"``, ``"undefined"``,
         ``"not real"``, ``"relation"``, ``"structure"``; None if none was found.
+        With units (``check(..., unit="rad/s")``, :mod:`symvib.checking.units`):
+        ``"unit"`` (a unit of another kind, or the right number under another
+        unit of the same kind: 0.1 mm for 0.1 m), ``"missing unit"`` (the right
+        number without its unit), ``"Hz for rad/s"`` (hertz and radians per second
+        confused, either way round), ``"degrees for radians"`` (either way round),
+        ``"2pi factor"`` (off by 2π in the right unit).
     candidate, reference : sympy object
         Both as compared (the candidate parsed, its names matched).
     candidate_latex : str or None
