@@ -522,7 +522,7 @@ def dimension_of(expr: sp.Basic, units: Mapping) -> object:
             found = walk(e.expr) / registry.parse_units("s").dimensionality ** sum(
                 n for _, n in e.variable_count)
         elif e.is_Add or isinstance(e, (sp.Equality, sp.Max, sp.Min)):
-            dims = [(a, walk(a)) for a in e.args]
+            dims = [(a, walk(a)) for a in e.args if a != 0] or [(e, none)]   # 0 has any unit
             for a, d in dims[1:]:
                 if d != dims[0][1]:
                     raise UnitError(f"the terms {inline_text(dims[0][0])} and {inline_text(a)} "
