@@ -142,8 +142,7 @@ def _approximate(step, units: _Units | None, digits: int) -> Approximation | Non
     if isinstance(relation, sp.Tuple) and all(isinstance(r, sp.Equality) for r in relation):
         if not all(_numeric(r.rhs) for r in relation):
             return None
-        value = sp.Tuple(*(sp.Eq(r.lhs, decimal_of(r.rhs, digits), evaluate=False)
-                           for r in relation))
+        value = sp.Tuple(*(decimal_of(r.rhs, digits) for r in relation))
         return Approximation(value, "1/s" if units else "")
     if not isinstance(relation, sp.Equality) or not _numeric(relation.rhs):
         return None

@@ -587,6 +587,14 @@ class Approximation:
     exact: bool = False
     also: tuple = ()
 
+    def _numbers(self) -> tuple[str, str] | None:
+        """A tuple of (complex) numbers as text and LaTeX, real part first: ``-4 + 9.17i``."""
+        if not isinstance(self.value, sp.Tuple) or not all(v.is_number for v in self.value):
+            return None
+        parts = [_complex(v) for v in self.value]
+        return (f"({', '.join(p[0] for p in parts)})",
+                f"\\left({', '.join(p[1] for p in parts)}\\right)")
+
     @property
     def sign(self) -> str:
         return "=" if self.exact else "\u2248"
@@ -595,6 +603,9 @@ class Approximation:
         """``"≈ 1.59155 Hz"``, the number and unit as Unicode text (lines broken to ``width``)."""
         more = "".join(f" ({inline_text(v)}{_glue(u)})" for v, u in self.also)
         tail = f"{_glue(self.unit)}{more}"
+        numbers = self._numbers()
+        if numbers is not None:
+            return f"{self.sign} {numbers[0]}{tail}"
         lines = relation_text(self.value, width=10**4).splitlines()
         if len(lines) == 1 and len(lines[0]) + len(tail) + 2 <= width:
             return f"{self.sign} {lines[0]}{tail}"
@@ -606,7 +617,22 @@ class Approximation:
         sign = "=" if self.exact else r"\approx"
         unit = f"\\,{unit_latex(self.unit)}" if self.unit else ""
         more = "".join(f"\\ ({relation_latex(v)}{_unit_tex(u)})" for v, u in self.also)
-        return f"{sign} {relation_latex(self.value)}{unit}{more}"
+        numbers = self._numbers()
+        shown = relation_latex(self.value) if numbers is None else numbers[1]
+        return f"{sign} {shown}{unit}{more}"
+
+
+def _complex(value: sp.Expr) -> tuple[str, str]:
+    """``-4 + 9.16515i`` as a textbook writes a complex number, real part first."""
+    re_part, im_part = value.as_real_imag()
+    if im_part == 0:
+        return sp.sstr(re_part), sp.latex(re_part)
+    sign = "-" if im_part < 0 else "+"
+    size = sp.sstr(abs(im_part))
+    if re_part == 0:
+        lead = "-" if sign == "-" else ""
+        return f"{lead}{size}\u2148", f"{lead}{size} i"
+    return (f"{sp.sstr(re_part)} {sign} {size}\u2148", f"{sp.latex(re_part)} {sign} {size} i")
 
 
 def _glue(unit: str) -> str:
@@ -680,8 +706,13 @@ def as_written(value: sp.Expr) -> sp.Expr:
     --------
     >>> as_written(sp.Rational(38609, 100)), as_written(sp.Rational(1, 3))
     (386.09, 1/3)
+    >>> print(sp.latex(as_written(sp.Integer(80 * 10**9))))
+    8.0 \cdot 10^{10}
     """
     value = sp.sympify(value)
+    if value.is_Integer and abs(value) >= 10**6 and str(value).endswith("000"):
+        figures = len(str(abs(value)).rstrip("0"))
+        return sp.Float(value, max(figures, 2))          # 80e9 Pa, not 80000000000 Pa
     if value.is_Rational and not value.is_Integer and _terminates(value, 15):
         return _float(value, 15)
     return value
