@@ -700,7 +700,7 @@ def decimal_of(value: sp.Basic, digits: int = 6) -> sp.Basic:
 
 
 def as_written(value: sp.Expr) -> sp.Expr:
-    """``value`` as a short decimal when it is one exactly (38609/100 -> 386.09), else itself.
+    r"""``value`` as a short decimal when it is one exactly (38609/100 -> 386.09), else itself.
 
     Examples
     --------
