@@ -22,6 +22,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import textwrap
 from collections.abc import Callable
 from decimal import Decimal, InvalidOperation
 from fractions import Fraction
@@ -32,6 +33,8 @@ if sys.version_info >= (3, 11):
     import tomllib
 else:                                   # pragma: no cover
     import tomli as tomllib
+
+import sympy as sp
 
 from .checking import QUANTITIES, check, check_steps, grade
 from .checking.candidate import read_text
@@ -170,7 +173,9 @@ def _derive(args) -> int:
         return 0
     if args.format == "text":
         values = [_parameter_text(p) for p in model.parameters if p.value is not None]
-        numbers = f"with {', '.join(values)}\n\n" if values and model.substitute else ""
+        width = max(shutil.get_terminal_size((80, 24)).columns, 40)
+        numbers = "\n".join(textwrap.wrap(f"with {', '.join(values)}", width)) + "\n\n" \
+            if values and model.substitute else ""
         text = f"{model.heading()}\n\n{numbers}{derivation.to_text()}"
     elif args.format == "latex":
         text = derivation.to_latex() if args.fragment else model.to_document(derivation)
@@ -189,7 +194,15 @@ def _derive(args) -> int:
 def _parameter_text(parameter) -> str:
     """``k = 50 N/m``, the name and unit as a textbook prints them (``F₀``, ``kg·m²``)."""
     unit = f" {unit_text(parameter.unit)}" if parameter.unit else ""
-    return f"{inline_text(parameter.symbol)} = {as_written(parameter.value)}{unit}"
+    value = as_written(parameter.value)
+    shown = sp.sstr(value)
+    if value.is_Mul and any(isinstance(a, sp.Pow) and a.base == 10 for a in value.args):
+        mantissa, power = value.args                 # 8·10¹⁰, as as_written writes it
+        shown = f"{mantissa}\u00b710{str(power.exp).translate(_UP)}"
+    return f"{inline_text(parameter.symbol)} = {shown}{unit}"
+
+
+_UP = str.maketrans("0123456789-", "\u2070\u00b9\u00b2\u00b3\u2074\u2075\u2076\u2077\u2078\u2079\u207b")
 
 
 def _json(model: ModelFile, derivation) -> str:

@@ -707,12 +707,14 @@ def as_written(value: sp.Expr) -> sp.Expr:
     >>> as_written(sp.Rational(38609, 100)), as_written(sp.Rational(1, 3))
     (386.09, 1/3)
     >>> print(sp.latex(as_written(sp.Integer(80 * 10**9))))
-    8.0 \cdot 10^{10}
+    8 \cdot 10^{10}
     """
     value = sp.sympify(value)
     if value.is_Integer and abs(value) >= 10**6 and str(value).endswith("000"):
-        figures = len(str(abs(value)).rstrip("0"))
-        return sp.Float(value, max(figures, 2))          # 80e9 Pa, not 80000000000 Pa
+        digits = str(abs(value))                         # 8·10¹⁰ Pa, not 80000000000 Pa
+        mantissa = sp.Integer(int(value) // 10**(len(digits) - len(digits.rstrip("0"))))
+        power = len(digits) - len(digits.rstrip("0"))
+        return sp.Mul(mantissa, sp.Pow(10, power, evaluate=False), evaluate=False)
     if value.is_Rational and not value.is_Integer and _terminates(value, 15):
         return _float(value, 15)
     return value

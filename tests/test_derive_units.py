@@ -24,6 +24,41 @@ def _model(symbols: str, *, forces: str = "", extra: str = "", mass: str = "m") 
             '[[forces]]\nkind = "spring"\nstiffness = "k"\n' + forces + extra)
 
 
+#: A machine on springs in US customary units, as an American textbook gives it: W = 386.09
+#: lbf and g = 386.09 in/s², so m = W/g = 1 lbf·s²/in; k = 2000 lbf/in, c = 10 lbf·s/in, driven
+#: by 50 lbf at 40 rad/s from rest.
+US_CUSTOMARY = """[model]
+title = "Machine on springs (US customary units)"
+coordinate = "x"
+mass = "W/g"
+
+[symbols]
+W = { value = "386.09 lbf", description = "weight of the machine" }
+g = { value = 386.09, unit = "in/s^2", description = "gravitational acceleration" }
+k = { value = 2000, unit = "lbf/in", description = "stiffness of the springs" }
+c = { value = 10, unit = "lbf·s/in", description = "damping coefficient" }
+F_0 = { value = 50, unit = "lbf", description = "force amplitude" }
+omega = { value = 40, unit = "rad/s", description = "forcing frequency" }
+
+[[forces]]
+kind = "spring"
+stiffness = "k"
+
+[[forces]]
+kind = "damper"
+coefficient = "c"
+
+[[forces]]
+kind = "harmonic_force"
+amplitude = "F_0"
+frequency = "omega"
+
+[initial]
+x0 = 0
+v0 = 0
+"""
+
+
 def _steps(derivation) -> dict:
     return {step.title: step for step in derivation}
 
@@ -68,9 +103,9 @@ def test_response_decimal_matches_the_exact_response(harmonic):
 
 @pytest.mark.slow
 def test_us_customary_model_in_inches_and_pounds():
-    """The shipped machine on springs: m = W/g = 1 lbf·s²/in; X = F0/√((k − mω²)² + (cω)²),
+    """The machine on springs: m = W/g = 1 lbf·s²/in; X = F0/√((k − mω²)² + (cω)²),
     by hand 50/√(400² + 400²) = √2/16 in."""
-    model = load_model(example_path("us_customary"))
+    model = read_model(US_CUSTOMARY)
     steps = _steps(model.derive())
     assert steps["Steady-state amplitude"].relation.rhs == sp.sqrt(2) / 16
     assert steps["Steady-state amplitude"].approximation.text() == "≈ 0.0883883 in"
@@ -235,7 +270,9 @@ def test_json_and_latex_carry_decimals_and_units(capsys):
                     reason="needs pdflatex and pdftotext (texlive, poppler-utils)")
 def test_pdf_of_a_us_customary_model_shows_units(tmp_path):
     target = tmp_path / "us.pdf"
-    assert main(["derive", "us_customary", "--pdf", "-o", str(target)]) == 0
+    source = tmp_path / "us.toml"
+    source.write_text(US_CUSTOMARY, encoding="utf-8")
+    assert main(["derive", str(source), "--pdf", "-o", str(target)]) == 0
     text = subprocess.run(["pdftotext", str(target), "-"], capture_output=True, text=True,
                           check=True).stdout
     for shown in ("44.7214 rad/s", "7.11763 Hz", "lbf", "0.0883883 in"):
