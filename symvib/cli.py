@@ -38,11 +38,11 @@ import sympy as sp
 
 from .checking import QUANTITIES, check, check_steps, grade
 from .checking.candidate import read_text
-from .decimals import DEFAULT_DIGITS
+from .decimals import DEFAULT_DIGITS, quantity_unit
 from .errors import SymvibError, SymvibTypeError
 from .latex import inline_text, parameter_latex, unit_text
 from .modelfile import ModelFile, example_path, load_model
-from .units import as_written
+from .units import as_written, split_quantity
 from .models import MODELS
 
 __all__ = ["main", "COMMANDS"]
@@ -195,7 +195,7 @@ def _parameter_text(parameter) -> str:
     """``k = 50 N/m``, the name and unit as a textbook prints them (``F₀``, ``kg·m²``)."""
     unit = f" {unit_text(parameter.unit)}" if parameter.unit else ""
     value = as_written(parameter.value)
-    shown = sp.sstr(value)
+    shown = format(float(parameter.value), ".15g") if value.is_Float else sp.sstr(value)
     if value.is_Mul and any(isinstance(a, sp.Pow) and a.base == 10 for a in value.args):
         mantissa, power = value.args                 # 8·10¹⁰, as as_written writes it
         shown = f"{mantissa}\u00b710{str(power.exp).translate(_UP)}"
@@ -402,6 +402,8 @@ def _run_check_command(candidate: str | None, reference: str | None, *, model_pa
         if quantity is None:
             raise SymvibTypeError(f"--model needs --quantity, one of {', '.join(QUANTITIES)}")
         model = _model(str(model_path))
+        if unit is None and split_quantity(candidate)[1] is not None:
+            unit = quantity_unit(model, quantity)       # "3.94 Hz" against the file's units
         keep = _written(candidate, model)
         initial = model.initial_conditions(keep=keep)
         x0 = x0 if x0 is not None else initial[0]

@@ -31,7 +31,7 @@ from .symbols import is_angular, t
 from .units import (Approximation, approximation, decimal_of, coherent_unit, conversion_factor, dimension,
                     dimension_key, dimension_of, length_unit, system_for)
 
-__all__ = ["with_decimals", "DEFAULT_DIGITS", "check_digits"]
+__all__ = ["with_decimals", "quantity_unit", "DEFAULT_DIGITS", "check_digits"]
 
 #: Significant figures of the decimals, unless ``digits`` says otherwise.
 DEFAULT_DIGITS = 6
@@ -184,3 +184,36 @@ def with_decimals(derivation: Derivation, model, *, digits: int = DEFAULT_DIGITS
     steps = tuple(replace(step, approximation=_approximate(step, units, digits))
                   for step in derivation.steps)
     return replace(derivation, steps=steps)
+
+
+#: The unit of each quantity ``symvib check --model`` takes, by role (see :class:`_Units`).
+_QUANTITY_ROLES = {"natural_frequency": "rad/s", "damped_frequency": "rad/s",
+                   "natural_frequency_hz": "Hz", "period": "s", "critical_damping": "damping",
+                   "steady_state_amplitude": "length", "steady_state_phase": "rad"}
+
+
+def quantity_unit(model, quantity: str) -> str | None:
+    """The unit of a model file's ``quantity`` in the model's system, or None.
+
+    None when the quantity has no single unit (a response, an equation, ζ) or
+    the file does not give a unit for every parameter with a value.
+
+    Examples
+    --------
+    >>> from symvib.modelfile import example_path, load_model
+    >>> model = load_model(example_path("harmonic"))
+    >>> quantity_unit(model, "natural_frequency_hz"), quantity_unit(model, "critical_damping")
+    ('Hz', 'N·s/m')
+    >>> quantity_unit(model, "steady_state_amplitude"), quantity_unit(model, "response")
+    ('m', None)
+    """
+    role = _QUANTITY_ROLES.get(quantity)
+    valued = [p for p in model.parameters if p.value is not None]
+    if role is None or not valued or not all(p.unit for p in valued):
+        return None
+    units = _Units(model, {p.symbol: p.unit for p in model.parameters if p.unit})
+    if role == "damping":
+        return units.named(units.damping)
+    if role == "length":
+        return "rad" if units.angular else units.system.length
+    return role

@@ -6,6 +6,7 @@ import pytest
 import sympy as sp
 
 from symvib import check
+from symvib.cli import _run_check_command
 from symvib.errors import SymvibTypeError, UnitError
 from symvib.symbols import t
 from symvib.units import (SYSTEMS, Quantity, approximation, as_written, coherent_unit,
@@ -251,3 +252,36 @@ def test_check_unit_must_be_a_unit():
         check("3.94 Hz", OMEGA_N, unit=5)
     with pytest.raises(UnitError, match="unknown unit 'hertzz'"):
         check("3.94 Hz", OMEGA_N, unit="hertzz")
+
+
+def test_command_check_with_a_unit():
+    text, status = _run_check_command("3.94 Hz", "sqrt(613)", unit="rad/s")
+    assert status == 0 and "converted to Hz" in text
+    text, status = _run_check_command("3.94", "sqrt(613)", unit="rad/s")
+    assert status == 1 and "hertz and radians per second are confused" in text
+
+
+def test_command_check_takes_the_unit_of_a_model_quantity():
+    """harmonic: ωn = 10 rad/s = 1.59155 Hz; X = 0.1 m."""
+    assert _run_check_command("1.59 Hz", None, model_path="harmonic",
+                              quantity="natural_frequency")[1] == 0
+    text, status = _run_check_command("1.59 rad/s", None, model_path="harmonic",
+                                      quantity="natural_frequency")
+    assert status == 1 and "the answer is 10 rad/s" in text
+    assert _run_check_command("100 mm", None, model_path="harmonic",
+                              quantity="steady_state_amplitude")[1] == 0
+    assert _run_check_command("10", None, model_path="harmonic",
+                              quantity="natural_frequency")[1] == 0      # no unit: as before
+
+
+@pytest.mark.slow
+def test_command_line_check_unit_option():
+    import subprocess
+    import sys
+    done = subprocess.run([sys.executable, "-m", "symvib.cli", "check", "24.76 Hz", "sqrt(613)",
+                           "--unit", "rad/s", "--format", "json"], capture_output=True, text=True)
+    assert done.returncode == 1
+    assert '"diagnosis": "Hz for rad/s"' in done.stdout
+    bad = subprocess.run([sys.executable, "-m", "symvib.cli", "check", "3 Hz", "2",
+                          "--unit", "furlongz"], capture_output=True, text=True)
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "furlongz" in bad.stderr

@@ -34,7 +34,7 @@ import sympy as sp
 
 from ..errors import SymvibTypeError, UnitError
 from ..parsing import parse
-from ..units import (conversion_factor, dimension_name, is_cycle_frequency, parse_unit,
+from ..units import (as_written, conversion_factor, dimension_name, is_cycle_frequency, parse_unit,
                      same_dimension, split_quantity)
 from .verdict import Verdict
 
@@ -189,4 +189,10 @@ def _is_angle(unit: str) -> bool:
 
 
 def _n(value) -> str:
+    """A value as a student writes it: 10, 0.1, or 4 significant figures (24.76)."""
+    value = sp.nsimplify(sp.sympify(value)) if sp.sympify(value).is_Float else sp.sympify(value)
+    if value.is_Rational:
+        written = as_written(value)
+        if written != value or value.is_Integer:
+            return sp.sstr(written)
     return sp.sstr(sp.N(value, 4))
