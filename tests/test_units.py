@@ -285,3 +285,12 @@ def test_command_line_check_unit_option():
     bad = subprocess.run([sys.executable, "-m", "symvib.cli", "check", "3 Hz", "2",
                           "--unit", "furlongz"], capture_output=True, text=True)
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "furlongz" in bad.stderr
+
+
+def test_a_text_reference_is_a_quantity_only_beside_an_answer_with_a_unit():
+    """'2 m' alone may be twice the mass: it is read as 2 metres only when the answer has a
+    unit too; a Quantity reference always has its unit."""
+    assert check("2*m", "2 m").equivalent                     # the mass m, as before
+    assert check("200 cm", "2 m").equivalent                  # lengths, converted
+    assert check("2", parse_quantity("2 m")).diagnosis == "missing unit"
+    assert check("6.56 ft", parse_quantity("2 m")).equivalent

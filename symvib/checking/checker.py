@@ -445,8 +445,9 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
         The worker processes that run the comparison (the shared pool of
         ``os.cpu_count()`` workers by default); :func:`symvib.grade` passes its own.
     unit : str, optional
-        The reference's unit (``"rad/s"``); a reference written with its unit
-        (``"24.76 rad/s"``) gives it too. A numeric candidate must then carry a
+        The reference's unit (``"rad/s"``); a :class:`symvib.units.Quantity`
+        reference gives it too, and so does a text reference written with its
+        unit (``"24.76 rad/s"``) beside a candidate written with one. A numeric candidate must then carry a
         unit of the same kind (``"3.94 Hz"``), converted exactly; unit mistakes
         are named (:mod:`symvib.checking.units`).
 
@@ -481,7 +482,7 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
     >>> check("atan(2*zeta*r/(1 - r^2))", "atan2(2*zeta*r, 1 - r^2)").diagnosis
     'quadrant'
     """
-    reference, unit = reference_unit(reference, unit)
+    reference, unit = reference_unit(reference, unit, candidate)
     if unit is not None:
         def plain(answer, value):
             return check(answer, value, quantity=quantity, x0=x0, v0=v0, case=case,

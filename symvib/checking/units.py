@@ -34,7 +34,7 @@ import sympy as sp
 
 from ..errors import SymvibTypeError, UnitError
 from ..parsing import parse
-from ..units import (as_written, conversion_factor, dimension_name, is_cycle_frequency, parse_unit,
+from ..units import (Quantity, as_written, conversion_factor, dimension_name, is_cycle_frequency, parse_unit,
                      same_dimension, split_quantity)
 from .verdict import Verdict
 
@@ -44,24 +44,34 @@ __all__ = ["check_quantity", "reference_unit", "UNIT_DIAGNOSES"]
 UNIT_DIAGNOSES = ("unit", "missing unit", "Hz for rad/s", "degrees for radians", "2pi factor")
 
 
-def reference_unit(reference, unit: str | None) -> tuple[object, str | None]:
-    """The reference without its unit, and the unit: from ``unit=`` or written in it.
+def reference_unit(reference, unit: str | None, candidate=None) -> tuple[object, str | None]:
+    """The reference without its unit, and the unit: from ``unit=``, a :class:`Quantity`,
+    or written in a text reference when the candidate's text carries a unit too.
+
+    A text reference such as ``"2 m"`` is read as a quantity only beside a candidate
+    with a unit: alone, ``m`` is as likely the mass as the metre.
 
     Examples
     --------
-    >>> reference_unit("24.76 rad/s", None)
+    >>> reference_unit("24.76 rad/s", None, "3.94 Hz")
     ('24.76', 'rad/s')
+    >>> reference_unit("2 m", None, "2*m")
+    ('2 m', None)
+    >>> reference_unit(Quantity(sp.Integer(5), "m"), None)
+    (5, 'm')
     >>> reference_unit("sqrt(k/m)", "rad/s")
     ('sqrt(k/m)', 'rad/s')
-    >>> reference_unit(sp.Integer(5), None)
-    (5, None)
     """
     if unit is not None:
         if not isinstance(unit, str):
             raise SymvibTypeError(f"unit must be a string such as \"rad/s\", got "
                                   f"{type(unit).__name__}")
         parse_unit(unit)
-    if not isinstance(reference, str):
+    if isinstance(reference, Quantity):
+        if unit is None:
+            return reference.value, reference.unit or None
+        return reference.to(unit).value, unit
+    if not isinstance(reference, str) or _read(candidate)[1] is None:
         return reference, unit
     number, written = split_quantity(reference)
     if written is None or not _is_number(number):
