@@ -76,7 +76,11 @@ def _registry():
         import pint
     except ImportError as exc:                      # pragma: no cover - pint is a dependency
         raise UnitError("units need the pint package: pip install pint") from exc
-    return pint.UnitRegistry(non_int_type=Fraction, autoconvert_offset_to_baseunit=True)
+    try:        # pint caches its parsed definitions on disk: 0.4 s instead of 2.4 s
+        return pint.UnitRegistry(non_int_type=Fraction, autoconvert_offset_to_baseunit=True,
+                                 cache_folder=":auto:")
+    except Exception:       # pragma: no cover - no writable cache folder, or no platformdirs
+        return pint.UnitRegistry(non_int_type=Fraction, autoconvert_offset_to_baseunit=True)
 
 
 def _pint_syntax(unit: str) -> str:
