@@ -277,3 +277,17 @@ def test_pdf_of_a_us_customary_model_shows_units(tmp_path):
                           check=True).stdout
     for shown in ("44.7214 rad/s", "7.11763 Hz", "lbf", "0.0883883 in"):
         assert shown in " ".join(text.split()), shown
+
+
+@pytest.mark.slow
+def test_values_without_units_get_plain_decimals():
+    """m = 4, k = 100 with no units: ωn = 5 and fn = 5/(2π) = 0.795775, as pure numbers."""
+    text = _model('m = { value = 4 }\nk = { value = 100 }\n')
+    steps = _steps(read_model(text).derive())
+    assert steps["Natural frequency"].approximation.text() == "= 5"
+    assert steps["Natural frequency in hertz"].approximation.text() == "≈ 0.795775"
+
+
+def test_a_symbolic_model_has_no_decimals():
+    steps = load_model(example_path("damped")).derive()
+    assert all(step.approximation is None for step in steps)
