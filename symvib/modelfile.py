@@ -743,7 +743,10 @@ class _Reader:
         figure = self.text(model["figure"], "[model] figure", limit=40) \
             if "figure" in model else None
         parameters = self.symbols(data.get("symbols", {}))
-        parameters = _in_system(parameters)
+        try:
+            parameters = _in_system(parameters)
+        except UnitError as exc:
+            self.fail("[symbols]", str(exc))
         values = {p.symbol: p.value if p.system_value is None else p.system_value
                   for p in parameters if p.value is not None}
 
@@ -973,8 +976,11 @@ def _in_system(parameters: tuple) -> tuple:
     converted = []
     for p in parameters:
         if p.value is not None and p.unit:
-            factor = conversion_factor(p.unit, coherent_unit(p.unit, system) or "dimensionless")
-            p = replace(p, system_value=p.value * factor)
+            try:
+                target = coherent_unit(p.unit, system) or "dimensionless"
+            except UnitError as exc:
+                raise UnitError(f"{p.symbol.name} = {p.value} {p.unit}: {exc}") from None
+            p = replace(p, system_value=p.value * conversion_factor(p.unit, target))
         converted.append(p)
     return tuple(converted)
 

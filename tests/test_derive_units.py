@@ -186,6 +186,8 @@ def test_units_that_do_not_agree_are_refused():
     ('m = { value = "1e400" }\nk = "positive"\n', "decimal exponent beyond"),
     ('m = { value = "1e301 kg" }\nk = "positive"\n', "decimal exponent beyond"),
     ('m = { value = 1' + "0" * 60 + ' }\nk = "positive"\n', "more than 50 digits"),
+    ('m = { value = 300, unit = "K" }\nk = "positive"\n',
+     r"\[symbols\]: m = 300 K: no unit of SI for the dimension \[temperature\]"),
 ])
 def test_bad_values_and_units_are_refused(symbols, message):
     with pytest.raises(ModelFileError, match=message):
