@@ -338,7 +338,7 @@ class ModelFile:
         """
         derivation = self.derive() if derivation is None else derivation
         source = derivation.to_document(title=self.heading())
-        items = [f"\\item {parameter_latex(p.symbol, None if p.value is None else as_written(p.value), p.unit, p.description)}"
+        items = [f"\\item {_parameter(p)}"
                  for p in self.parameters]
         if not items:
             return source
@@ -967,6 +967,12 @@ class _Reader:
         except SymvibError as exc:
             self.fail("[model]" if self.inertia == "mass" else "[model] inertia",
                       _with_values(exc, values))
+
+
+def _parameter(p: Parameter) -> str:
+    """One parameter as LaTeX text, its value as written (386.09, 8·10¹⁰)."""
+    value = None if p.value is None else as_written(p.value)
+    return parameter_latex(p.symbol, value, p.unit, p.description)
 
 
 def _in_system(parameters: tuple) -> tuple:
