@@ -22,6 +22,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import textwrap
 from collections.abc import Callable
 from decimal import Decimal, InvalidOperation
 from fractions import Fraction
@@ -33,12 +34,16 @@ if sys.version_info >= (3, 11):
 else:                                   # pragma: no cover
     import tomli as tomllib
 
+import sympy as sp
+
 from . import exercises
 from .checking import QUANTITIES, check, check_steps, grade
 from .checking.candidate import read_text
+from .decimals import DEFAULT_DIGITS, quantity_unit
 from .errors import ModelError, SymvibError, SymvibTypeError
 from .latex import inline_text, parameter_latex, unit_text
 from .modelfile import ModelFile, example_path, load_model
+from .units import as_written, split_quantity
 from .models import MODELS
 from .system import System
 
@@ -121,6 +126,9 @@ def _add_derive(commands) -> None:
                         f"({', '.join(MODELS)}); default: {_DEFAULT_MODEL} (Fig. 3)")
     d.add_argument("--x0", type=_number, help="initial displacement (a number)")
     d.add_argument("--v0", type=_number, help="initial velocity (a number)")
+    d.add_argument("--digits", type=int, default=DEFAULT_DIGITS, metavar="N",
+                   help="significant figures of the decimals (with units) that a numeric "
+                        f"model's results also get (1 to 30; default {DEFAULT_DIGITS})")
     output = d.add_mutually_exclusive_group()
     output.add_argument("--format", choices=_FORMATS, default="text",
                         help="text (default, wrapped to the terminal), latex (the whole "
@@ -154,7 +162,7 @@ def _derive(args) -> int:
     pdflatex = _pdflatex() if args.pdf else None
     model = _model(args.model)
     try:
-        derivation = model.derive(x0=args.x0, v0=args.v0)
+        derivation = model.derive(x0=args.x0, v0=args.v0, digits=args.digits)
     except SymvibError as exc:
         raise _Failure(f"{args.model}: {exc}") from exc
     if args.pdf:
@@ -167,14 +175,17 @@ def _derive(args) -> int:
         return 0
     if args.format == "text":
         values = [_parameter_text(p) for p in model.parameters if p.value is not None]
-        numbers = f"with {', '.join(values)}\n\n" if values and model.substitute else ""
+        width = max(shutil.get_terminal_size((80, 24)).columns, 40)
+        numbers = "\n".join(textwrap.wrap(f"with {', '.join(values)}", width)) + "\n\n" \
+            if values and model.substitute else ""
         text = f"{model.heading()}\n\n{numbers}{derivation.to_text()}"
     elif args.format == "latex":
         text = derivation.to_latex() if args.fragment else model.to_document(derivation)
     elif args.format == "markdown":
         text = derivation.to_markdown(
             heading=model.heading(),
-            parameters=[parameter_latex(p.symbol, p.value, p.unit, p.description)
+            parameters=[parameter_latex(p.symbol, None if p.value is None else
+                                        as_written(p.value), p.unit, p.description)
                         for p in model.parameters])
     else:
         text = _json(model, derivation)
@@ -185,7 +196,15 @@ def _derive(args) -> int:
 def _parameter_text(parameter) -> str:
     """``k = 50 N/m``, the name and unit as a textbook prints them (``F₀``, ``kg·m²``)."""
     unit = f" {unit_text(parameter.unit)}" if parameter.unit else ""
-    return f"{inline_text(parameter.symbol)} = {parameter.value}{unit}"
+    value = as_written(parameter.value)
+    shown = format(float(parameter.value), ".15g") if value.is_Float else sp.sstr(value)
+    if value.is_Mul and any(isinstance(a, sp.Pow) and a.base == 10 for a in value.args):
+        mantissa, power = value.args                 # 8·10¹⁰, as as_written writes it
+        shown = f"{mantissa}\u00b710{str(power.exp).translate(_UP)}"
+    return f"{inline_text(parameter.symbol)} = {shown}{unit}"
+
+
+_UP = str.maketrans("0123456789-", "\u2070\u00b9\u00b2\u00b3\u2074\u2075\u2076\u2077\u2078\u2079\u207b")
 
 
 def _json(model: ModelFile, derivation) -> str:
@@ -299,12 +318,17 @@ def _add_check(commands) -> None:
     c.add_argument("--case", help="damping case of a response quantity")
     c.add_argument("--timeout", type=float, default=None, metavar="SECONDS",
                    help="time limit per check")
+    c.add_argument("--unit", metavar="UNIT",
+                   help="the reference's unit (rad/s, Hz, m, lbf/in, ...): a numeric answer "
+                        "must then give a unit of the same kind, such as \"3.94 Hz\"")
     c.add_argument("--format", choices=("text", "json"), default="text")
     c.set_defaults(run=_check)
 
 
 def _check(args) -> int:
     options = {} if args.timeout is None else {"timeout": args.timeout}
+    if args.unit is not None:
+        options["unit"] = args.unit
     text, status = _run_check_command(
         args.candidate, args.reference, model_path=args.model, quantity=args.quantity,
         steps_path=args.steps, fmt=args.format, x0=args.x0, v0=args.v0, case=args.case,
@@ -316,7 +340,7 @@ def _check(args) -> int:
 def _run_check_command(candidate: str | None, reference: str | None, *, model_path=None,
                       quantity: str | None = None, steps_path=None, fmt: str = "text",
                       x0: str | None = None, v0: str | None = None, case: str | None = None,
-                      timeout: float | None = None) -> tuple[str, int]:
+                      timeout: float | None = None, unit: str | None = None) -> tuple[str, int]:
     """Run ``symvib check`` and return ``(output, exit status)``.
 
     Parameters
@@ -341,6 +365,8 @@ def _run_check_command(candidate: str | None, reference: str | None, *, model_pa
         Initial conditions and damping case of a model's response.
     timeout : float
         Seconds per check.
+    unit : str, optional
+        The reference's unit; the answer then gives its own (``"3.94 Hz"``).
 
     Returns
     -------
@@ -382,18 +408,20 @@ def _run_check_command(candidate: str | None, reference: str | None, *, model_pa
             raise ModelError(f"check --model takes a model of one coordinate; {model_path} has "
                              f"{len(model.body.coordinates)}: symvib derive {model_path} "
                              "derives its frequencies and modes")
+        if unit is None and split_quantity(candidate)[1] is not None:
+            unit = quantity_unit(model, quantity)       # "3.94 Hz" against the file's units
         keep = _written(candidate, model)
         initial = model.initial_conditions(keep=keep)
         x0 = x0 if x0 is not None else initial[0]
         v0 = v0 if v0 is not None else initial[1]
         verdict = check(candidate, model.free_body(keep=keep), quantity=quantity, x0=x0,
-                        v0=v0, case=case, timeout=timeout)
+                        v0=v0, case=case, timeout=timeout, unit=unit)
     else:
         if reference is None:
             raise SymvibTypeError("give a reference, or --model with --quantity")
         if quantity is not None or x0 is not None or v0 is not None:
             raise SymvibTypeError("--quantity, --x0 and --v0 go with --model")
-        verdict = check(candidate, reference, case=case, timeout=timeout)
+        verdict = check(candidate, reference, case=case, timeout=timeout, unit=unit)
     output = verdict.to_text() if fmt == "text" else json.dumps(verdict.to_dict(), indent=2)
     return output, 0 if verdict.equivalent else 1
 
