@@ -18,7 +18,7 @@ from .energy import _real_roots
 from .errors import ModelError, NoEquilibriumError, SymvibError, SymvibTypeError
 from .forces import Damper, Force, Spring, as_force
 from .latex import relation_latex
-from .sdof import SDOF
+from .sdof import SDOF, _scaled_to_mass
 from .symbols import is_coordinate, t
 
 __all__ = ["FreeBody"]
@@ -404,13 +404,16 @@ class FreeBody:
         NoEquilibriumError
             If constant loads act with no static equilibrium to measure from.
         """
-        model = SDOF.from_equation(self.equation_of_motion(), self.x)
+        model = SDOF.from_equation(self.equation_of_motion(), self.x)   # names a nonlinear term
         if not (about_equilibrium and self.has_constant_loads()):
-            return model
-        try:
-            body = self.about_equilibrium()
-        except NoEquilibriumError as exc:
-            raise NoEquilibriumError(
-                f"{exc}; pass about_equilibrium=False to keep the constant loads in the forcing"
-            ) from None
-        return SDOF.from_equation(body.equation_of_motion(), self.x)
+            return _scaled_to_mass(model, self.total_mass)
+        body = self
+        if about_equilibrium and self.has_constant_loads():
+            try:
+                body = self.about_equilibrium()
+            except NoEquilibriumError as exc:
+                raise NoEquilibriumError(
+                    f"{exc}; pass about_equilibrium=False to keep the constant loads in the forcing"
+                ) from None
+        return _scaled_to_mass(SDOF.from_equation(body.equation_of_motion(), self.x), self.total_mass)
+

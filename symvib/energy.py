@@ -37,7 +37,7 @@ from .errors import (
 )
 from .latex import relation_latex
 from .mdof import MDOF
-from .sdof import SDOF
+from .sdof import SDOF, _scaled_to_mass
 from .symbols import is_coordinate, t
 
 __all__ = ["EnergyModel"]
@@ -649,13 +649,16 @@ class EnergyModel:
         """
         self._single("sdof()")
         try:
-            return SDOF.from_equation(self.equation_of_motion(), self.coordinate)
+            model = SDOF.from_equation(self.equation_of_motion(), self.coordinate)
         except NonlinearModelError as exc:
             raise NonlinearModelError(
                 exc.term,
                 f"{exc}; linearize about an equilibrium first: "
                 "EnergyModel.linearized(about=...), the equilibria from .equilibria()",
             ) from None
+        velocity = sp.Dummy("v")
+        inertia = sp.diff(self.kinetic.subs(self.coordinate.diff(t), velocity), velocity, 2).doit()
+        return _scaled_to_mass(model, inertia)     # d2T/dq'2: W/g stays W/g
 
     def effective_mass(self, about=0) -> sp.Expr:
         """Return m_eff = ∂²T/∂q̇² of the model linearized about ``about``.

@@ -542,3 +542,18 @@ def _value_map(model, values) -> dict:
             raise SymvibTypeError(f"values keys must be symbols or names, got {key!r}")
         mapping[key] = sympify_strict(value, what=f"value of {key}")
     return mapping
+
+
+def _scaled_to_mass(model: "SDOF", mass: sp.Expr) -> "SDOF":
+    """Return ``model`` scaled so its mass is ``mass`` (W/g stays W/g, not W).
+
+    ``SDOF.from_equation`` clears symbolic denominators (it cannot know which
+    coefficient is the mass); a body or an energy model knows its mass, and
+    c, k, F must be its own for c_c = 2 sqrt(m k) and the static deflection to hold.
+    """
+    factor = sp.cancel(mass / model.mass)
+    if factor == 1 or factor.has(t) or factor.atoms(sp.core.function.AppliedUndef):
+        return model
+    return dataclasses.replace(model, mass=mass, damping=sp.cancel(model.damping * factor),
+                               stiffness=sp.cancel(model.stiffness * factor),
+                               forcing=sp.expand(model.forcing * factor))

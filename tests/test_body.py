@@ -435,3 +435,13 @@ def test_eq6_plain_symbols_are_real_parameters():
     model = FreeBody(M, x, [spring(K, x), damper(C, x), sp.sqrt(K * M) * sp.sin(t)]).sdof()
     assert (model.mass, model.damping, model.stiffness, model.forcing) == (
         M, C, K, sp.sqrt(K * M) * sp.sin(t))
+
+
+def test_a_mass_given_as_weight_over_g_stays_the_mass():
+    """m = W/g: c_c = 2 sqrt(m k) (Eq. 14) of the body's own m, c, k, not of W, c g, k g."""
+    W, c, k, F0 = sp.symbols("W c k F_0", positive=True)
+    x = coordinate("x")
+    model = FreeBody(W / g, x, [spring(k, x), damper(c, x), F0 * sp.sin(3 * t)]).sdof()
+    assert (model.mass, model.damping, model.stiffness) == (W / g, c, k)
+    assert model.forcing == F0 * sp.sin(3 * t)
+    assert sp.simplify(model.critical_damping - 2 * sp.sqrt(W * k / g)) == 0

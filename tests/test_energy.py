@@ -14,6 +14,7 @@ from symvib import (
 )
 from symvib.derivation import Step
 from symvib.energy import EnergyModel
+from symvib.symbols import g
 
 x, theta = coordinate("x"), coordinate("theta")
 xd, thd = x.diff(t), theta.diff(t)
@@ -336,3 +337,12 @@ def test_unevaluated_derivatives_in_the_energies_are_carried_out():
     model = EnergyModel(m * sp.Derivative(x, t)**2 / 2 + m * sp.Derivative(x**2, t) / 4,
                         k * x**2 / 2, x)
     assert model.sdof() == SDOF(m, 0, k, coordinate=x)
+
+
+def test_an_energy_model_keeps_a_mass_given_as_weight_over_g():
+    """T = W x'^2/(2 g): the mass is d2T/dx'2 = W/g, and c, k stay as written."""
+    W, c, k = sp.symbols("W c k", positive=True)
+    x = coordinate("x")
+    model = EnergyModel(W / (2 * g) * x.diff(t)**2, k * x**2 / 2, x,
+                        dissipation=c * x.diff(t)**2 / 2).sdof()
+    assert (model.mass, model.damping, model.stiffness) == (W / g, c, k)

@@ -212,11 +212,12 @@ def test_the_pdf_reads_like_a_textbook_page(name, pdflatex, pdftotext, tmp_path)
         assert "Moments on the free body" in text and "mass moment of inertia" in text
 
 
-def test_a_model_multiplied_through_names_its_coefficients_by_term():
-    """The shipped disc on a shaft: Newton's law has J = m R²/2; Eq. 15 is that times 2 l."""
+def test_a_body_keeps_its_own_inertia_and_stiffness():
+    """The shipped disc on a shaft: J = m R²/2 and k_t = G J_p/l stay as the body has them (Eq. 15),
+    not the equation multiplied through by 2 l (R²lm on θ̈, 2GJₚ on θ)."""
     d = steps(models.get_model("torsional").build())
     assert d["Newton's second law for rotation"].justification.startswith(
         "The mass moment of inertia R²m/2 times the angular acceleration")
     assert d["Equation of motion"].justification == (
-        "The torsional equation of motion is linear with constant coefficients: R²lm on "
-        "θ\u0308, 2GJₚ on θ, the equation multiplied through by a constant.")
+        "The torsional equation of motion is linear with constant coefficients: the mass moment "
+        "of inertia R²m/2 and the torsional stiffness GJₚ/l.")
