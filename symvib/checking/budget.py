@@ -1,87 +1,10 @@
-"""The worker-side time budget: stop a stage of a check when its time is up.
+"""The worker-side time budget, :mod:`symvib._budget` under the checker's name.
 
-Inside the checker's worker process (:mod:`symvib.checking.sandbox`),
-:func:`budget` bounds a stage of a job in CPU seconds (``ITIMER_PROF``) so that a slow
-simplification gives way to numeric sampling before the hard limit is reached.
+The budget moved to the package level so that the model and the derivation,
+which the checker imports, can bound their heavy steps with it; the checker's
+stages import it from here as before.
 """
 
-from __future__ import annotations
-
-import contextlib
-import signal
-import threading
-import time
+from .._budget import OutOfTime, budget, expired
 
 __all__ = ["OutOfTime", "budget", "expired"]
-
-
-class OutOfTime(Exception):
-    """Raised inside the worker when a :func:`budget` runs out (internal)."""
-
-
-_deadlines: list[float] = []
-
-
-def _alarm(_signum, _frame):
-    raise OutOfTime
-
-
-def _clock() -> float:
-    """CPU seconds of this process: what a budget counts."""
-    return time.process_time()
-
-
-def expired() -> bool:
-    """Whether the innermost running :func:`budget` has run out."""
-    return bool(_deadlines) and _deadlines[-1] <= _clock()
-
-
-@contextlib.contextmanager
-def budget(seconds: float):
-    """Interrupt the block with :class:`OutOfTime` after ``seconds`` of CPU time (main thread, POSIX).
-
-    A budget counts the process's CPU time (``ITIMER_PROF``), not the wall
-    clock, so that what a stage of a check gets done within its budget -- and
-    so the verdict -- does not depend on how busy the machine is; the caller's
-    wall-time limit is the sandbox's (:mod:`symvib.checking.sandbox`). Budgets nest: an inner one never outlasts the outer, and when the outer
-    has run out by the time the inner block ends, :class:`OutOfTime` is raised
-    there. Pure-Python work is interrupted between bytecodes; a long call into
-    C finishes first; time spent waiting (``sleep``, I/O) is not counted. Where ``SIGPROF`` is unavailable, or off the main thread,
-    the block runs unbounded (the worker's hard limit still applies).
-
-    Examples
-    --------
-    >>> try:
-    ...     with budget(0.05):
-    ...         while True:
-    ...             pass
-    ... except OutOfTime:
-    ...     print("stopped")
-    stopped
-    """
-    usable = (hasattr(signal, "setitimer") and hasattr(signal, "SIGPROF")
-              and threading.current_thread() is threading.main_thread())
-    if not usable:
-        yield
-        return
-    now = _clock()
-    deadline = now + max(seconds, 0.0)
-    if _deadlines:
-        deadline = min(deadline, _deadlines[-1])
-    if deadline <= now:
-        raise OutOfTime
-    previous = signal.signal(signal.SIGPROF, _alarm) if not _deadlines else None
-    _deadlines.append(deadline)
-    signal.setitimer(signal.ITIMER_PROF, deadline - now)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_PROF, 0)
-        _deadlines.pop()
-        if _deadlines:
-            left = _deadlines[-1] - _clock()
-            if left <= 0:
-                raise OutOfTime
-            signal.setitimer(signal.ITIMER_PROF, left)
-        else:
-            signal.signal(signal.SIGPROF, previous)
