@@ -11,11 +11,14 @@ re-exports it.
 from __future__ import annotations
 
 import contextlib
+import functools
 import signal
 import threading
 import time
 
-__all__ = ["OutOfTime", "budget", "expired"]
+from .errors import ModelError
+
+__all__ = ["OutOfTime", "budget", "expired", "limited"]
 
 
 class OutOfTime(Exception):
@@ -88,3 +91,38 @@ def budget(seconds: float):
             signal.setitimer(signal.ITIMER_PROF, left)
         else:
             signal.signal(signal.SIGPROF, previous)
+
+
+def limited(seconds: float, what: str):
+    """Decorate a public function so that it gives up after ``seconds`` of CPU time.
+
+    The heavy symbolic step of an entry point (building a model from an
+    equation, a derivation) runs under :func:`budget`; when the budget runs out
+    the call ends in a :class:`~symvib.errors.ModelError` that names the bound,
+    instead of running for minutes. This is a backstop behind the size bounds
+    (:func:`symvib.parsing.estimate_terms`), which refuse most large input at
+    once; it holds on the main thread only (see :func:`budget`).
+
+    Examples
+    --------
+    >>> @limited(0.05, "spinning")
+    ... def spin():
+    ...     while True:
+    ...         pass
+    >>> spin()
+    Traceback (most recent call last):
+    ...
+    symvib.errors.ModelError: spinning took more than 0.05 s of CPU time, the bound on it; the input is too large to work on by hand (make it smaller, or substitute numbers)
+    """
+    def decorate(function):
+        @functools.wraps(function)
+        def bounded(*args, **kwargs):
+            try:
+                with budget(seconds):
+                    return function(*args, **kwargs)
+            except OutOfTime:
+                raise ModelError(f"{what} took more than {seconds:g} s of CPU time, the bound "
+                                 "on it; the input is too large to work on by hand (make it "
+                                 "smaller, or substitute numbers)") from None
+        return bounded
+    return decorate

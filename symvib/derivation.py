@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from ._budget import limited
 from ._validate import initial_conditions as initial_values
 from ._verify import is_identically_zero, require_zero
 from .body import FreeBody
@@ -34,6 +35,7 @@ from .latex import (
     relation_text,
     text_latex,
 )
+from .parsing import require_terms
 from .sdof import SDOF
 from .symbols import is_angular, omega, omega_d, omega_n, s, t, zeta
 from .symbols import r as r_symbol
@@ -537,6 +539,13 @@ def _forced_steps(model, words: _Words | None = None) -> list[tuple]:
     return rows
 
 
+#: CPU seconds a derivation may take (the slowest shipped example takes about 3, a model
+#: of two springs, dampers and unbalances more than 10);
+#: past it :func:`derive` raises a ModelError, the backstop behind the size bound.
+DERIVE_SECONDS = 30
+_PARTS = ("mass", "damping", "stiffness", "forcing")
+
+
 def _is_unstable(model) -> bool:
     try:
         return model.stability() is Stability.UNSTABLE and not (
@@ -545,6 +554,7 @@ def _is_unstable(model) -> bool:
         return False
 
 
+@limited(DERIVE_SECONDS, "the derivation")
 def derive(model, **initial_conditions) -> Derivation:
     """Derive, step by step, what the lecture note derives by hand for ``model``.
 
@@ -568,6 +578,8 @@ def derive(model, **initial_conditions) -> Derivation:
         title = "Derivation for the free body"
     elif isinstance(model, SDOF):
         steps, sdof, title = [], model, "Derivation for the model"
+        require_terms(sp.Add(*(getattr(model, part) for part in _PARTS), evaluate=False),
+                      "the model's equation of motion")
     else:
         raise SymvibTypeError(f"derive needs a FreeBody or an SDOF, got {type(model).__name__}")
     if isinstance(model, FreeBody):

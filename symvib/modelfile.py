@@ -100,7 +100,7 @@ from . import stiffness as equivalent
 from .forces import (Force, damper, harmonic_force, spring, torsional_damper, torsional_spring,
                      weight)
 from .latex import parameter_latex
-from .parsing import _FUNCTIONS, _SPECIAL, NAME, parse
+from .parsing import _FUNCTIONS, _SPECIAL, NAME, parse, require_terms
 from .symbols import coordinate as make_coordinate
 from .symbols import is_angular, t
 
@@ -620,6 +620,10 @@ class _Reader:
         value = self.parsed(raw, where, self.table)
         if not isinstance(value, sp.Expr):
             self.fail(where, f"expected an expression, got the relation {value}")
+        try:
+            require_terms(value, "the expression")
+        except SymvibError as exc:
+            self.fail(where, str(exc))
         undeclared = sorted(s.name for s in value.free_symbols
                             if s != t and s not in self.table.values())
         if undeclared:

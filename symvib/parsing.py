@@ -58,7 +58,7 @@ from typing import NamedTuple
 import mpmath
 import sympy as sp
 
-from .errors import ParseError, SymvibError, SymvibTypeError
+from .errors import ModelError, ParseError, SymvibError, SymvibTypeError
 from .symbols import omega, omega_d, omega_n, r, s, t, zeta
 
 __all__ = ["parse", "Limits"]
@@ -1625,16 +1625,60 @@ def _check_result(result: sp.Basic, limits: Limits) -> None:
 
 def _check_growth(result: sp.Basic, limits: Limits, nodes: int) -> None:
     """Refuse results of more than ``nodes`` parts, or whose expansion or powers would be huge."""
+    cap = limits.expanded_terms
+    value = estimate_terms(result, cap=cap, nodes=nodes, exponent=limits.exponent)
+    if value is None:
+        raise ParseError("the formula grew too large while it was built")
+    if value > cap:
+        raise ParseError(f"expanding the formula would give more than {cap} terms; "
+                         "it is too large")
+
+
+def estimate_terms(expr: sp.Basic, *, cap: float = math.inf, nodes: int = 40_000,
+                   exponent: int | None = None) -> float | None:
+    """An upper estimate of the terms that fully expanding ``expr`` gives, without expanding it.
+
+    A sum counts the terms of its parts, a product their product, a power of a
+    sum the terms of the multinomial expansion; anything else as its largest
+    argument. This is the bound that :func:`parse` applies to what it reads
+    (:attr:`Limits.expanded_terms`); the model (:meth:`symvib.SDOF.from_equation`),
+    the model file and the derivation apply it, with their own caps, to what
+    they are given before they expand anything.
+
+    Parameters
+    ----------
+    expr : sympy.Basic
+        The expression, as built (nothing of it is evaluated).
+    cap : float, optional
+        Stop at the first part whose estimate exceeds ``cap`` and return that estimate.
+    nodes : int, default 40000
+        Parts of the tree walked at most; beyond them the answer is ``None``.
+    exponent : int, optional
+        Refuse a rational exponent of more than this in size (:class:`ParseError`).
+
+    Returns
+    -------
+    float or None
+        The estimate (at most about 1e304), or ``None`` for a tree of more than ``nodes`` parts.
+
+    Examples
+    --------
+    >>> a, b, c, x = sp.symbols("a b c x")
+    >>> estimate_terms(sp.Pow(a + b + c, 2, evaluate=False) * x)
+    6.0
+    >>> estimate_terms((a + b) * (a + c) + x)
+    5.0
+    """
     order: list[sp.Basic] = []
-    stack = [result]
+    stack = [expr]
     while stack:
         node = stack.pop()
         order.append(node)
         if len(order) > nodes:
-            raise ParseError("the formula grew too large while it was built")
+            return None
         stack.extend(node.args)
     terms: dict[sp.Basic, float] = {}
-    cap = limits.expanded_terms
+    value = 1.0
     for node in reversed(order):
         if node in terms:
             continue
@@ -1644,15 +1688,55 @@ def _check_growth(result: sp.Basic, limits: Limits, nodes: int) -> None:
         elif isinstance(node, sp.Mul):
             value = math.prod(counts)
         elif isinstance(node, sp.Pow) and node.exp.is_Rational:
-            if abs(node.exp.p) > limits.exponent:
-                raise ParseError(f"the power {node} has an exponent beyond {limits.exponent}")
+            if exponent is not None and abs(node.exp.p) > exponent:
+                raise ParseError(f"the power {node} has an exponent beyond {exponent}")
             value = _expanded_power_terms(counts[0], abs(node.exp.p) // node.exp.q)
         else:
             value = max(counts, default=1.0)
+        value = min(value, 1e304)
         if value > cap:
-            raise ParseError(f"expanding the formula would give more than {cap} terms; "
-                             "it is too large")
+            return value
         terms[node] = value
+    return terms.get(expr, value)
+
+
+#: Terms that a model's equation of motion, or one expression of a model file, may
+#: expand to: a derivation by hand has a few; the model and the derivation slow down
+#: steeply past a few dozen (a 56-term stiffness takes a derivation over 40 s).
+MODEL_TERMS = 100
+#: Parts of a SymPy expression :func:`require_terms` walks at most.
+MODEL_NODES = 40_000
+
+
+def require_terms(expr: sp.Basic, what: str, *, cap: int = MODEL_TERMS,
+                  error: type[SymvibError] = ModelError) -> None:
+    """Refuse ``expr`` if fully expanding it would give more than ``cap`` terms.
+
+    The estimate (:func:`estimate_terms`) is made on the expression as built,
+    before anything expands it, so that ``(a + b + ... + j)**9`` (48620 terms)
+    is refused in milliseconds.
+
+    Raises
+    ------
+    ModelError
+        (or ``error``) naming ``what``, the estimate and the bound.
+
+    Examples
+    --------
+    >>> a, b, c, d, e = sp.symbols("a b c d e")
+    >>> require_terms((a + b + c + d + e)**5, "the stiffness")
+    Traceback (most recent call last):
+    ...
+    symvib.errors.ModelError: the stiffness would expand to about 126 terms; at most 100 are accepted (the bound on the size of a model)
+    """
+    value = estimate_terms(expr, cap=cap, nodes=MODEL_NODES)
+    if value is None:
+        raise error(f"{what} has more than {MODEL_NODES} parts; at most {MODEL_NODES} are "
+                    "accepted (the bound on the size of a model)")
+    if value > cap:
+        shown = f"{round(value)}" if value < 1e15 else f"{value:.3g}"
+        raise error(f"{what} would expand to about {shown} terms; at most {cap} are "
+                    "accepted (the bound on the size of a model)")
 
 
 def _expanded_power_terms(base_terms: float, power: int) -> float:

@@ -25,7 +25,9 @@ from .forced import _nondimensional_steady_state, _periodic_steady_state, _respo
 from .free import _free_response
 from .latex import relation_latex
 from .loads import is_switched
+from ._budget import limited
 from .numeric import _model_evaluator
+from .parsing import require_terms
 from .symbols import coordinate as make_coordinate
 from .symbols import g, is_coordinate, omega_n, s, t, zeta
 from .transient import response as transient_response
@@ -142,6 +144,7 @@ class SDOF:
     # --- construction ---------------------------------------------------
 
     @classmethod
+    @limited(10, "identifying m, c and k in the equation")
     def from_equation(cls, equation, x) -> "SDOF":
         """Identify m, c, k and F(t) in a linear constant-coefficient equation.
 
@@ -204,6 +207,7 @@ class SDOF:
                 f"symvib handles {x} and its derivatives at the same time t"
             )
         plain = expr.xreplace({x.diff(t, 2): acc}).xreplace({x.diff(t): vel}).xreplace({x: pos})
+        require_terms(plain, "the equation of motion")      # before sp.expand
         coeffs = {acc: sp.Integer(0), vel: sp.Integer(0), pos: sp.Integer(0)}
         rest = []
         for term in sp.Add.make_args(sp.expand(plain)):
@@ -223,7 +227,7 @@ class SDOF:
             coeffs[var] += coeff
         ma, cv, ku = (sp.factor_terms(coeffs[v]) for v in (acc, vel, pos))
         forcing = -sp.Add(*rest)
-        if ma == 0 or sp.simplify(ma) == 0:
+        if ma == 0 or (ma.is_zero is not False and sp.simplify(ma) == 0):
             raise ModelError(
                 f"the equation has no {x.diff(t, 2)} term: it is not a second-order "
                 "equation of motion"

@@ -16,9 +16,11 @@ from fractions import Fraction
 import pytest
 import sympy as sp
 
+from symvib import SDOF, coordinate, derive, load_model
+from symvib._budget import limited
 from symvib.cli import _number, main
-from symvib.errors import ParseError
-from symvib.parsing import Limits, _Builder, parse
+from symvib.errors import ModelError, ModelFileError, ParseError
+from symvib.parsing import MODEL_TERMS, Limits, _Builder, estimate_terms, parse, require_terms
 from symvib.srepr import _SreprReader, from_srepr
 
 #: Seconds any refusal may take (it takes milliseconds).
@@ -236,3 +238,94 @@ def test_check_refuses_a_hostile_candidate_before_the_worker(capsys):
     assert err == ("symvib: error: the argument of exp(exp(15)) has a real part of about "
                    "3.3e+6; at most 10000 in size is accepted\n")
     assert time.monotonic() - started < SECONDS
+
+
+# --------------------------------------------------------------------------- models
+
+TEN = "a+b+c+d+e+f+g+h+i+j"
+_HEAD = "[model]\nmass = \"m\"\n[symbols]\nm = \"positive\"\nk = \"positive\"\n" + "".join(
+    f'{name} = "positive"\n' for name in "abcdefghij")
+
+
+def _model_file(tmp_path, forces):
+    path = tmp_path / "hostile.toml"
+    path.write_text(_HEAD + "".join(f'[[forces]]\nkind = "force"\nexpr = "{expr}"\n'
+                                    for expr in forces), "utf-8")
+    return path
+
+
+@pytest.mark.parametrize(("forces", "match"), [
+    # derive ran for more than 60 s on each (issue 18)
+    ([f"-({TEN})**8*x"], r"\[\[forces\]\] #1 \(force\) expr: the expression would expand to "
+                         r"about 24310 terms; at most 100 are accepted"),
+    (["-(a+b+c+d+e+f)**9*x"] * 100, r"#1 \(force\) expr: the expression would expand to "
+                                    r"about 2002 terms; at most 100"),
+])
+def test_a_model_file_of_huge_forces_is_refused_when_it_is_read(tmp_path, forces, match):
+    path = _model_file(tmp_path, forces)
+    started = time.monotonic()
+    with pytest.raises(ModelFileError, match=match):
+        load_model(path)
+    assert time.monotonic() - started < SECONDS
+
+
+def test_many_forces_each_within_the_bound_are_refused_by_the_derivation(tmp_path):
+    """100 forces of 70 terms each: each is read, their sum is refused before it is expanded."""
+    model = load_model(_model_file(tmp_path, [f"-(a+b+c+d+{i})**4*x" for i in range(100)]))
+    started = time.monotonic()
+    with pytest.raises(ModelError, match=r"the equation of motion would expand to about 6966 "
+                                         r"terms; at most 100 are accepted"):
+        model.derive()
+    assert time.monotonic() - started < SECONDS
+
+
+def test_from_equation_of_a_huge_power_is_refused_before_it_expands():
+    x = coordinate("x")
+    eq = parse(f"({TEN})**9*x'' + k*x = 0", coordinate="x")
+    started = time.monotonic()
+    with pytest.raises(ModelError, match=r"the equation of motion would expand to about 48620 "
+                                         r"terms; at most 100 are accepted \(the bound on the "
+                                         r"size of a model\)"):
+        SDOF.from_equation(eq, x)
+    assert time.monotonic() - started < SECONDS
+
+
+def test_derive_refuses_a_huge_model_given_directly():
+    x = coordinate("x")
+    big = sp.Pow(sp.Add(*sp.symbols("a:j", positive=True)), 5, evaluate=False)
+    model = SDOF(sp.Symbol("m", positive=True), 0, big, 0, coordinate=x)
+    with pytest.raises(ModelError, match=r"the model's equation of motion would expand to "
+                                         r"about 2002 terms"):
+        derive(model)
+
+
+def test_the_size_estimate_is_the_multinomial_count():
+    """Terms of (a_1 + ... + a_n)**p: C(n + p - 1, p), checked against sp.expand."""
+    symbols = sp.symbols("a:e")
+    for n, p in [(2, 3), (3, 4), (5, 3), (4, 1)]:
+        power = sp.Pow(sp.Add(*symbols[:n]), p, evaluate=False)
+        assert round(estimate_terms(power)) == len(sp.Add.make_args(sp.expand(power)))
+    assert estimate_terms((a + b) * (a + m) + m) == 5.0   # an upper bound: a*m is counted twice
+    assert estimate_terms(sp.Add(*symbols) ** 2, nodes=3) is None
+
+
+def test_require_terms_at_the_bound():
+    symbols = sp.symbols("a:z")
+    require_terms(sp.Add(*symbols[:MODEL_TERMS // 4]) * sp.Add(*symbols[:4]), "it")
+    with pytest.raises(ParseError, match=r"the force would expand to about 101 terms"):
+        require_terms(sp.Add(*symbols[:1]) + sp.Add(*sp.symbols(f"b:{MODEL_TERMS}")),
+                      "the force", error=ParseError)
+    with pytest.raises(ModelError, match=r"it has more than 40000 parts"):
+        require_terms(sp.Add(*sp.symbols("y:40001")), "it")
+
+
+def test_a_heavy_step_past_its_budget_is_a_model_error():
+    @limited(0.2, "the heavy step")
+    def heavy():
+        return sp.expand(sp.Add(*sp.symbols("a:l")) ** 12)
+
+    started = time.process_time()
+    with pytest.raises(ModelError, match=r"the heavy step took more than 0\.2 s of CPU time, "
+                                         r"the bound on it"):
+        heavy()
+    assert time.process_time() - started < SECONDS
