@@ -39,6 +39,7 @@ from .errors import SymvibError, SymvibTypeError
 from .latex import inline_text, parameter_latex, unit_text
 from .modelfile import ModelFile, example_path, load_model
 from .models import MODELS
+from .parsing import guarded
 
 __all__ = ["main", "COMMANDS"]
 
@@ -548,6 +549,7 @@ def _add_plot(commands) -> None:
     p.set_defaults(run=_plot)
 
 
+@guarded("plotting the figure")
 def _plot(args) -> int:
     from .plots import save_figure
 

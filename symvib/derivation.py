@@ -35,7 +35,7 @@ from .latex import (
     relation_text,
     text_latex,
 )
-from .parsing import require_terms
+from .parsing import guarded, require_bounded, require_terms
 from .sdof import SDOF
 from .symbols import is_angular, omega, omega_d, omega_n, s, t, zeta
 from .symbols import r as r_symbol
@@ -554,6 +554,7 @@ def _is_unstable(model) -> bool:
         return False
 
 
+@guarded("the derivation")
 @limited(DERIVE_SECONDS, "the derivation")
 def derive(model, **initial_conditions) -> Derivation:
     """Derive, step by step, what the lecture note derives by hand for ``model``.
@@ -571,6 +572,8 @@ def derive(model, **initial_conditions) -> Derivation:
     unknown = set(initial_conditions) - {"x0", "v0"}
     if unknown:
         raise SymvibTypeError(f"derive takes the initial conditions x0 and v0, got {sorted(unknown)}")
+    for name in ("x0", "v0"):
+        require_bounded(initial_conditions.get(name), f"the initial condition {name}")
     x0, v0 = initial_values(initial_conditions.get("x0"), initial_conditions.get("v0"))
     if isinstance(model, FreeBody):
         steps = _forces_steps(model)
@@ -578,6 +581,8 @@ def derive(model, **initial_conditions) -> Derivation:
         title = "Derivation for the free body"
     elif isinstance(model, SDOF):
         steps, sdof, title = [], model, "Derivation for the model"
+        for part in _PARTS:
+            require_bounded(getattr(model, part), f"the model's {part}")
         require_terms(sp.Add(*(getattr(model, part) for part in _PARTS), evaluate=False),
                       "the model's equation of motion")
     else:

@@ -77,6 +77,7 @@ from __future__ import annotations
 
 import difflib
 import keyword
+import os
 import re
 import sys
 from collections.abc import Callable, Mapping
@@ -94,7 +95,7 @@ import sympy as sp
 from ._sympify import sympify_strict
 from .body import FreeBody
 from .derivation import Derivation, derive
-from .errors import ModelFileError, ParseError, SymvibError
+from .errors import ModelFileError, ParseError, SymvibError, SymvibTypeError
 from .excitation import BaseExcitation
 from . import stiffness as equivalent
 from .forces import (Force, damper, harmonic_force, spring, torsional_damper, torsional_spring,
@@ -477,10 +478,15 @@ def load_model(path) -> ModelFile:
     ...
     symvib.errors.ModelFileError: cannot read the model file 'no/such/model.toml': No such file or directory
     """
+    if not isinstance(path, (str, bytes, os.PathLike)):   # an int is a file descriptor
+        raise SymvibTypeError(f"path must be a str or a path-like object, got "
+                              f"{type(path).__name__} {path!r:.60}")
     name = str(path)
     try:
         with open(path, "rb") as handle:
             data = handle.read(_MAX_BYTES + 1)
+    except ValueError as exc:                       # a NUL in the path
+        raise ModelFileError(f"cannot read the model file {name!r:.80}: {exc}") from None
     except OSError as exc:
         raise ModelFileError(f"cannot read the model file {name!r}: "
                              f"{exc.strerror or exc}") from None

@@ -47,6 +47,7 @@ from __future__ import annotations
 
 import ast
 import contextlib
+import functools
 import keyword
 import math
 import re
@@ -1737,6 +1738,107 @@ def require_terms(expr: sp.Basic, what: str, *, cap: int = MODEL_TERMS,
         shown = f"{round(value)}" if value < 1e15 else f"{value:.3g}"
         raise error(f"{what} would expand to about {shown} terms; at most {cap} are "
                     "accepted (the bound on the size of a model)")
+
+
+def require_bounded(expr: sp.Basic, what: str, *, error: type[SymvibError] = ModelError,
+                    limits: Limits | None = None) -> sp.Basic:
+    """Refuse a SymPy object given to an entry point that is beyond :func:`parse`'s bounds.
+
+    What :func:`parse` and :func:`~symvib.from_srepr` build is bounded as it is
+    built; a SymPy object made by the caller is checked here, before any work on
+    it: at most :data:`MODEL_NODES` parts nested at most ``limits.depth`` deep,
+    exact numbers of at most ``limits.number_bits`` bits, rational exponents of
+    at most ``limits.exponent``, and constants (``exp(exp(15))``) within
+    ``limits.magnitude`` and ``limits.function_argument``, estimated as parse
+    estimates them. The walk itself is iterative, so a deep tree is refused,
+    not a ``RecursionError``.
+
+    Returns
+    -------
+    sympy.Basic
+        ``expr``, unchanged.
+
+    Raises
+    ------
+    ModelError
+        (or ``error``) naming ``what`` and the bound.
+
+    Examples
+    --------
+    >>> require_bounded(sp.Symbol("m") * sp.Integer(10)**400, "the mass")
+    Traceback (most recent call last):
+    ...
+    symvib.errors.ModelError: the mass holds a number of 1330 bits; at most 1000 are accepted (the bound on an exact number)
+    """
+    limits = Limits() if limits is None else limits
+    if not isinstance(expr, sp.Basic):
+        return expr
+    stack, order = [(expr, 0)], []
+    while stack:
+        node, depth = stack.pop()
+        if len(order) >= MODEL_NODES:
+            raise error(f"{what} has more than {MODEL_NODES} parts; at most {MODEL_NODES} are "
+                        "accepted (the bound on the size of a model)")
+        if depth > limits.depth:
+            raise error(f"{what} is nested more than {limits.depth} deep; at most "
+                        f"{limits.depth} is accepted (the bound on nesting)")
+        order.append(node)
+        stack.extend((arg, depth + 1) for arg in node.args)
+    try:
+        for node in order:
+            if node.is_Rational:
+                bits = node.p.bit_length() + node.q.bit_length()
+                if bits > limits.number_bits:
+                    raise ParseError(f"{what} holds a number of {bits} bits; at most "
+                                     f"{limits.number_bits} are accepted (the bound on an exact "
+                                     "number)")
+            elif isinstance(node, sp.Pow):
+                _check_power(*node.args, limits)
+        _Magnitudes(limits).value(expr)
+    except ParseError as exc:
+        message = str(exc)
+        raise error(message if message.startswith(what) else f"{what}: {message}") from None
+    return expr
+
+
+#: Crashes of Python or SymPy on input past what they handle: deep recursion, overflow,
+#: memory, and integers of more than 4300 digits converted to text.
+_BEYOND = (RecursionError, OverflowError, MemoryError)
+
+
+def guarded(what: str, error: type[SymvibError] = ModelError):
+    """Decorate a public function so that a crash on extreme input is a SymvibError.
+
+    ``RecursionError``, ``OverflowError``, ``MemoryError`` and the ``ValueError``
+    of an integer too long to print, raised by Python or SymPy on input beyond
+    what they handle, become ``error`` naming ``what`` and the crash; other
+    exceptions pass (they are defects, and the command reports them as such).
+
+    Examples
+    --------
+    >>> @guarded("deriving")
+    ... def deep(n):
+    ...     return deep(n + 1)
+    >>> deep(0)
+    Traceback (most recent call last):
+    ...
+    symvib.errors.ModelError: deriving: the input is beyond what can be evaluated safely (RecursionError: maximum recursion depth exceeded)
+    """
+    def decorate(function):
+        @functools.wraps(function)
+        def boundary(*args, **kwargs):
+            try:
+                return function(*args, **kwargs)
+            except SymvibError:
+                raise
+            except (*_BEYOND, ValueError) as exc:
+                if not isinstance(exc, _BEYOND) and "integer string conversion" not in str(exc):
+                    raise
+                detail = " ".join(str(exc).split())[:100]
+                raise error(f"{what}: the input is beyond what can be evaluated safely "
+                            f"({type(exc).__name__}: {detail})") from None
+        return boundary
+    return decorate
 
 
 def _expanded_power_terms(base_terms: float, power: int) -> float:

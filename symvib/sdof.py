@@ -27,7 +27,7 @@ from .latex import relation_latex
 from .loads import is_switched
 from ._budget import limited
 from .numeric import _model_evaluator
-from .parsing import require_terms
+from .parsing import guarded, require_bounded, require_terms
 from .symbols import coordinate as make_coordinate
 from .symbols import g, is_coordinate, omega_n, s, t, zeta
 from .transient import response as transient_response
@@ -144,6 +144,7 @@ class SDOF:
     # --- construction ---------------------------------------------------
 
     @classmethod
+    @guarded("identifying m, c and k in the equation")
     @limited(10, "identifying m, c and k in the equation")
     def from_equation(cls, equation, x) -> "SDOF":
         """Identify m, c, k and F(t) in a linear constant-coefficient equation.
@@ -180,6 +181,7 @@ class SDOF:
         if not is_coordinate(x):
             raise SymvibTypeError(f"x must be the coordinate as an applied function of t, got {x!r}")
         if isinstance(equation, sp.Equality):
+            require_bounded(equation, "the equation of motion")      # before lhs - rhs
             expr = equation.lhs - equation.rhs
         elif isinstance(equation, sp.Expr):
             expr = equation
@@ -188,7 +190,8 @@ class SDOF:
                 f"equation must be a SymPy Eq or an expression equal to zero, got "
                 f"{type(equation).__name__} {equation!r}"
             )
-        expr = sympify_strict(expr, what="equation of motion")
+        expr = sympify_strict(require_bounded(expr, "the equation of motion"),
+                              what="equation of motion")
         # carry out derivatives written unevaluated, such as d/dt (x + Δ) or d²/dt² (m x)
         expr = expr.replace(lambda a: isinstance(a, sp.Derivative) and a.has(x), lambda d: d.doit())
         acc, vel, pos = sp.Dummy("a"), sp.Dummy("v"), sp.Dummy("u")

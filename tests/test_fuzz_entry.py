@@ -343,7 +343,8 @@ def argvs(draw):
 
 
 def _command(argv):
-    """Run the command in process: exit 0 or 2, and on failure one line on stderr."""
+    """Run the command in process: exit 0, 2 (bad input, one line on stderr) or, for
+    ``check``, 1 (not equivalent); never the "internal error" of a defect."""
     out, err = io.StringIO(), io.StringIO()
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
         try:
@@ -351,7 +352,9 @@ def _command(argv):
         except SystemExit as exit_:        # argparse refuses an option
             status = exit_.code
     message = err.getvalue()
-    assert status in (0, 2, None), f"{argv!r:.200}: exit {status}: {message[:300]}"
+    allowed = (0, 1, 2, None) if argv[0] == "check" else (0, 2, None)
+    assert status in allowed, f"{argv!r:.200}: exit {status}: {message[:300]}"
+    assert "internal error" not in message, f"{argv!r:.200}: {message[:300]}"
     if status == 2:
         assert message.count("\n") == 1 or message.startswith("usage:"), message[:500]
     assert "Traceback" not in message
@@ -365,7 +368,7 @@ def _fuzz_command(argv):
 @pytest.mark.slow
 @_few(15)
 @given(argvs())
-def test_the_command_exits_0_or_2_quickly(argv):
+def test_the_command_exits_quickly_without_a_defect(argv):
     _fuzz_command(argv)
 
 

@@ -20,7 +20,10 @@ from symvib import SDOF, coordinate, derive, load_model
 from symvib._budget import limited
 from symvib.cli import _number, main
 from symvib.errors import ModelError, ModelFileError, ParseError
-from symvib.parsing import MODEL_TERMS, Limits, _Builder, estimate_terms, parse, require_terms
+import symvib
+from symvib.parsing import (
+    MODEL_TERMS, Limits, _Builder, estimate_terms, guarded, parse, require_bounded, require_terms,
+)
 from symvib.srepr import _SreprReader, from_srepr
 
 #: Seconds any refusal may take (it takes milliseconds).
@@ -329,3 +332,90 @@ def test_a_heavy_step_past_its_budget_is_a_model_error():
                                          r"the bound on it"):
         heavy()
     assert time.process_time() - started < SECONDS
+
+
+# --------------------------------------------------------------------------- SymPy objects
+
+def _deep(levels):
+    value = sp.Symbol("y")
+    for _ in range(levels):
+        value = sp.sin(value, evaluate=False)
+    return value
+
+
+X = coordinate("x")
+BIG = sp.Integer(10)**5000          # str() of it is a ValueError: more than 4300 digits
+
+
+@pytest.mark.parametrize(("call", "match"), [
+    # each was a bare ValueError, RecursionError or a hang (found by probing, issue 18)
+    (lambda: SDOF.from_equation(sp.Eq(BIG * X.diff(sp.Symbol("t", real=True), 2) + X, 0), X),
+     r"the equation of motion holds a number of 16611 bits; at most 1000 are accepted"),
+    (lambda: SDOF.from_equation(sp.Eq(sp.exp(sp.exp(sp.Integer(15)), evaluate=False)
+                                      * X.diff(sp.Symbol("t", real=True), 2) + X, 0), X),
+     r"the equation of motion: the argument of exp\(exp\(15\)\) has a real part of about 3\.3e\+6"),
+    (lambda: derive(SDOF(BIG, 1, 1, 0, coordinate=X)),
+     r"the model's mass holds a number of 16611 bits"),
+    (lambda: derive(SDOF(m, 0, sp.Pow(2, 10**7, evaluate=False), 0, coordinate=X)),
+     r"the model's stiffness: the exponent 10000000 is too large: at most 1000"),
+    (lambda: derive(SDOF(m, 0, 1, 0, coordinate=X), x0=BIG),
+     r"the initial condition x0 holds a number of 16611 bits"),
+    (lambda: derive(SDOF(m, 0, 1, 0, coordinate=X), x0=_deep(700)),
+     r"the initial condition x0 is nested more than 100 deep; at most 100 is accepted"),
+])
+def test_extreme_sympy_objects_are_model_errors(call, match):
+    started = time.monotonic()
+    with pytest.raises(ModelError, match=match):
+        call()
+    assert time.monotonic() - started < SECONDS
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("call", "match"), [
+    (lambda: symvib.check(_deep(700), "x"), r"checking the answer: the input is beyond what can "
+                                            r"be evaluated safely \(RecursionError"),
+    (lambda: symvib.check("x", _deep(700)), r"\(RecursionError"),
+    (lambda: symvib.check_steps(["x", _deep(700)]), r"checking the steps: .*RecursionError"),
+    (lambda: symvib.grade({"s": {"q": "x"}}, {"q": BIG}, workers=1),
+     r"grading the answers: .*ValueError: Exceeds the limit \(4300 digits\)"),
+    (lambda: symvib.grade({"s": {"q": _deep(700)}}, {"q": "x"}, workers=1),
+     r"grading the answers: .*RecursionError"),
+])
+def test_a_crash_in_the_checker_on_extreme_objects_is_a_parse_error(call, match):
+    with pytest.raises(ParseError, match=match):
+        call()
+
+
+@pytest.mark.parametrize(("path", "error", "match"), [
+    (3, symvib.errors.SymvibTypeError, r"path must be a str or a path-like object, got int 3"),
+    ("a\x00b", ModelFileError, r"cannot read the model file 'a\\x00b': embedded null byte"),
+])
+def test_load_model_refuses_a_file_descriptor_and_a_nul(path, error, match):
+    """load_model(3) read file descriptor 3; a NUL was a bare ValueError."""
+    with pytest.raises(error, match=match):
+        load_model(path)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("zeta", ["1e300", "1e-300"])
+def test_plot_of_an_extreme_damping_ratio_is_bad_input(zeta, tmp_path, capsys):
+    """It was an internal OverflowError (exit 1)."""
+    assert main(["plot", "free", "--zeta", zeta, "-o", str(tmp_path / "f.png")]) == 2
+    assert capsys.readouterr().err == (
+        "symvib: error: plotting the figure: the input is beyond what can be evaluated "
+        "safely (OverflowError: int too large to convert to float)\n")
+
+
+def test_guarded_passes_defects_and_other_value_errors():
+    @guarded("working")
+    def fail(error):
+        raise error
+
+    with pytest.raises(KeyError):
+        fail(KeyError("a defect"))
+    with pytest.raises(ValueError, match="^plain$"):
+        fail(ValueError("plain"))
+    with pytest.raises(ModelError, match=r"working: the input is beyond what can be evaluated "
+                                         r"safely \(OverflowError: big\)"):
+        fail(OverflowError("big"))
+    assert require_bounded(3, "it") == 3

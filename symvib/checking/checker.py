@@ -103,7 +103,7 @@ from ..errors import (
 )
 from ..free import case_model
 from ..models import StandardModel
-from ..parsing import NAME, parse
+from ..parsing import NAME, guarded, parse
 from ..sdof import SDOF
 from ..symbols import omega_d, omega_n, r, t, zeta
 
@@ -400,6 +400,7 @@ def _reference(reference, quantity, x0, v0, case) -> _Reference:
 
 # --------------------------------------------------------------------------- check
 
+@guarded("checking the answer", ParseError)
 def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None, case=None,
           assumptions: Mapping | None = None, domain: Mapping | None = None,
           definitions: Mapping | None = None, ode=None, tolerance: float | None = None,
@@ -565,6 +566,7 @@ def _step_text(text: str) -> str:
     return _PLUS_MINUS_TEXT.sub("±", _COMMENT.sub("", text)).strip()
 
 
+@guarded("checking the steps", ParseError)
 def check_steps(steps: Iterable, **options) -> StepsVerdict:
     r"""Find the first step of a derivation that does not follow from the one before.
 

@@ -43,7 +43,8 @@ from . import sandbox
 from .candidate import read_text
 from .checker import _is_model, _timeout, check, default_timeout, reference_quantity
 from .verdict import Counterexample, Verdict
-from ..errors import CheckTimeout, SymvibError, SymvibTypeError
+from ..errors import CheckTimeout, ParseError, SymvibError, SymvibTypeError
+from ..parsing import guarded
 
 __all__ = ["grade", "GradeReport", "GradedAnswer", "QuestionSummary", "STATUSES"]
 
@@ -371,6 +372,7 @@ def _previous(value) -> dict:
             if not a.timed_out}
 
 
+@guarded("grading the answers", ParseError)
 def grade(submissions: Mapping, key: Mapping, *, workers: int | None = None,
           timeout: float | None = None, previous=None, scheduler=None) -> GradeReport:
     """Check every student's answer to every question, in parallel.
