@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import contextlib
 import functools
+import math
 import signal
 import threading
 import time
@@ -117,10 +118,14 @@ def limited(seconds: float, what: str):
     def decorate(function):
         @functools.wraps(function)
         def bounded(*args, **kwargs):
+            outer = _deadlines[-1] if _deadlines else math.inf
+            mine = _clock() + seconds
             try:
                 with budget(seconds):
                     return function(*args, **kwargs)
             except OutOfTime:
+                if outer <= mine:            # an enclosing budget ran out: its OutOfTime
+                    raise
                 raise ModelError(f"{what} took more than {seconds:g} s of CPU time, the bound "
                                  "on it; the input is too large to work on by hand (make it "
                                  "smaller, or substitute numbers)") from None

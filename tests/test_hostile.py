@@ -17,7 +17,7 @@ import pytest
 import sympy as sp
 
 from symvib import SDOF, coordinate, derive, load_model
-from symvib._budget import limited
+from symvib._budget import OutOfTime, budget, limited
 from symvib.cli import _number, main
 from symvib.errors import ModelError, ModelFileError, ParseError
 import symvib
@@ -419,3 +419,16 @@ def test_guarded_passes_defects_and_other_value_errors():
                                          r"safely \(OverflowError: big\)"):
         fail(OverflowError("big"))
     assert require_bounded(3, "it") == 3
+
+
+def test_an_enclosing_budget_running_out_stays_out_of_time():
+    """Inside the checker's worker a stage's budget may end first: compare falls back on
+    OutOfTime, so limited must not turn the enclosing budget's expiry into a ModelError."""
+    @limited(30, "the inner step")
+    def spin():
+        while True:
+            pass
+
+    with pytest.raises(OutOfTime):
+        with budget(0.1):
+            spin()
