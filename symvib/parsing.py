@@ -1817,12 +1817,12 @@ def guarded(what: str, error: type[SymvibError] = ModelError):
     Examples
     --------
     >>> @guarded("deriving")
-    ... def deep(n):
-    ...     return deep(n + 1)
-    >>> deep(0)
+    ... def huge(n):
+    ...     return float(n)
+    >>> huge(10**400)
     Traceback (most recent call last):
     ...
-    symvib.errors.ModelError: deriving: the input is beyond what can be evaluated safely (RecursionError: maximum recursion depth exceeded)
+    symvib.errors.ModelError: deriving: the input is beyond what can be evaluated safely (OverflowError: int too large to convert to float)
     """
     def decorate(function):
         @functools.wraps(function)

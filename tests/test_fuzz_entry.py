@@ -391,5 +391,11 @@ _LONG = {
 @pytest.mark.parametrize("marks", [pytest.param(None, marks=long_run, id="long")])
 def test_long_fuzz_of_the_entry_points(entry, marks):
     """SYMVIB_FUZZ_EXAMPLES inputs to one entry point (``-k`` picks it)."""
-    strategy, run = _LONG[entry]
-    LONG(given(strategy)(run))()
+    strategy, call = _LONG[entry]
+
+    @LONG
+    @given(strategy)
+    def run(value):
+        call(value)
+
+    run()
