@@ -45,6 +45,7 @@ from .latex import inline_text, parameter_latex, unit_text
 from .modelfile import ModelFile, example_path, load_model
 from .units import as_written, split_quantity
 from .models import MODELS
+from .parsing import guarded
 from .system import System
 
 __all__ = ["main", "COMMANDS"]
@@ -599,6 +600,7 @@ def _add_plot(commands) -> None:
     p.set_defaults(run=_plot)
 
 
+@guarded("plotting the figure")
 def _plot(args) -> int:
     from .plots import save_figure
 

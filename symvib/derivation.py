@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from ._budget import limited
 from ._validate import initial_conditions as initial_values
 from ._verify import is_identically_zero, require_zero
 from .body import FreeBody
@@ -36,6 +37,7 @@ from .latex import (
     relation_text,
     text_latex,
 )
+from .parsing import guarded, require_bounded, require_terms
 from .sdof import SDOF
 from .units import Approximation
 from .symbols import is_angular, omega, omega_d, omega_n, s, t, zeta
@@ -582,6 +584,11 @@ def _secular_rows(model, words: _Words) -> list[tuple]:
                   "equation of motion.")
     return [("Response at resonance (secular)", sp.Eq(x_p, particular, evaluate=False),
              prose.text, None, prose.latex)]
+#: CPU seconds a derivation may take (the slowest shipped example takes about 3, a model
+#: of two springs, dampers and unbalances more than 10);
+#: past it :func:`derive` raises a ModelError, the backstop behind the size bound.
+DERIVE_SECONDS = 30
+_PARTS = ("mass", "damping", "stiffness", "forcing")
 
 
 def _is_unstable(model) -> bool:
@@ -592,6 +599,8 @@ def _is_unstable(model) -> bool:
         return False
 
 
+@guarded("the derivation")
+@limited(DERIVE_SECONDS, "the derivation")
 def derive(model, **initial_conditions) -> Derivation:
     """Derive, step by step, what the lecture note derives by hand for ``model``.
 
@@ -612,6 +621,8 @@ def derive(model, **initial_conditions) -> Derivation:
     if is_several(model):          # several coordinates: symvib.mdof_derivation
         title, rows = mdof_rows(model, **initial_conditions)
         return Derivation(title, tuple(Step(*row) for row in rows), model)
+    for name in ("x0", "v0"):
+        require_bounded(initial_conditions.get(name), f"the initial condition {name}")
     x0, v0 = initial_values(initial_conditions.get("x0"), initial_conditions.get("v0"))
     if isinstance(model, FreeBody):
         steps = _forces_steps(model)
@@ -619,6 +630,10 @@ def derive(model, **initial_conditions) -> Derivation:
         title = "Derivation for the free body"
     elif isinstance(model, SDOF):
         steps, sdof, title = [], model, "Derivation for the model"
+        for part in _PARTS:
+            require_bounded(getattr(model, part), f"the model's {part}")
+        require_terms(sp.Add(*(getattr(model, part) for part in _PARTS), evaluate=False),
+                      "the model's equation of motion")
     else:
         raise SymvibTypeError(f"derive needs a FreeBody or an SDOF, got {type(model).__name__}")
     if isinstance(model, FreeBody):

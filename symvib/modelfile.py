@@ -78,6 +78,7 @@ from __future__ import annotations
 import difflib
 import keyword
 import math
+import os
 import re
 import sys
 from collections.abc import Callable, Mapping
@@ -96,14 +97,14 @@ from ._sympify import sympify_strict
 from .body import FreeBody
 from .decimals import DEFAULT_DIGITS, check_digits, with_decimals
 from .derivation import Derivation, derive
-from .errors import ModelFileError, ParseError, SymvibError, UnitError
+from .errors import ModelFileError, ParseError, SymvibError, SymvibTypeError, UnitError
 from .excitation import BaseExcitation
 from . import stiffness as equivalent
 from .forces import (Force, damper, harmonic_force, spring, torsional_damper, torsional_spring,
                      weight)
 from .latex import parameter_latex
 from .modelfile_mdof import read_system
-from .parsing import _FUNCTIONS, _SPECIAL, NAME, Limits, parse
+from .parsing import _FUNCTIONS, _SPECIAL, NAME, Limits, parse, require_terms
 from .symbols import coordinate as make_coordinate
 from .symbols import is_angular, t
 from .units import as_written, coherent_unit, conversion_factor, parse_unit, split_quantity, system_for
@@ -497,10 +498,15 @@ def load_model(path) -> ModelFile:
     ...
     symvib.errors.ModelFileError: cannot read the model file 'no/such/model.toml': No such file or directory
     """
+    if not isinstance(path, (str, bytes, os.PathLike)):   # an int is a file descriptor
+        raise SymvibTypeError(f"path must be a str or a path-like object, got "
+                              f"{type(path).__name__} {path!r:.60}")
     name = str(path)
     try:
         with open(path, "rb") as handle:
             data = handle.read(_MAX_BYTES + 1)
+    except ValueError as exc:                       # a NUL in the path
+        raise ModelFileError(f"cannot read the model file {name!r:.80}: {exc}") from None
     except OSError as exc:
         raise ModelFileError(f"cannot read the model file {name!r}: "
                              f"{exc.strerror or exc}") from None
@@ -640,6 +646,10 @@ class _Reader:
         value = self.parsed(raw, where, self.table)
         if not isinstance(value, sp.Expr):
             self.fail(where, f"expected an expression, got the relation {value}")
+        try:
+            require_terms(value, "the expression")
+        except SymvibError as exc:
+            self.fail(where, str(exc))
         undeclared = sorted(s.name for s in value.free_symbols
                             if s != t and s not in self.table.values())
         if undeclared:

@@ -47,6 +47,7 @@ from __future__ import annotations
 
 import ast
 import contextlib
+import functools
 import keyword
 import math
 import re
@@ -58,7 +59,7 @@ from typing import NamedTuple
 import mpmath
 import sympy as sp
 
-from .errors import ParseError, SymvibError, SymvibTypeError
+from .errors import ModelError, ParseError, SymvibError, SymvibTypeError
 from .symbols import omega, omega_d, omega_n, r, s, t, zeta
 
 __all__ = ["parse", "Limits"]
@@ -1625,16 +1626,60 @@ def _check_result(result: sp.Basic, limits: Limits) -> None:
 
 def _check_growth(result: sp.Basic, limits: Limits, nodes: int) -> None:
     """Refuse results of more than ``nodes`` parts, or whose expansion or powers would be huge."""
+    cap = limits.expanded_terms
+    value = estimate_terms(result, cap=cap, nodes=nodes, exponent=limits.exponent)
+    if value is None:
+        raise ParseError("the formula grew too large while it was built")
+    if value > cap:
+        raise ParseError(f"expanding the formula would give more than {cap} terms; "
+                         "it is too large")
+
+
+def estimate_terms(expr: sp.Basic, *, cap: float = math.inf, nodes: int = 40_000,
+                   exponent: int | None = None) -> float | None:
+    """An upper estimate of the terms that fully expanding ``expr`` gives, without expanding it.
+
+    A sum counts the terms of its parts, a product their product, a power of a
+    sum the terms of the multinomial expansion; anything else as its largest
+    argument. This is the bound that :func:`parse` applies to what it reads
+    (:attr:`Limits.expanded_terms`); the model (:meth:`symvib.SDOF.from_equation`),
+    the model file and the derivation apply it, with their own caps, to what
+    they are given before they expand anything.
+
+    Parameters
+    ----------
+    expr : sympy.Basic
+        The expression, as built (nothing of it is evaluated).
+    cap : float, optional
+        Stop at the first part whose estimate exceeds ``cap`` and return that estimate.
+    nodes : int, default 40000
+        Parts of the tree walked at most; beyond them the answer is ``None``.
+    exponent : int, optional
+        Refuse a rational exponent of more than this in size (:class:`ParseError`).
+
+    Returns
+    -------
+    float or None
+        The estimate (at most about 1e304), or ``None`` for a tree of more than ``nodes`` parts.
+
+    Examples
+    --------
+    >>> a, b, c, x = sp.symbols("a b c x")
+    >>> estimate_terms(sp.Pow(a + b + c, 2, evaluate=False) * x)
+    6.0
+    >>> estimate_terms((a + b) * (a + c) + x)
+    5.0
+    """
     order: list[sp.Basic] = []
-    stack = [result]
+    stack = [expr]
     while stack:
         node = stack.pop()
         order.append(node)
         if len(order) > nodes:
-            raise ParseError("the formula grew too large while it was built")
+            return None
         stack.extend(node.args)
     terms: dict[sp.Basic, float] = {}
-    cap = limits.expanded_terms
+    value = 1.0
     for node in reversed(order):
         if node in terms:
             continue
@@ -1644,15 +1689,156 @@ def _check_growth(result: sp.Basic, limits: Limits, nodes: int) -> None:
         elif isinstance(node, sp.Mul):
             value = math.prod(counts)
         elif isinstance(node, sp.Pow) and node.exp.is_Rational:
-            if abs(node.exp.p) > limits.exponent:
-                raise ParseError(f"the power {node} has an exponent beyond {limits.exponent}")
+            if exponent is not None and abs(node.exp.p) > exponent:
+                raise ParseError(f"the power {node} has an exponent beyond {exponent}")
             value = _expanded_power_terms(counts[0], abs(node.exp.p) // node.exp.q)
         else:
             value = max(counts, default=1.0)
+        value = min(value, 1e304)
         if value > cap:
-            raise ParseError(f"expanding the formula would give more than {cap} terms; "
-                             "it is too large")
+            return value
         terms[node] = value
+    return terms.get(expr, value)
+
+
+#: Terms that a model's equation of motion, or one expression of a model file, may
+#: expand to: a derivation by hand has a few; the model and the derivation slow down
+#: steeply past a few dozen (a 56-term stiffness takes a derivation over 40 s).
+MODEL_TERMS = 100
+#: Parts of a SymPy expression :func:`require_terms` walks at most.
+MODEL_NODES = 40_000
+
+
+def require_terms(expr: sp.Basic, what: str, *, cap: int = MODEL_TERMS,
+                  error: type[SymvibError] = ModelError) -> None:
+    """Refuse ``expr`` if fully expanding it would give more than ``cap`` terms.
+
+    The estimate (:func:`estimate_terms`) is made on the expression as built,
+    before anything expands it, so that ``(a + b + ... + j)**9`` (48620 terms)
+    is refused in milliseconds.
+
+    Raises
+    ------
+    ModelError
+        (or ``error``) naming ``what``, the estimate and the bound.
+
+    Examples
+    --------
+    >>> a, b, c, d, e = sp.symbols("a b c d e")
+    >>> require_terms((a + b + c + d + e)**5, "the stiffness")
+    Traceback (most recent call last):
+    ...
+    symvib.errors.ModelError: the stiffness would expand to about 126 terms; at most 100 are accepted (the bound on the size of a model)
+    """
+    value = estimate_terms(expr, cap=cap, nodes=MODEL_NODES)
+    if value is None:
+        raise error(f"{what} has more than {MODEL_NODES} parts; at most {MODEL_NODES} are "
+                    "accepted (the bound on the size of a model)")
+    if value > cap:
+        shown = f"{round(value)}" if value < 1e15 else f"{value:.3g}"
+        raise error(f"{what} would expand to about {shown} terms; at most {cap} are "
+                    "accepted (the bound on the size of a model)")
+
+
+def require_bounded(expr: sp.Basic, what: str, *, error: type[SymvibError] = ModelError,
+                    limits: Limits | None = None) -> sp.Basic:
+    """Refuse a SymPy object given to an entry point that is beyond :func:`parse`'s bounds.
+
+    What :func:`parse` and :func:`~symvib.from_srepr` build is bounded as it is
+    built; a SymPy object made by the caller is checked here, before any work on
+    it: at most :data:`MODEL_NODES` parts nested at most ``limits.depth`` deep,
+    exact numbers of at most ``limits.number_bits`` bits, rational exponents of
+    at most ``limits.exponent``, and constants (``exp(exp(15))``) within
+    ``limits.magnitude`` and ``limits.function_argument``, estimated as parse
+    estimates them. The walk itself is iterative, so a deep tree is refused,
+    not a ``RecursionError``.
+
+    Returns
+    -------
+    sympy.Basic
+        ``expr``, unchanged.
+
+    Raises
+    ------
+    ModelError
+        (or ``error``) naming ``what`` and the bound.
+
+    Examples
+    --------
+    >>> require_bounded(sp.Symbol("m") * sp.Integer(10)**400, "the mass")
+    Traceback (most recent call last):
+    ...
+    symvib.errors.ModelError: the mass holds a number of 1330 bits; at most 1000 are accepted (the bound on an exact number)
+    """
+    limits = Limits() if limits is None else limits
+    if not isinstance(expr, sp.Basic):
+        return expr
+    stack, order = [(expr, 0)], []
+    while stack:
+        node, depth = stack.pop()
+        if len(order) >= MODEL_NODES:
+            raise error(f"{what} has more than {MODEL_NODES} parts; at most {MODEL_NODES} are "
+                        "accepted (the bound on the size of a model)")
+        if depth > limits.depth:
+            raise error(f"{what} is nested more than {limits.depth} deep; at most "
+                        f"{limits.depth} is accepted (the bound on nesting)")
+        order.append(node)
+        stack.extend((arg, depth + 1) for arg in node.args)
+    try:
+        for node in order:
+            if node.is_Rational:
+                bits = node.p.bit_length() + node.q.bit_length()
+                if bits > limits.number_bits:
+                    raise ParseError(f"{what} holds a number of {bits} bits; at most "
+                                     f"{limits.number_bits} are accepted (the bound on an exact "
+                                     "number)")
+            elif isinstance(node, sp.Pow):
+                _check_power(*node.args, limits)
+        _Magnitudes(limits).value(expr)
+    except ParseError as exc:
+        message = str(exc)
+        raise error(message if message.startswith(what) else f"{what}: {message}") from None
+    return expr
+
+
+#: Crashes of Python or SymPy on input past what they handle: deep recursion, overflow,
+#: memory, and integers of more than 4300 digits converted to text.
+_BEYOND = (RecursionError, OverflowError, MemoryError)
+
+
+def guarded(what: str, error: type[SymvibError] = ModelError):
+    """Decorate a public function so that a crash on extreme input is a SymvibError.
+
+    ``RecursionError``, ``OverflowError``, ``MemoryError`` and the ``ValueError``
+    of an integer too long to print, raised by Python or SymPy on input beyond
+    what they handle, become ``error`` naming ``what`` and the crash; other
+    exceptions pass (they are defects, and the command reports them as such).
+
+    Examples
+    --------
+    >>> @guarded("deriving")
+    ... def huge(n):
+    ...     return float(n)
+    >>> huge(10**400)
+    Traceback (most recent call last):
+    ...
+    symvib.errors.ModelError: deriving: the input is beyond what can be evaluated safely (OverflowError: int too large to convert to float)
+    """
+    def decorate(function):
+        @functools.wraps(function)
+        def boundary(*args, **kwargs):
+            try:
+                return function(*args, **kwargs)
+            except SymvibError:
+                raise
+            except (*_BEYOND, ValueError) as exc:
+                if not isinstance(exc, _BEYOND) and "integer string conversion" not in str(exc):
+                    raise
+                detail = " ".join(str(exc).split())[:100]
+                raise error(f"{what}: the input is beyond what can be evaluated safely "
+                            f"({type(exc).__name__}: {detail})") from None
+        return boundary
+    return decorate
 
 
 def _expanded_power_terms(base_terms: float, power: int) -> float:

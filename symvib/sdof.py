@@ -26,7 +26,9 @@ from .forced import _nondimensional_steady_state, _periodic_steady_state, _respo
 from .free import _free_response
 from .latex import relation_latex
 from .loads import is_switched
+from ._budget import limited
 from .numeric import _model_evaluator
+from .parsing import guarded, require_bounded, require_terms
 from .symbols import g, is_coordinate, omega_n, s, t, zeta
 from .transient import response as transient_response
 
@@ -137,6 +139,8 @@ class SDOF:
     # --- construction ---------------------------------------------------
 
     @classmethod
+    @guarded("identifying m, c and k in the equation")
+    @limited(10, "identifying m, c and k in the equation")
     def from_equation(cls, equation, x) -> "SDOF":
         """Identify m, c, k and F(t) in a linear constant-coefficient equation.
 
@@ -172,6 +176,7 @@ class SDOF:
         if not is_coordinate(x):
             raise SymvibTypeError(f"x must be the coordinate as an applied function of t, got {x!r}")
         if isinstance(equation, sp.Equality):
+            require_bounded(equation, "the equation of motion")      # before lhs - rhs
             expr = equation.lhs - equation.rhs
         elif isinstance(equation, sp.Expr):
             expr = equation
@@ -180,7 +185,8 @@ class SDOF:
                 f"equation must be a SymPy Eq or an expression equal to zero, got "
                 f"{type(equation).__name__} {equation!r}"
             )
-        expr = sympify_strict(expr, what="equation of motion")
+        expr = sympify_strict(require_bounded(expr, "the equation of motion"),
+                              what="equation of motion")
         # carry out derivatives written unevaluated, such as d/dt (x + Δ) or d²/dt² (m x)
         expr = expr.replace(lambda a: isinstance(a, sp.Derivative) and a.has(x), lambda d: d.doit())
         acc, vel, pos = sp.Dummy("a"), sp.Dummy("v"), sp.Dummy("u")
@@ -199,6 +205,7 @@ class SDOF:
                 f"symvib handles {x} and its derivatives at the same time t"
             )
         plain = expr.xreplace({x.diff(t, 2): acc}).xreplace({x.diff(t): vel}).xreplace({x: pos})
+        require_terms(plain, "the equation of motion")      # before sp.expand
         coeffs = {acc: sp.Integer(0), vel: sp.Integer(0), pos: sp.Integer(0)}
         rest = []
         for term in sp.Add.make_args(sp.expand(plain)):
@@ -218,7 +225,7 @@ class SDOF:
             coeffs[var] += coeff
         ma, cv, ku = (sp.factor_terms(coeffs[v]) for v in (acc, vel, pos))
         forcing = -sp.Add(*rest)
-        if ma == 0 or sp.simplify(ma) == 0:
+        if ma == 0 or (ma.is_zero is not False and sp.simplify(ma) == 0):
             raise ModelError(
                 f"the equation has no {x.diff(t, 2)} term: it is not a second-order "
                 "equation of motion"

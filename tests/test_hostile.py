@@ -16,9 +16,14 @@ from fractions import Fraction
 import pytest
 import sympy as sp
 
+from symvib import SDOF, coordinate, derive, load_model
+from symvib._budget import OutOfTime, budget, limited
 from symvib.cli import _number, main
-from symvib.errors import ParseError
-from symvib.parsing import Limits, _Builder, parse
+from symvib.errors import ModelError, ModelFileError, ParseError
+import symvib
+from symvib.parsing import (
+    MODEL_TERMS, Limits, _Builder, estimate_terms, guarded, parse, require_bounded, require_terms,
+)
 from symvib.srepr import _SreprReader, from_srepr
 
 #: Seconds any refusal may take (it takes milliseconds).
@@ -236,3 +241,194 @@ def test_check_refuses_a_hostile_candidate_before_the_worker(capsys):
     assert err == ("symvib: error: the argument of exp(exp(15)) has a real part of about "
                    "3.3e+6; at most 10000 in size is accepted\n")
     assert time.monotonic() - started < SECONDS
+
+
+# --------------------------------------------------------------------------- models
+
+TEN = "a+b+c+d+e+f+g+h+i+j"
+_HEAD = "[model]\nmass = \"m\"\n[symbols]\nm = \"positive\"\nk = \"positive\"\n" + "".join(
+    f'{name} = "positive"\n' for name in "abcdefghij")
+
+
+def _model_file(tmp_path, forces):
+    path = tmp_path / "hostile.toml"
+    path.write_text(_HEAD + "".join(f'[[forces]]\nkind = "force"\nexpr = "{expr}"\n'
+                                    for expr in forces), "utf-8")
+    return path
+
+
+@pytest.mark.parametrize(("forces", "match"), [
+    # derive ran for more than 60 s on each (issue 18)
+    ([f"-({TEN})**8*x"], r"\[\[forces\]\] #1 \(force\) expr: the expression would expand to "
+                         r"about 24310 terms; at most 100 are accepted"),
+    (["-(a+b+c+d+e+f)**9*x"] * 100, r"#1 \(force\) expr: the expression would expand to "
+                                    r"about 2002 terms; at most 100"),
+])
+def test_a_model_file_of_huge_forces_is_refused_when_it_is_read(tmp_path, forces, match):
+    path = _model_file(tmp_path, forces)
+    started = time.monotonic()
+    with pytest.raises(ModelFileError, match=match):
+        load_model(path)
+    assert time.monotonic() - started < SECONDS
+
+
+def test_many_forces_each_within_the_bound_are_refused_by_the_derivation(tmp_path):
+    """100 forces of 70 terms each: each is read, their sum is refused before it is expanded."""
+    model = load_model(_model_file(tmp_path, [f"-(a+b+c+d+{i})**4*x" for i in range(100)]))
+    started = time.monotonic()
+    with pytest.raises(ModelError, match=r"the equation of motion would expand to about 6966 "
+                                         r"terms; at most 100 are accepted"):
+        model.derive()
+    assert time.monotonic() - started < SECONDS
+
+
+def test_from_equation_of_a_huge_power_is_refused_before_it_expands():
+    x = coordinate("x")
+    eq = parse(f"({TEN})**9*x'' + k*x = 0", coordinate="x")
+    started = time.monotonic()
+    with pytest.raises(ModelError, match=r"the equation of motion would expand to about 48620 "
+                                         r"terms; at most 100 are accepted \(the bound on the "
+                                         r"size of a model\)"):
+        SDOF.from_equation(eq, x)
+    assert time.monotonic() - started < SECONDS
+
+
+def test_derive_refuses_a_huge_model_given_directly():
+    x = coordinate("x")
+    big = sp.Pow(sp.Add(*sp.symbols("a:j", positive=True)), 5, evaluate=False)
+    model = SDOF(sp.Symbol("m", positive=True), 0, big, 0, coordinate=x)
+    with pytest.raises(ModelError, match=r"the model's equation of motion would expand to "
+                                         r"about 2002 terms"):
+        derive(model)
+
+
+def test_the_size_estimate_is_the_multinomial_count():
+    """Terms of (a_1 + ... + a_n)**p: C(n + p - 1, p), checked against sp.expand."""
+    symbols = sp.symbols("a:e")
+    for n, p in [(2, 3), (3, 4), (5, 3), (4, 1)]:
+        power = sp.Pow(sp.Add(*symbols[:n]), p, evaluate=False)
+        assert round(estimate_terms(power)) == len(sp.Add.make_args(sp.expand(power)))
+    assert estimate_terms((a + b) * (a + m) + m) == 5.0   # an upper bound: a*m is counted twice
+    assert estimate_terms(sp.Add(*symbols) ** 2, nodes=3) is None
+
+
+def test_require_terms_at_the_bound():
+    symbols = sp.symbols("a:z")
+    require_terms(sp.Add(*symbols[:MODEL_TERMS // 4]) * sp.Add(*symbols[:4]), "it")
+    with pytest.raises(ParseError, match=r"the force would expand to about 101 terms"):
+        require_terms(sp.Add(*symbols[:1]) + sp.Add(*sp.symbols(f"b:{MODEL_TERMS}")),
+                      "the force", error=ParseError)
+    with pytest.raises(ModelError, match=r"it has more than 40000 parts"):
+        require_terms(sp.Add(*sp.symbols("y:40001")), "it")
+
+
+def test_a_heavy_step_past_its_budget_is_a_model_error():
+    @limited(0.2, "the heavy step")
+    def heavy():
+        return sp.expand(sp.Add(*sp.symbols("a:l")) ** 12)
+
+    started = time.process_time()
+    with pytest.raises(ModelError, match=r"the heavy step took more than 0\.2 s of CPU time, "
+                                         r"the bound on it"):
+        heavy()
+    assert time.process_time() - started < SECONDS
+
+
+# --------------------------------------------------------------------------- SymPy objects
+
+def _deep(levels):
+    value = sp.Symbol("y")
+    for _ in range(levels):
+        value = sp.sin(value, evaluate=False)
+    return value
+
+
+X = coordinate("x")
+BIG = sp.Integer(10)**5000          # str() of it is a ValueError: more than 4300 digits
+
+
+@pytest.mark.parametrize(("call", "match"), [
+    # each was a bare ValueError, RecursionError or a hang (found by probing, issue 18)
+    (lambda: SDOF.from_equation(sp.Eq(BIG * X.diff(sp.Symbol("t", real=True), 2) + X, 0), X),
+     r"the equation of motion holds a number of 16611 bits; at most 1000 are accepted"),
+    (lambda: SDOF.from_equation(sp.Eq(sp.exp(sp.exp(sp.Integer(15)), evaluate=False)
+                                      * X.diff(sp.Symbol("t", real=True), 2) + X, 0), X),
+     r"the equation of motion: the argument of exp\(exp\(15\)\) has a real part of about 3\.3e\+6"),
+    (lambda: derive(SDOF(BIG, 1, 1, 0, coordinate=X)),
+     r"the model's mass holds a number of 16611 bits"),
+    (lambda: derive(SDOF(m, 0, sp.Pow(2, 10**7, evaluate=False), 0, coordinate=X)),
+     r"the model's stiffness: the exponent 10000000 is too large: at most 1000"),
+    (lambda: derive(SDOF(m, 0, 1, 0, coordinate=X), x0=BIG),
+     r"the initial condition x0 holds a number of 16611 bits"),
+    (lambda: derive(SDOF(m, 0, 1, 0, coordinate=X), x0=_deep(700)),
+     r"the initial condition x0 is nested more than 100 deep; at most 100 is accepted"),
+])
+def test_extreme_sympy_objects_are_model_errors(call, match):
+    started = time.monotonic()
+    with pytest.raises(ModelError, match=match):
+        call()
+    assert time.monotonic() - started < SECONDS
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("call", "match"), [
+    (lambda: symvib.check(_deep(700), "x"), r"checking the answer: the input is beyond what can "
+                                            r"be evaluated safely \(RecursionError"),
+    (lambda: symvib.check("x", _deep(700)), r"\(RecursionError"),
+    (lambda: symvib.check_steps(["x", _deep(700)]), r"checking the steps: .*RecursionError"),
+    (lambda: symvib.grade({"s": {"q": "x"}}, {"q": BIG}, workers=1),
+     r"grading the answers: .*ValueError: Exceeds the limit \(4300 digits\)"),
+    (lambda: symvib.grade({"s": {"q": _deep(700)}}, {"q": "x"}, workers=1),
+     r"grading the answers: .*RecursionError"),
+])
+def test_a_crash_in_the_checker_on_extreme_objects_is_a_parse_error(call, match):
+    with pytest.raises(ParseError, match=match):
+        call()
+
+
+@pytest.mark.parametrize(("path", "error", "match"), [
+    (3, symvib.errors.SymvibTypeError, r"path must be a str or a path-like object, got int 3"),
+    ("a\x00b", ModelFileError, r"cannot read the model file 'a\\x00b': embedded null byte"),
+])
+def test_load_model_refuses_a_file_descriptor_and_a_nul(path, error, match):
+    """load_model(3) read file descriptor 3; a NUL was a bare ValueError."""
+    with pytest.raises(error, match=match):
+        load_model(path)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("zeta", ["1e300", "1e-300"])
+def test_plot_of_an_extreme_damping_ratio_is_bad_input(zeta, tmp_path, capsys):
+    """It was an internal OverflowError (exit 1)."""
+    assert main(["plot", "free", "--zeta", zeta, "-o", str(tmp_path / "f.png")]) == 2
+    assert capsys.readouterr().err == (
+        "symvib: error: plotting the figure: the input is beyond what can be evaluated "
+        "safely (OverflowError: int too large to convert to float)\n")
+
+
+def test_guarded_passes_defects_and_other_value_errors():
+    @guarded("working")
+    def fail(error):
+        raise error
+
+    with pytest.raises(KeyError):
+        fail(KeyError("a defect"))
+    with pytest.raises(ValueError, match="^plain$"):
+        fail(ValueError("plain"))
+    with pytest.raises(ModelError, match=r"working: the input is beyond what can be evaluated "
+                                         r"safely \(OverflowError: big\)"):
+        fail(OverflowError("big"))
+    assert require_bounded(3, "it") == 3
+
+
+def test_an_enclosing_budget_running_out_stays_out_of_time():
+    """Inside the checker's worker a stage's budget may end first: compare falls back on
+    OutOfTime, so limited must not turn the enclosing budget's expiry into a ModelError."""
+    @limited(30, "the inner step")
+    def spin():
+        while True:
+            pass
+
+    with pytest.raises(OutOfTime):
+        with budget(0.1):
+            spin()
