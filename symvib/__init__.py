@@ -28,7 +28,7 @@ from .errors import (
 )
 from .symbols import coordinate, omega, omega_d, omega_n, r, s, t, zeta
 from .forces import (
-    Force, damper, harmonic_force, spring, torsional_damper, torsional_spring, weight,
+    Force, damper, dry_friction, harmonic_force, spring, torsional_damper, torsional_spring, weight,
 )
 from .harmonic import HarmonicMotion
 from .body import FreeBody
@@ -77,6 +77,7 @@ from .design import IndeterminateSolutionError, NoSolutionError, solve_design
 from .support import (
     AccelerationRecord, RecordResponse, ResponseSpectrum, response_spectrum, support_motion,
 )
+from .equivalent import equivalent_stiffness
 from .derivation import Derivation, Step, derive
 from .parsing import parse
 from .srepr import from_srepr
@@ -88,7 +89,7 @@ __all__ = [
     # symbols and forces
     "t", "s", "zeta", "omega_n", "omega_d", "omega", "r", "coordinate",
     "Force", "spring", "damper", "torsional_spring", "torsional_damper", "weight",
-    "harmonic_force", "HarmonicMotion",
+    "harmonic_force", "HarmonicMotion", "dry_friction", "equivalent_stiffness",
     # the free body and the linear model
     "FreeBody", "EnergyModel", "SDOF", "natural_frequency_from_deflection", "DampingCase", "Stability",
     # forced response and measurements

@@ -8,15 +8,17 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
 from ._sympify import sympify_strict
 from ._validate import constant, real
 from .energy import _real_roots
-from .errors import ModelError, NoEquilibriumError, SymvibError, SymvibTypeError
-from .forces import Damper, Force, Spring, as_force
+from .errors import (ModelError, NoEquilibriumError, NonlinearModelError, SymvibError,
+                     SymvibTypeError)
+from .forces import Damper, Force, Friction, Spring, as_force
+from .friction import CoulombDamped
 from .latex import relation_latex
 from .sdof import SDOF
 from .symbols import is_coordinate, t
@@ -99,6 +101,8 @@ class FreeBody:
     x: sp.Expr
     forces: tuple[Force, ...]
     attached: tuple[tuple[sp.Expr, sp.Expr], ...]
+    #: ``(body as written, equilibrium)`` of a body made by :meth:`linearized`, else None
+    linearized_from: tuple | None = field(default=None, compare=False, repr=False)
 
     def __init__(self, mass, x, forces: Iterable = (), attached: Iterable = ()) -> None:
         if not is_coordinate(x):
@@ -143,6 +147,7 @@ class FreeBody:
         object.__setattr__(self, "x", x)
         object.__setattr__(self, "forces", forces)
         object.__setattr__(self, "attached", tuple(pairs))
+        object.__setattr__(self, "linearized_from", None)
 
     def _repr_latex_(self) -> str:
         """Newton's second law of the body, in textbook notation."""
@@ -270,7 +275,7 @@ class FreeBody:
             elif isinstance(force, Spring) and force.stiffness != 0:
                 k = force.stiffness
                 offset = sp.expand(-remaining / k - x)
-                forces.append(Spring(force.label, -k * (x + offset), stiffness=k, offset=offset))
+                forces.append(replace(force, expr=-k * (x + offset), offset=offset))
             else:
                 forces.append(Force(force.label, remaining))
         attached = [(m, move(p)) for m, p in self.attached]
@@ -384,7 +389,47 @@ class FreeBody:
             elif expr != 0:
                 forces.append(Force(force.label, expr))
         attached = [(m, _shift(p, x, x_e)) for m, p in self.attached]
-        return FreeBody(self.mass, x, forces, attached)
+        body = FreeBody(self.mass, x, forces, attached)
+        object.__setattr__(body, "linearized_from", (self, x_e))   # for the derivation's steps
+        return body
+
+    def coulomb_damped(self) -> CoulombDamped:
+        """Return the dry-friction model :class:`~symvib.CoulombDamped` of this body.
+
+        The body holds one or more :func:`symvib.friction` elements, springs
+        and constant loads (measured from the static equilibrium as for
+        :meth:`sdof`); their friction forces add.
+
+        Raises
+        ------
+        ModelError
+            If the body has no friction element, or holds viscous damping or a
+            time-varying load besides it (the model of the half cycles is m x'' + k x = ∓F).
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symvib import coordinate, dry_friction, spring
+        >>> m, k, mu, g = sp.symbols("m k mu g", positive=True)
+        >>> x = coordinate("x")
+        >>> body = FreeBody(m, x, [spring(k, x), dry_friction(mu * m * g, x)])
+        >>> body.coulomb_damped().decay_per_cycle
+        4*g*m*mu/k
+        """
+        dry = [f for f in self.forces if isinstance(f, Friction)]
+        if not dry:
+            raise ModelError("the body has no friction element (symvib.dry_friction); its linear "
+                             "model is sdof()")
+        others = [f for f in self.forces if not isinstance(f, Friction)]
+        linear = FreeBody(self.mass, self.x, others, self.attached).sdof()
+        for value, what in ((linear.damping, "viscous damping"), (linear.forcing, "a load")):
+            if value != 0:
+                raise ModelError(
+                    f"a body with dry friction is modelled without {what} (found {value}): "
+                    "CoulombDamped solves m x'' + k x = -F sign(x') only"
+                )
+        return CoulombDamped(linear.mass, linear.stiffness,
+                             sp.Add(*(f.friction_force for f in dry)), coordinate=self.x)
 
     def has_constant_loads(self) -> bool:
         """Whether constant loads act at ``x = 0`` at rest (weight, preload)."""
@@ -400,10 +445,16 @@ class FreeBody:
         Raises
         ------
         NonlinearModelError
-            If a force is not linear in ``x``, ``x'`` (the term is named).
+            If a force is not linear in ``x``, ``x'`` (the term is named); dry
+            friction is named with the way to its model, :meth:`coulomb_damped`.
         NoEquilibriumError
             If constant loads act with no static equilibrium to measure from.
         """
+        dry = next((f for f in self.forces if isinstance(f, Friction)), None)
+        if dry is not None:
+            raise NonlinearModelError(
+                dry.expr, f"dry friction {dry.expr} is not linear: the body's model is "
+                "coulomb_damped() (symvib.CoulombDamped), which derive() takes")
         model = SDOF.from_equation(self.equation_of_motion(), self.x)
         if not (about_equilibrium and self.has_constant_loads()):
             return model

@@ -23,8 +23,10 @@ from .body import FreeBody
 from .curves import unbalance_ratio
 from .damping import DampingCase, Stability, cases_to_build
 from .errors import IndeterminateStabilityError, SymvibTypeError, VerificationError
-from .forces import is_torsional
+from .forces import Friction, is_torsional
+from .friction import CoulombDamped
 from .identification import damping_ratio_from_decrement, quality_factor
+from .loads import is_switched
 from .latex import (
     Prose,
     derivation_document,
@@ -34,6 +36,8 @@ from .latex import (
     relation_text,
     text_latex,
 )
+from .routes import (coulomb_rows, equivalent_rows, hysteretic_rows, linearization_rows,
+                     load_rows)
 from .sdof import SDOF
 from .symbols import is_angular, omega, omega_d, omega_n, s, t, zeta
 from .symbols import r as r_symbol
@@ -220,7 +224,7 @@ def _initial(x, x0, v0) -> tuple:
     return text, latex
 
 
-def _forces_steps(body: FreeBody) -> list[Step]:
+def _forces_steps(body: FreeBody, *, newton_only: bool = False) -> list[Step]:
     words = _Words(_rotational(body))
     labels = ", ".join(f.label for f in body.forces)
     x, inertia = body.x, body.total_mass
@@ -241,9 +245,11 @@ def _forces_steps(body: FreeBody) -> list[Step]:
         law = ("Newton's second law",
                Prose("The mass ", *_quantity(inertia), " times the acceleration ", x.diff(t, 2),
                      " equals the sum of the forces."))
-    steps = [first]
+    steps = [Step.said(*row) for row in equivalent_rows(body)] + [first]
     eom = body.equation_of_motion()
     steps.append(Step.said(law[0], eom, law[1], "Eq. 6" if not body.attached else "Eq. 37"))
+    if newton_only:
+        return steps
     if body.has_constant_loads():
         equilibrium = body.static_equilibrium()
         (unknown, value), = equilibrium.items()
@@ -451,18 +457,22 @@ def _model_steps(model: SDOF, x0, v0, *, rotational: bool | None = None,
     if not c.is_zero and DampingCase.UNDERDAMPED in cases:
         steps += _decay_steps(model)
     if model.forcing != 0:
-        steps += [Step(*row) for row in _forced_steps(model, words)]
+        steps += [Step(*row) for row in _forced_steps(model, words, initial=(x0, v0))]
         for case in cases:
             total = model.response(x0, v0, case=case)
             condition = "" if len(cases) == 1 else f" ({_ZETA_TEXT[case]})"
-            steps.append(Step.said(
-                f"Total response, {case.value}{condition}", total,
-                Prose("The free vibration of the damping case plus the steady state, with "
-                      "constants that meet ", start, "."), "Eqs. 29-30"))
+            prose = (Prose("The inverse transform, piece by piece by the shift theorem, checked "
+                           "in the equation of motion on each interval, continuous at each "
+                           "switch, and meeting ", start, " (an impulse at t = 0 counted whole)."
+                           ) if is_switched(model.forcing) else
+                     Prose("The free vibration of the damping case plus the steady state, "
+                           "with constants that meet ", start, "."))
+            steps.append(Step.said(f"Total response, {case.value}{condition}", total, prose,
+                                   None if is_switched(model.forcing) else "Eqs. 29-30"))
     return steps
 
 
-def _forced_steps(model, words: _Words | None = None) -> list[tuple]:
+def _forced_steps(model, words: _Words | None = None, *, initial=None) -> list[tuple]:
     """The steps of the steady-state derivation, as rows in the field order of :class:`Step`.
 
     Each row is ``(title, relation, justification, equation, justification_latex)``,
@@ -478,6 +488,9 @@ def _forced_steps(model, words: _Words | None = None) -> list[tuple]:
     """
     if model.forcing == 0:
         return []
+    if is_switched(model.forcing):
+        return [(title, relation, prose.text, equation, prose.latex)
+                for title, relation, prose, equation in load_rows(model, *(initial or ()))]
     words = words or _Words(is_angular(model.coordinate))
     state = model.steady_state()
     X, phi = sp.Symbol("X"), sp.Symbol("phi")
@@ -557,11 +570,19 @@ def derive(model, **initial_conditions) -> Derivation:
     Returns
     -------
     Derivation
+        A linearized body (:meth:`FreeBody.linearized`) starts from the body as
+        written, its equilibria and the expansion of each nonlinear force; a
+        body with dry friction (or a :class:`CoulombDamped`) takes the half
+        cycles; a hysteretic model its steady state; pulses and impulses the
+        Laplace route.
     """
     unknown = set(initial_conditions) - {"x0", "v0"}
     if unknown:
         raise SymvibTypeError(f"derive takes the initial conditions x0 and v0, got {sorted(unknown)}")
     x0, v0 = initial_values(initial_conditions.get("x0"), initial_conditions.get("v0"))
+    special = _special_route(model, x0, v0)
+    if special is not None:
+        return special
     if isinstance(model, FreeBody):
         steps = _forces_steps(model)
         sdof = model.sdof()
@@ -576,3 +597,33 @@ def derive(model, **initial_conditions) -> Derivation:
     else:
         steps += _model_steps(sdof, x0, v0)
     return Derivation(title, tuple(steps), model)
+
+
+def _special_route(model, x0, v0) -> Derivation | None:
+    """The derivations that leave the lecture note's route: linearized, dry friction,
+    hysteretic; None for the others."""
+    if isinstance(model, FreeBody) and model.linearized_from is not None:
+        original = model.linearized_from[0]
+        linear = _forces_steps(model)
+        steps = _forces_steps(original, newton_only=True)
+        steps += [Step.said(*row) for row in linearization_rows(model)]
+        newton = next(i for i, step in enumerate(linear) if step.title.startswith("Newton"))
+        steps.append(Step.said("Linearized equation of motion", linear[newton].relation,
+                               Prose("Newton's law with the linearized "
+                                     f"{_Words(_rotational(model)).load}s, ", model.x,
+                                     " measured from the equilibrium.")))
+        steps += linear[newton + 1:]
+        steps += _model_steps(model.sdof(), x0, v0, rotational=_rotational(model),
+                              inertia=model.total_mass)
+        return Derivation("Derivation for the free body, linearized", tuple(steps), model)
+    if isinstance(model, FreeBody) and any(isinstance(f, Friction) for f in model.forces):
+        steps = _forces_steps(model, newton_only=True)
+        steps += [Step.said(*row) for row in coulomb_rows(model.coulomb_damped(), x0, v0)]
+        return Derivation("Derivation for the free body with dry friction", tuple(steps), model)
+    if isinstance(model, CoulombDamped):
+        steps = [Step.said(*row) for row in coulomb_rows(model, x0, v0)]
+        return Derivation("Derivation for the model with dry friction", tuple(steps), model)
+    if isinstance(model, SDOF) and model.hysteretic:
+        steps = [Step.said(*row) for row in hysteretic_rows(model)]
+        return Derivation("Derivation for the hysteretic model", tuple(steps), model)
+    return None

@@ -18,7 +18,7 @@ from .symbols import g, is_coordinate, t
 
 __all__ = ["Force", "Spring", "Damper", "TorsionalSpring", "TorsionalDamper", "as_force",
            "spring", "damper", "torsional_spring", "torsional_damper", "is_torsional", "weight",
-           "harmonic_force"]
+           "harmonic_force", "EquivalentStiffness", "Friction", "dry_friction"]
 
 @dataclass(frozen=True)
 class Force:
@@ -48,11 +48,56 @@ class Force:
 
 
 @dataclass(frozen=True)
+class EquivalentStiffness:
+    """Where a spring's stiffness comes from: an element of :mod:`symvib.stiffness`.
+
+    Built by :func:`symvib.equivalent_stiffness` (or a model file's stiffness
+    table) and passed as the stiffness of :func:`spring` or
+    :func:`torsional_spring`, so that the derivation shows the step
+    "Equivalent stiffness": k = definition = formula (= value).
+
+    Attributes
+    ----------
+    element : str
+        The element, as a textbook names it ("springs in series", "cantilever").
+    name : str
+        The function of :mod:`symvib.stiffness` that gives it ("series").
+    definition : Expr
+        The relation the element defines, in its own symbols (``1/(1/k_1 + 1/k_2)``).
+    formula : Expr
+        The exact equivalent stiffness in those symbols (``k_1*k_2/(k_1 + k_2)``).
+    values : tuple of (Symbol, Expr) pairs
+        The numeric values substituted into the formula, if any.
+    """
+
+    element: str
+    name: str
+    definition: sp.Expr
+    formula: sp.Expr
+    values: tuple = ()
+
+    @property
+    def value(self) -> sp.Expr:
+        """The stiffness the spring has: the formula with the values substituted."""
+        return self.formula.xreplace(dict(self.values))
+
+    def xreplace(self, values) -> "EquivalentStiffness":
+        """The same element with more ``values`` substituted (the formula stays symbolic)."""
+        used = {key: value for key, value in dict(values).items()
+                if key in self.formula.free_symbols}
+        if not used:
+            return self
+        return EquivalentStiffness(self.element, self.name, self.definition, self.formula,
+                                   tuple({**dict(self.values), **used}.items()))
+
+
+@dataclass(frozen=True)
 class Spring(Force):
     """A linear spring's restoring force ``-k (x + offset)``; built by :func:`spring`."""
 
     stiffness: sp.Expr = field(default=sp.Integer(0), kw_only=True)
     offset: sp.Expr = field(default=sp.Integer(0), kw_only=True)
+    equivalent: EquivalentStiffness | None = field(default=None, kw_only=True, compare=False)
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -136,8 +181,10 @@ def spring(k, x, offset=0) -> Spring:
 
     Parameters
     ----------
-    k : expression
-        Stiffness (Hooke's law, F = k x, N/m).
+    k : expression or EquivalentStiffness
+        Stiffness (Hooke's law, F = k x, N/m); an :class:`EquivalentStiffness`
+        (:func:`symvib.equivalent_stiffness`) gives its value and is shown in
+        the derivation.
     x : applied function or expression
         The coordinate ``x(t)``, or the spring's deformation between two bodies
         such as ``x_1 - x_2`` (a coupling spring of a :class:`symvib.System`:
@@ -163,9 +210,15 @@ def spring(k, x, offset=0) -> Spring:
     -k*(Delta + x(t))
     """
     _require_coordinate(x, "spring")
+    k, equivalent = _stiffness_of(k)
     k = constant(k, "spring stiffness k", sign="nonnegative", hint=_AS_EXPRESSION)
     offset = real(offset, "spring offset")
-    return Spring("spring", -k * (x + offset), stiffness=k, offset=offset)
+    return Spring("spring", -k * (x + offset), stiffness=k, offset=offset, equivalent=equivalent)
+
+
+def _stiffness_of(k) -> tuple:
+    """``(stiffness, EquivalentStiffness or None)`` of a spring's ``k``."""
+    return (k.value, k) if isinstance(k, EquivalentStiffness) else (k, None)
 
 
 def damper(c, x) -> Damper:
@@ -198,8 +251,8 @@ def torsional_spring(k_t, theta, offset=0) -> Spring:
 
     Parameters
     ----------
-    k_t : expression
-        Torsional stiffness (N·m/rad).
+    k_t : expression or EquivalentStiffness
+        Torsional stiffness (N·m/rad), or the element that gives it.
     theta : applied function
         The angle θ(t), best made by ``symvib.coordinate("theta", angular=True)``.
     offset : expression
@@ -222,10 +275,11 @@ def torsional_spring(k_t, theta, offset=0) -> Spring:
     ('torsional spring', -k_t*theta(t))
     """
     _require_coordinate(theta, "torsional_spring")
+    k_t, equivalent = _stiffness_of(k_t)
     k_t = constant(k_t, "torsional stiffness k_t", sign="nonnegative", hint=_AS_EXPRESSION)
     offset = sympify_strict(offset, what="torsional spring offset")
     return TorsionalSpring("torsional spring", -k_t * (theta + offset), stiffness=k_t,
-                           offset=offset)
+                           offset=offset, equivalent=equivalent)
 
 
 def torsional_damper(c_t, theta) -> Damper:
@@ -249,6 +303,53 @@ def torsional_damper(c_t, theta) -> Damper:
     c_t = constant(c_t, "torsional damping coefficient c_t", sign="nonnegative",
                    hint=_AS_EXPRESSION)
     return TorsionalDamper("torsional damper", -c_t * theta.diff(t), coefficient=c_t)
+
+
+@dataclass(frozen=True)
+class Friction(Force):
+    """Dry (Coulomb) friction ``-F sign(x')``, opposing the velocity; built by :func:`dry_friction`."""
+
+    friction_force: sp.Expr = field(default=sp.Integer(0), kw_only=True)
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        object.__setattr__(self, "friction_force", constant(
+            self.friction_force, "friction force F", sign="positive", hint=_AS_EXPRESSION))
+
+
+def dry_friction(F, x) -> Friction:
+    """Return the dry-friction force ``-F sign(x')`` of a body sliding on a surface.
+
+    Kinetic (Coulomb) friction of magnitude F = μ N opposes the velocity and
+    does not depend on its size. A body with this force is not linear: its
+    model is :class:`symvib.CoulombDamped` (:meth:`FreeBody.coulomb_damped
+    <symvib.FreeBody.coulomb_damped>`; :func:`symvib.derive` takes that route).
+
+    Parameters
+    ----------
+    F : expression
+        The friction force F = μ N > 0 (``mu * m * g`` on a horizontal surface).
+    x : applied function
+        The coordinate ``x(t)``.
+
+    Raises
+    ------
+    SymvibTypeError
+        If ``x`` is not a coordinate.
+    ModelError
+        If ``F`` is not positive or depends on t or ``x``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symvib import coordinate
+    >>> mu, m, g = sp.symbols("mu m g", positive=True)
+    >>> dry_friction(mu * m * g, coordinate("x")).expr
+    -g*m*mu*sign(Derivative(x(t), t))
+    """
+    _require_coordinate(x, "dry_friction")
+    F = constant(F, "friction force F", sign="positive", hint=_AS_EXPRESSION)
+    return Friction("friction", -F * sp.sign(x.diff(t)), friction_force=F)
 
 
 def is_torsional(force) -> bool:

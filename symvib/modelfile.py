@@ -36,7 +36,7 @@ Eq(m*Derivative(x(t), (t, 2)), -100*x(t))
 ...            '[[forces]]\nkind = "sprung"', source="bad.toml")
 Traceback (most recent call last):
 ...
-symvib.errors.ModelFileError: bad.toml: [[forces]] #1: unknown kind 'sprung' (did you mean 'spring'?); the kinds are spring, damper, weight, harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, pendulum_gravity, moment
+symvib.errors.ModelFileError: bad.toml: [[forces]] #1: unknown kind 'sprung' (did you mean 'spring'?); the kinds are spring, damper, weight, harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, pendulum_gravity, moment, pulse, impulse, friction, support_motion
 
 A body on an angle reads as the figure does: ``angular = true`` (the coordinate
 is ``theta`` unless named), the mass moment of inertia as ``inertia``, the
@@ -97,8 +97,10 @@ from .derivation import Derivation, derive
 from .errors import ModelFileError, ParseError, SymvibError
 from .excitation import BaseExcitation
 from . import stiffness as equivalent
-from .forces import (Force, damper, harmonic_force, spring, torsional_damper, torsional_spring,
-                     weight)
+from .equivalent import equivalent_stiffness
+from .forces import (Force, damper, dry_friction, harmonic_force, spring, torsional_damper,
+                     torsional_spring, weight)
+from . import loads
 from .latex import parameter_latex
 from .parsing import _FUNCTIONS, _SPECIAL, NAME, parse
 from .symbols import coordinate as make_coordinate
@@ -342,6 +344,7 @@ class _Kind:
     defaults: Mapping[str, str] = field(default_factory=dict)
     moving: tuple[str, ...] = ()     # keys whose expressions may hold x, x' and t
     labelled: bool = True
+    words: tuple[str, ...] = ()      # keys whose values are words, not expressions
 
 
 def _spring(x, v):
@@ -404,6 +407,45 @@ def _moment(x, v):
     return [Force("moment", v["expr"])], []
 
 
+#: The shapes of a ``pulse``: shape -> the load of :mod:`symvib.loads`.
+PULSES = {"rectangular": loads.rectangular_pulse, "half_sine": loads.half_sine_pulse,
+          "triangular": loads.triangular_pulse}
+
+
+def _pulse(x, v):
+    """A pulse of :mod:`symvib.loads` of height F0 and duration t1, starting at the delay."""
+    shape = v["shape"]
+    if shape not in PULSES:
+        close = difflib.get_close_matches(shape, PULSES, n=1)
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
+        raise ModelFileError(f"unknown pulse shape {shape!r}{hint}; the shapes are "
+                             f"{', '.join(PULSES)}")
+    load = PULSES[shape](v["amplitude"], v["duration"])
+    if "delay" in v:
+        load = loads.delayed(load, v["delay"])
+    return [Force(f"{shape.replace('_', '-')} pulse", load)], []
+
+
+def _impulse(x, v):
+    return [Force("impulse", loads.impulse(v["magnitude"], v.get("time", 0)))], []
+
+
+def _friction(x, v):
+    """Coulomb friction F = friction_force, or F = coefficient * normal_force."""
+    given = [key for key in ("friction_force", "coefficient", "normal_force") if key in v]
+    if given == ["friction_force"]:
+        return [dry_friction(v["friction_force"], x)], []
+    if given == ["coefficient", "normal_force"]:
+        return [dry_friction(v["coefficient"] * v["normal_force"], x)], []
+    raise ModelFileError("a friction takes friction_force = \"F\", or coefficient = \"mu\" "
+                         f"with normal_force = \"m*g\"; got {', '.join(given) or 'neither'}")
+
+
+def _support_motion(x, v):
+    """The support's acceleration a(t) acting on the relative coordinate as -m a(t)."""
+    return [Force("support acceleration", -v["mass"] * v["acceleration"])], []
+
+
 def _require_angular(x, kind: str) -> None:
     if not is_angular(x):
         raise ModelFileError(
@@ -427,6 +469,11 @@ KINDS: dict[str, _Kind] = {
     "pendulum_gravity": _Kind(("mass", "length"), ("g",), _pendulum_gravity,
                               defaults={"g": "g"}),
     "moment": _Kind(("expr",), (), _moment, moving=("expr",)),
+    "pulse": _Kind(("shape", "amplitude", "duration"), ("delay",), _pulse, words=("shape",)),
+    "impulse": _Kind(("magnitude",), ("time",), _impulse),
+    "friction": _Kind((), ("friction_force", "coefficient", "normal_force"), _friction),
+    "support_motion": _Kind(("acceleration", "mass"), (), _support_motion,
+                            moving=("acceleration",)),
 }
 
 #: The kinds whose ``stiffness`` may be an equivalent-stiffness table.
@@ -725,7 +772,8 @@ class _Reader:
         x, named = self.x, []
         for where, spec, _, parts in elements:
             try:
-                built, _ = spec.build(x, {k: v.xreplace(values) for k, v in parts.items()})
+                built, _ = spec.build(x, {k: v if isinstance(v, str) else v.xreplace(values)
+                                          for k, v in parts.items()})
             except SymvibError:
                 continue
             rest = sp.Add(*(f.expr for f in built)).subs(x.diff(t), 0).subs(x, about)
@@ -822,7 +870,9 @@ class _Reader:
         label = self.text(raw["label"], f"{where} label") if "label" in raw else None
         values = {}
         for key in (*spec.required, *spec.optional):
-            if key in raw and isinstance(raw[key], dict) and _STIFFNESS_KEY.get(kind) == key:
+            if key in raw and key in spec.words:
+                values[key] = self.text(raw[key], f"{where} {key}", limit=40)
+            elif key in raw and isinstance(raw[key], dict) and _STIFFNESS_KEY.get(kind) == key:
                 values[key] = self.stiffness(raw[key], f"{where} {key}")
             elif key in raw:
                 values[key] = self.expression(raw[key], f"{where} {key}",
@@ -832,9 +882,10 @@ class _Reader:
                                               f"{where} {key} (by default {spec.defaults[key]})")
         return where, spec, label, values
 
-    def stiffness(self, raw, where: str, depth: int = 1) -> sp.Expr:
+    def stiffness(self, raw, where: str, depth: int = 1):
         """An equivalent stiffness: a constant expression, or a table naming one of
-        :data:`STIFFNESSES` and its parts, built by :mod:`symvib.stiffness`."""
+        :data:`STIFFNESSES` and its parts, built by :mod:`symvib.stiffness` and kept as
+        an :class:`~symvib.forces.EquivalentStiffness` for the derivation's step."""
         if not isinstance(raw, dict):
             return self.expression(raw, where)
         if depth > _MAX_DEPTH:
@@ -865,7 +916,7 @@ class _Reader:
                       for key in (*required, *optional) if key in parts}
             args = []
         try:
-            return build(*args, **values)
+            return equivalent_stiffness(name, *args, **values)
         except SymvibError as exc:
             self.fail(where, str(exc))
 
@@ -895,7 +946,8 @@ class _Reader:
         x = self.x
         forces, pairs = [], []
         for where, spec, label, parts in elements:
-            parts = {key: value.xreplace(values) for key, value in parts.items()}
+            parts = {key: value if isinstance(value, str) else value.xreplace(values)
+                     for key, value in parts.items()}
             try:
                 built, more = spec.build(x, parts)
                 if label is not None:
