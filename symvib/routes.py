@@ -10,68 +10,27 @@ verified before it is returned.
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 
 from ._verify import require_zero
 from .body import FreeBody
-from .errors import SymvibError
+from .errors import SymvibError, UnsupportedForcingError
 from .equivalent import ELEMENTS
 from .forces import Spring, TorsionalSpring
 from .friction import CoulombDamped
 from .latex import Prose
 from .loads import decompose
-from .symbols import omega, s, t
+from .symbols import is_angular, omega, s, t
 from .symbols import r as r_symbol
 
-__all__ = ["Chain", "equivalent_rows", "linearization_rows", "load_rows", "coulomb_rows",
+__all__ = ["equivalent_rows", "linearization_rows", "load_rows", "coulomb_rows",
            "hysteretic_rows"]
 
 
 # --- equivalent stiffness -------------------------------------------------------------
 
-class Chain(sp.Basic):
-    """Equal expressions ``a = b = c``, printed so; SymPy's ``Eq`` holds two sides only
-    (and ``Eq(expr, Eq(...))`` evaluates to False).
-
-    Examples
-    --------
-    >>> a, b = sp.symbols("a b")
-    >>> print(Chain(a, 2 * b / 2, b + 0))
-    a = b
-    >>> sp.latex(Chain(a, 1 / (1 / b)))
-    'a = b'
-    """
-
-    def __new__(cls, *parts):
-        shown = [sp.sympify(parts[0])]
-        for part in map(sp.sympify, parts[1:]):
-            if part != shown[-1]:
-                shown.append(part)
-        return super().__new__(cls, *shown)
-
-    @property
-    def lhs(self) -> sp.Basic:
-        return self.args[0]
-
-    @property
-    def rhs(self) -> sp.Basic:
-        return self.args[-1]
-
-    def _latex(self, printer) -> str:
-        return " = ".join(printer._print(part) for part in self.args)
-
-    def _sympystr(self, printer) -> str:
-        return " = ".join(printer._print(part) for part in self.args)
-
-    def _pretty(self, printer):
-        from sympy.printing.pretty.stringpict import prettyForm
-        form = printer._print(self.args[0])
-        for part in self.args[1:]:
-            form = prettyForm(*form.right(" = ", printer._print(part)))
-        return form
-
-
-_chain = Chain
 
 
 def equivalent_rows(body: FreeBody) -> list[tuple]:
@@ -85,8 +44,11 @@ def equivalent_rows(body: FreeBody) -> list[tuple]:
     >>> x = coordinate("x")
     >>> body = FreeBody(m, x, [spring(equivalent_stiffness("series", k1, k2), x)])
     >>> (title, relation, prose, eq), = equivalent_rows(body)
-    >>> print(relation)
-    k_eq = 1/(1/k_2 + 1/k_1) = k_1*k_2/(k_1 + k_2)
+    >>> relation
+    Eq(k_eq, k_1*k_2/(k_1 + k_2))
+    >>> prose.text.split(" (")[0]
+    'Springs in series carry the same force and their deflections add, so the reciprocal stiffnesses add, 1/k_eq = 1/k₂ + 1/k₁'
+
     """
     springs = [f for f in body.forces if isinstance(f, Spring) and f.equivalent is not None]
     rows = []
@@ -96,18 +58,24 @@ def equivalent_rows(body: FreeBody) -> list[tuple]:
                      what="derivation step 'Equivalent stiffness'")
         require_zero(record.value - force.stiffness, what="derivation step 'Equivalent stiffness'")
         torsional = isinstance(force, TorsionalSpring)
-        name = ("k_t,eq" if torsional else "k_eq") + (str(index) if len(springs) > 1 else "")
+        name = "k_eq" + (str(index) if len(springs) > 1 else "")
         k_eq = sp.Symbol(name)
-        relation = _chain(k_eq, record.definition, record.formula, record.value)
-        parts = [f"{ELEMENTS[record.name][1]} (symvib.stiffness.{record.name})"]
+        parts = [f"{ELEMENTS[record.name][1]}"]
+        if record.definition != record.formula:
+            rule = (sp.Eq(1 / k_eq, 1 / record.definition, evaluate=False)
+                    if record.name == "series" else sp.Eq(k_eq, record.definition,
+                                                          evaluate=False))
+            parts += [", ", rule]
+        parts.append(f" (symvib.stiffness.{record.name}); the {force.label} of the free body "
+                     f"has this {'torsional ' if torsional else ''}stiffness.")
+        title = "Equivalent stiffness" + (f", {force.label}" if len(springs) > 1 else "")
+        rows.append((title, sp.Eq(k_eq, record.formula, evaluate=False), Prose(*parts), None))
         if record.values:
-            parts += [", with "]
+            parts = ["With "]
             for i, (symbol, value) in enumerate(record.values):
                 parts += [", " if i else "", sp.Eq(symbol, value, evaluate=False)]
-        parts.append(f"; the {force.label} of the free body has this "
-                     f"{'torsional ' if torsional else ''}stiffness.")
-        title = "Equivalent stiffness" + (f", {force.label}" if len(springs) > 1 else "")
-        rows.append((title, relation, Prose(*parts), None))
+            rows.append((f"{title}, value", sp.Eq(k_eq, record.value, evaluate=False),
+                         Prose(*parts, "."), None))
     return rows
 
 
@@ -139,7 +107,8 @@ def linearization_rows(body: FreeBody) -> list[tuple]:
     except SymvibError:
         found = [about]
     balance = sp.Eq(original.net_force().subs(x.diff(t), 0).subs(x, x_e), 0)
-    rows.append(("Equilibria", sp.Tuple(*(sp.Eq(x_e, p, evaluate=False) for p in found)),
+    listed = [sp.Eq(x_e, p, evaluate=False) for p in found]
+    rows.append(("Equilibria", listed[0] if len(listed) == 1 else sp.Tuple(*listed),
                  Prose("At rest, with ", x.diff(t), " = 0, the body stays where ", balance,
                        ": these are its equilibrium positions."), None))
     plain = sp.Symbol(name)          # the displayed coordinate, for the order of the remainder
@@ -154,12 +123,15 @@ def linearization_rows(body: FreeBody) -> list[tuple]:
         require_zero(error.subs(u, 0), what=f"linearization of {before.label}")
         require_zero(sp.diff(error, u).subs(u, 0), what=f"linearization of {before.label}")
         written = before.expr.xreplace({x: sp.Add(x_e, x, evaluate=False)})
-        rows.append((f"Linearized {before.label}",
-                     _chain(written, shifted.xreplace({x_e: about}), after.expr + sp.O(plain**2)),
-                     Prose("Measure ", x, " from the equilibrium ", sp.Eq(x_e, about,
-                                                                          evaluate=False),
-                           " and keep the first-order term of the Taylor expansion: small "
-                           "motions about the equilibrium."), None))
+        load = "M" if is_angular(x) else "F"
+        label = before.label if re.fullmatch(r"F\d+", before.label) else \
+            f"{load}_{before.label.replace(' ', '_')}"
+        rows.append((f"Linearized {before.label}", sp.Eq(sp.Symbol(label), after.expr),
+                     Prose("Measure ", x, " from the equilibrium ",
+                           sp.Eq(x_e, about, evaluate=False), " and keep the first-order term "
+                           "of the Taylor expansion, for small motions about it: ",
+                           sp.Eq(written, shifted, evaluate=False), " becomes ", after.expr,
+                           ", the remainder of order ", plain**2, "."), None))
     return rows
 
 
@@ -251,25 +223,39 @@ def hysteretic_rows(model) -> list[tuple]:
     """
     x, m, k, beta = model.coordinate, model.mass, model.stiffness, model.loss_factor
     state = model.steady_state()
-    component = state.components[0] if hasattr(state, "components") else state
-    w = component.frequency if hasattr(component, "frequency") else omega
+    if len(state.components) != 1:
+        raise UnsupportedForcingError(
+            f"the hysteretic derivation takes one harmonic force, got {model.forcing}")
+    component = state.components[0]
+    F0, w = component.force_amplitude, component.frequency
     lhs = m * x.diff(t, 2) + k * (1 + sp.I * beta) * x
-    X, phi = sp.Symbol("X"), sp.Symbol("phi")
-    printed = sp.Symbol("F_0") / (k * sp.sqrt((1 - r_symbol**2)**2 + beta**2))
-    c_eq = sp.Symbol("c_eq")
+    X, phi, c_eq = sp.Symbol("X"), sp.Symbol("phi"), sp.Symbol("c_eq")
+    F0_, k_, beta_ = sp.symbols("F_0 k beta", positive=True)
+    printed = F0_ / (k_ * sp.sqrt((1 - r_symbol**2)**2 + beta_**2))
+    ratio = w / sp.sqrt(k / m)
+    require_zero(sp.simplify(printed.subs({F0_: F0, k_: k, beta_: beta, r_symbol: ratio})
+                             - component.amplitude),
+                 what="derivation step 'Steady-state amplitude'")
+    lag = sp.atan2(beta_, 1 - r_symbol**2).subs({beta_: beta, r_symbol: ratio})
+    require_zero(sp.simplify(sp.tan(lag) - sp.tan(component.phase)) if lag != component.phase
+                 else 0, what="derivation step 'Phase lag'")
+    given = [] if beta.free_symbols else [" with the loss factor ",
+                                          sp.Eq(beta_, beta, evaluate=False)]
     return [
         ("Equation of motion, hysteretic", sp.Eq(lhs, model.forcing, evaluate=False),
-         Prose("Structural damping dissipates the same energy per cycle at every frequency: "
-               "the complex stiffness k(1 + iβ) with the loss factor ", sp.Eq(
-                   sp.Symbol("beta"), beta, evaluate=False), ", for harmonic motion only."),
-         None),
-        ("Steady-state amplitude", sp.Eq(X, state.amplitude, evaluate=False),
-         Prose("With the force amplitude F₀, ", sp.Eq(X, printed, evaluate=False),
-               ", r the frequency ratio."), None),
-        ("Phase lag", sp.Eq(phi, state.phase, evaluate=False),
-         Prose("tan φ = β/(1 − r²), independent of the damping's frequency."), None),
+         Prose("Structural damping dissipates an energy per cycle that does not depend on the "
+               "frequency: for harmonic motion it acts as the complex stiffness ",
+               ("k(1 + iβ)", r"k(1 + i\beta)"), *given, "."), None),
+        ("Steady-state amplitude", sp.Eq(X, component.amplitude, evaluate=False),
+         Prose("Substitute the harmonic motion: ", sp.Eq(X, printed, evaluate=False),
+               " in the frequency ratio ", sp.Eq(r_symbol, omega / sp.Symbol("omega_n"),
+                                                 evaluate=False), "."), None),
+        ("Phase lag", sp.Eq(phi, component.phase, evaluate=False),
+         Prose("The lag behind the force, ", sp.Eq(sp.tan(phi), beta_ / (1 - r_symbol**2),
+                                                   evaluate=False),
+               ", taken between 0 and π."), None),
         ("Equivalent viscous damping", sp.Eq(c_eq, beta * k / w, evaluate=False),
-         Prose("The dashpot that dissipates the same energy π β k X² per cycle at the "
-               "driving frequency, ", sp.Eq(c_eq, sp.Symbol("beta") * sp.Symbol("k") / omega,
-                                           evaluate=False), "."), None),
+         Prose("The dashpot that dissipates the same energy per cycle, π β k X², at the "
+               "driving frequency: ", sp.Eq(c_eq, beta_ * k_ / omega, evaluate=False), "."),
+         None),
     ]
