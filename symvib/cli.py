@@ -35,7 +35,7 @@ else:                                   # pragma: no cover
 
 from .checking import QUANTITIES, check, check_steps, grade
 from .checking.candidate import read_text
-from .errors import SymvibError, SymvibTypeError
+from .errors import ModelFileError, SymvibError, SymvibTypeError
 from .latex import inline_text, parameter_latex, unit_text
 from .modelfile import ModelFile, example_path, load_model
 from .models import MODELS
@@ -533,26 +533,58 @@ def _grade(args) -> int:
 # --------------------------------------------------------------------------- plot
 
 def _add_plot(commands) -> None:
-    from .plots import FIGURES
+    from .model_plots import RESPONSES
+    from .plots import FIGURES, PULSES
 
     listing = "; ".join(f"{name}: {spec.description}" for name, spec in FIGURES.items())
     p = commands.add_parser(
-        "plot", help="draw a figure of the lecture note",
-        description=f"Draw a figure of the lecture note and write it to a file. Figures: {listing}.")
-    p.add_argument("name", choices=list(FIGURES), metavar="NAME",
-                   help=f"the figure: {', '.join(FIGURES)}")
+        "plot", help="draw a figure of the lecture note, or of a model file",
+        description=f"Draw a figure of the lecture note and write it to a file. Figures: "
+                    f"{listing}. Or draw a model file (or a shipped model, see symvib models) "
+                    f"with its numbers: --response {'|'.join(RESPONSES)}.")
+    p.add_argument("name", metavar="NAME",
+                   help=f"the figure ({', '.join(FIGURES)}), or MODEL.toml, or a shipped model "
+                        "(with --response, a name is a model's)")
     p.add_argument("-o", "--output", metavar="FILE",
                    help="the file to write, .png, .svg or .pdf (default: NAME.png)")
     p.add_argument("--zeta", type=_number, action="append", metavar="ZETA",
                    help="a damping ratio; repeat for several (default: the figure's own)")
+    p.add_argument("--response", choices=list(RESPONSES),
+                   help="for a model: " + "; ".join(f"{k}: {v}" for k, v in RESPONSES.items())
+                   + " (default: free)")
+    p.add_argument("--pulse", choices=list(PULSES),
+                   help="for the shock figure: the pulse (default: half_sine)")
     p.set_defaults(run=_plot)
 
 
 def _plot(args) -> int:
-    from .plots import save_figure
+    from .model_plots import model_figure
+    from .plots import FIGURES, PlotError, save_figure
 
-    zetas = None if args.zeta is None else [float(z) for z in args.zeta]
-    target = save_figure(args.name, args.output or f"{args.name}.png", zetas=zetas)
+    if args.name in FIGURES and args.response is None:
+        options = {} if args.pulse is None else {"pulse": args.pulse}
+        zetas = None if args.zeta is None else [float(z) for z in args.zeta]
+        target = save_figure(args.name, args.output or f"{args.name}.png", zetas=zetas,
+                             **options)
+        print(f"wrote {target}")
+        return 0
+    if args.zeta is not None or args.pulse is not None:
+        raise PlotError("--zeta and --pulse are for the figures of the lecture note; a model "
+                        "file's damping is its own")
+    path = Path(args.name)
+    if path.suffix.lower() != ".toml" and not path.exists():
+        try:
+            path = example_path(args.name)
+        except ModelFileError:
+            raise PlotError(f"no figure, model file or shipped model named {args.name!r}; the "
+                            f"figures are {', '.join(FIGURES)}, the models: symvib models"
+                            ) from None
+    response = args.response or "free"
+    target = Path(args.output or f"{path.stem}-{response}.png")
+    if target.suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise PlotError(f"cannot write {str(target)!r}: the file type must be .png, .svg or .pdf")
+    figure = model_figure(load_model(path), response=response)
+    figure.savefig(target, format=target.suffix[1:].lower(), dpi=150)
     print(f"wrote {target}")
     return 0
 

@@ -40,6 +40,8 @@ from .harmonic import HarmonicMotion
 from .numeric import evaluator
 from .sdof import SDOF
 from .symbols import r, t, zeta
+from .transient import shock_spectrum as _spectrum
+from . import loads
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
@@ -51,6 +53,8 @@ __all__ = [
     "FigureSpec",
     "FIGURES",
     "damping_cases",
+    "free_title",
+    "shock_spectrum",
     "underdamped",
     "overdamped",
     "critically_damped",
@@ -425,7 +429,9 @@ def damping_cases(*, zetas=None, x0=1, v0=0, t_max=None, num=None,
     Returns
     -------
     matplotlib.figure.Figure
-        One axes with one line per ζ, labelled with ζ and its damping case.
+        One axes with one line per ζ, labelled with ζ and its damping case,
+        the legend beside the data. The title says what is drawn: "the three
+        damping cases" only when the three are (see :func:`free_title`).
 
     Raises
     ------
@@ -448,8 +454,42 @@ def damping_cases(*, zetas=None, x0=1, v0=0, t_max=None, num=None,
     """
     models = [_free_model(z) for z in _damping_ratios(zetas, FREE_ZETAS)]
     return _free_figure(models, x0, v0, t_max, num, ax,
-                        "Fig. 6: the three damping cases from the same $x(0)$ (Eqs. 26-28)",
-                        labelled=True)
+                        free_title([m.damping_case() for m in models]), labelled=True)
+
+
+_CASE_EQUATION = {DampingCase.UNDAMPED: 10, DampingCase.UNDERDAMPED: 26,
+                  DampingCase.OVERDAMPED: 27, DampingCase.CRITICALLY_DAMPED: 28}
+
+
+def free_title(cases: Sequence[DampingCase]) -> str:
+    """The title of a figure of free responses: what is drawn, with its equations.
+
+    Examples
+    --------
+    >>> free_title([DampingCase.UNDERDAMPED, DampingCase.CRITICALLY_DAMPED,
+    ...             DampingCase.OVERDAMPED])
+    'Fig. 6: the three damping cases from the same $x(0)$ (Eqs. 26-28)'
+    >>> free_title([DampingCase.UNDAMPED, DampingCase.UNDERDAMPED])
+    'Free response: undamped and underdamped (Eqs. 10, 26)'
+    >>> free_title([DampingCase.UNDERDAMPED, DampingCase.UNDERDAMPED])
+    'Free response: underdamped, two damping ratios (Eq. 26)'
+    """
+    distinct = list(dict.fromkeys(cases))
+    three = {DampingCase.UNDERDAMPED, DampingCase.CRITICALLY_DAMPED, DampingCase.OVERDAMPED}
+    if set(distinct) == three and len(distinct) == len(cases):
+        return "Fig. 6: the three damping cases from the same $x(0)$ (Eqs. 26-28)"
+    if len(distinct) == 4 and len(cases) == 4:
+        return "The four damping cases from the same $x(0)$ (Eqs. 10, 26-28)"
+    order = sorted(distinct, key=list(_CASE_EQUATION).index)
+    words = [case.value for case in order]
+    named = words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
+    if len(distinct) == 1 and len(cases) > 1:
+        count = {2: "two", 3: "three", 4: "four"}.get(len(cases), str(len(cases)))
+        named += f", {count} damping ratios"
+    equations = sorted(_CASE_EQUATION[case] for case in distinct)
+    cite = (f"Eq. {equations[0]}" if len(equations) == 1
+            else "Eqs. " + ", ".join(map(str, equations)))
+    return f"Free response: {named} ({cite})"
 
 
 def _free_figure(models, x0, v0, t_max, num, ax, title: str, labelled: bool = False) -> Figure:
@@ -467,8 +507,15 @@ def _free_figure(models, x0, v0, t_max, num, ax, title: str, labelled: bool = Fa
         values = _evaluate(model.free_response(x0, v0).rhs, (t,), tau)
         ax.plot(tau, values, color=color if labelled else "C0", linewidth=1.6,
                 linestyle=styles[i % len(styles)] if labelled else "-", label=label)
-    ax.legend(loc="upper right", frameon=False)
+    _legend_beside(ax)
     return fig
+
+
+def _legend_beside(ax) -> None:
+    """The legend under the axes, below the time labels, where it covers no curve."""
+    count = len(ax.get_legend_handles_labels()[1])
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), frameon=False,
+              ncols=min(count, 3), borderaxespad=0.0)
 
 
 def envelope(*, zetas=None, t_max=None, num=None, ax: Axes | None = None) -> Figure:
@@ -834,6 +881,75 @@ def harmonic_motion(*, amplitude=1, omega=1, angle=sp.pi / 3, cycles: int = 1, n
 # --- registry and files ------------------------------------------------------------
 
 
+# --- the shock spectrum ----------------------------------------------------------
+
+#: The pulses of the shock-spectrum figure: name -> (load of symvib.loads, what it is).
+PULSES = {"rectangular": ("rectangular_pulse", "rectangular pulse"),
+          "half_sine": ("half_sine_pulse", "half-sine pulse"),
+          "triangular": ("triangular_pulse", "triangular pulse")}
+#: Damping ratios of the shock-spectrum figure.
+SHOCK_ZETAS = (0, 0.1, 0.2)
+
+
+def shock_spectrum(*, pulse: str = "half_sine", zetas=None, ratio=(0.01, 4.0),
+                   num: int = 500, ax: Axes | None = None) -> Figure:
+    """Draw the shock (response) spectrum of a pulse: the peak response against t1/τn.
+
+    Parameters
+    ----------
+    pulse : {"rectangular", "half_sine", "triangular"}
+        The pulse of height F0 and duration t1 (:mod:`symvib.loads`).
+    zetas : sequence of numbers, optional
+        Damping ratios ζ >= 0, one curve each; by default 0, 0.1 and 0.2.
+    ratio : (low, high)
+        The range of t1/τn, τn = 2π/ωn the natural period.
+    num : int
+        Points per curve.
+    ax : matplotlib Axes, optional
+        Draw into these axes.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The peak displacement over the static deflection F0/k against t1/τn,
+        computed by :func:`symvib.shock_spectrum` from symvib's own exact
+        responses.
+
+    Raises
+    ------
+    PlotError
+        For an unknown pulse, a negative ζ, or a bad range.
+    MatplotlibMissingError
+        If matplotlib is not installed.
+
+    Examples
+    --------
+    >>> fig = shock_spectrum(pulse="rectangular", zetas=[0])
+    >>> fig.axes[0].get_xlabel(), fig.axes[0].get_ylabel()
+    ('$t_1/\\tau_n$', '$x_{max}\\,k/F_0$')
+    """
+    if not isinstance(pulse, str) or pulse not in PULSES:
+        raise PlotError(f"no pulse named {pulse!r}; choose one of {', '.join(PULSES)}")
+    values = _damping_ratios(zetas, SHOCK_ZETAS)
+    if not (isinstance(ratio, Sequence) and len(ratio) == 2):
+        raise PlotError(f"ratio must be a pair (low, high), got {ratio!r}")
+    low = float(_number(ratio[0], "ratio low", low=0, strict_low=True))
+    high = float(_number(ratio[1], "ratio high", low=low, strict_low=True))
+    grid = np.linspace(low, high, _count(num))
+    load_name, words = PULSES[pulse]
+    load = getattr(loads, load_name)(1, 1)
+    fig, ax = _single_axes(ax, (6.4, 4.2))
+    for z, color in zip(values, _colors(len(values))):
+        ratios, peaks = _spectrum(load, z, grid)[:2]
+        ax.plot(ratios, peaks, color=color, linewidth=1.6, label=rf"$\zeta = {_zeta_text(z)}$")
+    ax.set_xlim(low, high)
+    ax.set_ylim(bottom=0)
+    _finish(ax, xlabel=r"$t_1/\tau_n$", ylabel=r"$x_{max}\,k/F_0$",
+            title=f"Shock spectrum of a {words}")
+    _legend_beside(ax)
+    return fig
+
+
 @dataclass(frozen=True)
 class FigureSpec:
     """A named figure: the function that draws it, what it shows, and its ζ option.
@@ -867,6 +983,8 @@ FIGURES: dict[str, FigureSpec] = {
                    "Fig. 1: harmonic motion as the projection of a rotating vector", None),
         FigureSpec("envelope", envelope, "the decay envelope exp(-zeta wn t) (Eq. 26)",
                    "zetas"),
+        FigureSpec("shock", shock_spectrum,
+                   "the shock spectrum of a pulse: peak response against t1/tau_n", "zetas"),
     )
 }
 
