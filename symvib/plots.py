@@ -513,9 +513,11 @@ def _free_figure(models, x0, v0, t_max, num, ax, title: str, labelled: bool = Fa
 
 def _legend_beside(ax) -> None:
     """The legend under the axes, below the time labels, where it covers no curve."""
-    count = len(ax.get_legend_handles_labels()[1])
+    labels = ax.get_legend_handles_labels()[1]
+    width = max((len(label) for label in labels), default=0)
+    across = 3 if width < 16 else 2 if width < 40 else 1     # a row no wider than the axes
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), frameon=False,
-              ncols=min(count, 3), borderaxespad=0.0)
+              ncols=min(len(labels), across), borderaxespad=0.0)
 
 
 def envelope(*, zetas=None, t_max=None, num=None, ax: Axes | None = None) -> Figure:

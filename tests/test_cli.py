@@ -416,7 +416,7 @@ def test_plot_defaults_to_name_png(tmp_path):
 
 
 @pytest.mark.parametrize("args, message", [
-    (("plot", "nope"), "invalid choice: 'nope'"),
+    (("plot", "nope"), "no figure, model file or shipped model named 'nope'"),
     (("plot", "free", "-o", "x.gif"), "the file type '.gif' is not one of .png, .svg, .pdf"),
     (("plot", "underdamped", "--zeta", "0.1", "--zeta", "0.2"),
      "figure 'underdamped' takes one damping ratio, got 2"),

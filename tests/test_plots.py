@@ -437,3 +437,207 @@ def test_errors(call, error, message):
 def test_plot_error_is_a_value_error():
     assert issubclass(PlotError, ValueError) and issubclass(PlotError, SymvibError)
     assert issubclass(MatplotlibMissingError, ImportError)
+
+
+# --- titles say what is drawn; legends off the data (issue 16) --------------------------
+
+from symvib import DampingCase  # noqa: E402
+from symvib.cli import main  # noqa: E402
+from symvib.model_plots import model_figure  # noqa: E402
+from symvib.modelfile import read_model  # noqa: E402
+
+
+def _legend_clear_of_axes(fig):
+    """The legend's box lies wholly below the axes' box (display coordinates)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    ax = fig.axes[0]
+    legend = ax.get_legend().get_window_extent(renderer)
+    box = ax.get_window_extent(renderer)
+    return legend.y1 <= box.y0 and legend.x0 >= 0 and legend.x1 <= fig.bbox.x1
+
+
+@pytest.mark.parametrize("zetas, title", [
+    (None, "the three damping cases"),
+    ([0, 0.5], "Free response: undamped and underdamped (Eqs. 10, 26)"),
+    ([0.1, 0.3], "Free response: underdamped, two damping ratios (Eq. 26)"),
+    ([2], "Free response: overdamped (Eq. 27)"),
+    ([0, 0.2, 1, 2], "The four damping cases"),
+])
+def test_the_free_figure_title_describes_the_curves_drawn(zetas, title):
+    """`plot free --zeta 0 --zeta 0.5` draws two curves: the title must not say three."""
+    fig = plots.damping_cases(zetas=zetas, num=200)
+    shown = fig.axes[0].get_title()
+    assert title in shown
+    if zetas is not None and len(zetas) != 3:
+        assert "three" not in shown
+    assert _legend_clear_of_axes(fig)
+
+
+def test_free_title_cites_each_case_equation():
+    assert plots.free_title([DampingCase.CRITICALLY_DAMPED]) == \
+        "Free response: critically damped (Eq. 28)"
+
+
+# --- the shock spectrum ---------------------------------------------------------------
+
+def test_shock_spectrum_of_a_rectangular_pulse_is_the_textbook_curve():
+    """Undamped rectangular pulse: 2 sin(π t1/τn) for t1/τn <= 1/2, then 2 (by hand)."""
+    fig = plots.shock_spectrum(pulse="rectangular", zetas=[0], num=101)
+    ax = fig.axes[0]
+    (x, y), = labelled(ax).values()
+    by_hand = np.where(x <= 0.5, 2 * np.sin(np.pi * np.minimum(x, 0.5)), 2.0)
+    assert_allclose(y, by_hand, rtol=0, atol=1e-9)
+    assert ax.get_title() == "Shock spectrum of a rectangular pulse"
+    assert _legend_clear_of_axes(fig)
+
+
+def test_shock_spectrum_of_a_short_half_sine_is_its_residual_amplitude():
+    """Undamped half-sine, t1 < τn/2: the peak is after the pulse,
+    4 τ cos(π τ)/(1 − 4 τ²) with τ = t1/τn (the residual amplitude, by hand)."""
+    fig = plots.shock_spectrum(pulse="half_sine", zetas=[0], ratio=(0.05, 0.4), num=36)
+    (x, y), = labelled(fig.axes[0]).values()
+    assert_allclose(y, 4 * x * np.cos(np.pi * x) / (1 - 4 * x**2), rtol=1e-9)
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: plots.shock_spectrum(pulse="square"), "no pulse named 'square'"),
+    (lambda: plots.shock_spectrum(ratio=(2, 1)), "ratio high must be > 2"),
+    (lambda: plots.shock_spectrum(ratio=3), "ratio must be a pair"),
+    (lambda: plots.shock_spectrum(zetas=[-1]), "damping ratio zeta must be >= 0"),
+])
+def test_shock_spectrum_errors(call, message):
+    with pytest.raises(PlotError, match=message):
+        call()
+
+
+# --- a model of one's own (symvib plot MODEL.toml --response ...) ------------------------
+
+DISC = """
+[model]
+title = "Disc on a shaft"
+coordinate = "theta"
+angular = true
+inertia = "J"
+[symbols]
+J = { value = 0.5 }
+c_t = { value = 0.8 }
+k_t = { value = 160 }
+M_0 = { value = 3 }
+[[forces]]
+kind = "torsional_spring"
+stiffness = "k_t"
+[[forces]]
+kind = "torsional_damper"
+coefficient = "c_t"
+[[forces]]
+kind = "moment"
+expr = "M_0*sin(12*t)"
+[initial]
+x0 = 0.05
+v0 = 0
+"""
+
+
+def test_a_rotation_is_drawn_in_the_words_of_rotation():
+    """θ (rad), the moment, k_t and J: never x and force for a disc on a shaft."""
+    model = read_model(DISC)
+    free, forced, curve = (model_figure(model, response=r)
+                           for r in ("free", "forced", "magnification"))
+    assert free.axes[0].get_ylabel() == forced.axes[0].get_ylabel() == r"$\theta(t)$ (rad)"
+    assert "moment" in forced.axes[0].get_title()
+    assert curve.axes[0].get_ylabel() == r"$\Theta\,k_t/M_0$"
+    assert "moment" in curve.axes[0].get_title()
+    (label, _), = [(k, v) for k, v in labelled(curve.axes[0]).items() if "zeta" in k]
+    assert r"\sqrt{k_t/J}" in label
+    for fig in (free, forced, curve):
+        assert _legend_clear_of_axes(fig)
+
+
+def test_the_forced_figure_of_a_model_file_agrees_with_solve_ivp():
+    """J θ'' + c_t θ' + k_t θ = M0 sin 12t from θ(0) = 0.05: the drawn curve against solve_ivp
+    (rtol 1e-11)."""
+    from scipy.integrate import solve_ivp
+
+    fig = model_figure(read_model(DISC), response="forced", num=400)
+    (times, values), = labelled(fig.axes[0]).values()
+    sol = solve_ivp(lambda s, y: [y[1], (3 * np.sin(12 * s) - 0.8 * y[1] - 160 * y[0]) / 0.5],
+                    (0, times[-1]), [0.05, 0.0], t_eval=times, rtol=1e-11, atol=1e-14,
+                    method="DOP853")
+    assert_allclose(values, sol.y[0], rtol=0, atol=1e-9)
+
+
+def test_the_magnification_figure_marks_the_models_driving_frequency():
+    """ωn = sqrt(160/0.5) = 17.89 rad/s, so the model's r = 12/17.89 = 0.671; ζ = 0.8/(2
+    sqrt(160·0.5)) = 0.0447; the curve is Eq. 35 at that ζ."""
+    ax = model_figure(read_model(DISC), response="magnification", num=301).axes[0]
+    lines = labelled(ax)
+    (marker,) = [v for k, v in lines.items() if "model" in k]
+    assert marker[0][0] == pytest.approx(12 / np.sqrt(320), rel=1e-12)
+    (r, X), = [v for k, v in lines.items() if "zeta" in k]
+    z = 0.8 / (2 * np.sqrt(80))
+    assert_allclose(X, 1 / np.sqrt((1 - r**2) ** 2 + (2 * z * r) ** 2), rtol=1e-12)
+
+
+RAO = """
+[model]
+title = "Block on a rough surface"
+mass = "m"
+[symbols]
+m = { value = 1 }
+k = { value = "25*pi**2" }
+F = { value = 1.110492 }
+[[forces]]
+kind = "spring"
+stiffness = "k"
+[[forces]]
+kind = "friction"
+friction_force = "F"
+[initial]
+x0 = 0.1
+"""
+
+
+def test_dry_friction_is_drawn_to_its_stop_with_the_dead_band():
+    """Rao's block: 10 cm to about 1 cm in 5 cycles (2 s), then at rest inside |x| <= F/k."""
+    fig = model_figure(read_model(RAO))
+    ax = fig.axes[0]
+    (times, values), = [v for k, v in labelled(ax).items() if "free" in k]
+    at_two = np.interp(2.0, times, values)
+    assert at_two == pytest.approx(0.1 - 5 * 4 * 1.110492 / (25 * np.pi**2), abs=1e-6)
+    band = 1.110492 / (25 * np.pi**2)
+    assert abs(values[-1]) <= band and np.all(values[times > 2.3] == values[-1])
+    assert _legend_clear_of_axes(fig)
+
+
+@pytest.mark.parametrize("text, response, message", [
+    (DISC.replace("k_t = { value = 160 }", 'k_t = "positive"'), "free",
+     "Disc on a shaft: k_t has no value"),
+    (DISC.replace('expr = "M_0*sin(12*t)"', 'expr = "0"'), "forced", "has no load"),
+    (DISC, "steady", "no response 'steady'"),
+    (RAO, "forced", "dry friction has a free response only"),
+])
+def test_model_figure_errors(text, response, message):
+    with pytest.raises(PlotError, match=message):
+        model_figure(read_model(text), response=response)
+
+
+def test_symvib_plot_draws_a_model_file(tmp_path, capsys):
+    path = tmp_path / "disc.toml"
+    path.write_text(DISC, encoding="utf-8")
+    target = tmp_path / "disc.png"
+    assert main(["plot", str(path), "--response", "magnification", "-o", str(target)]) == 0
+    assert target.read_bytes().startswith(b"\x89PNG")
+    assert main(["plot", str(path), "--zeta", "0.1"]) == 2
+    assert "a model file's damping is its own" in capsys.readouterr().err
+
+
+def test_symvib_plot_draws_a_shipped_model_and_a_figure_of_the_same_name(tmp_path):
+    """`harmonic` is Fig. 1 and a shipped model: --response picks the model."""
+    model, figure = tmp_path / "model.png", tmp_path / "figure.png"
+    assert main(["plot", "harmonic", "--response", "forced", "-o", str(model)]) == 0
+    assert main(["plot", "harmonic", "-o", str(figure)]) == 0
+    assert model.stat().st_size > 1000 and figure.stat().st_size > 1000
+    assert model.read_bytes() != figure.read_bytes()
