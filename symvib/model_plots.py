@@ -154,8 +154,8 @@ def model_figure(model, *, response: str = "free", x0=None, v0=None, t_max=None,
     ------
     PlotError
         For an unknown response, a parameter without a value, a forced response
-        of a model without a load, a magnification of a model without a spring
-        or with ζ undefined, or options out of range.
+        of a model without a load, a model without a positive spring, a model
+        file with hysteretic damping, or options out of range.
     MatplotlibMissingError
         If matplotlib is not installed.
 
@@ -168,6 +168,10 @@ def model_figure(model, *, response: str = "free", x0=None, v0=None, t_max=None,
     """
     if not isinstance(response, str) or response not in RESPONSES:
         raise PlotError(f"no response {response!r}; choose one of {', '.join(RESPONSES)}")
+    if isinstance(model, ModelFile) and model.loss_factor is not None:
+        raise PlotError(f"{_title(model)} has hysteretic damping, defined for harmonic motion "
+                        "only: its figures are not drawn here; derive its steady state with "
+                        "symvib derive")
     body, file_x0, file_v0 = _body_of(model)
     x0 = file_x0 if x0 is None else _number(x0, "x0")
     v0 = file_v0 if v0 is None else _number(v0, "v0")

@@ -36,7 +36,7 @@ Eq(m*Derivative(x(t), (t, 2)), -100*x(t))
 ...            '[[forces]]\nkind = "sprung"', source="bad.toml")
 Traceback (most recent call last):
 ...
-symvib.errors.ModelFileError: bad.toml: [[forces]] #1: unknown kind 'sprung' (did you mean 'spring'?); the kinds are spring, damper, weight, harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, pendulum_gravity, moment, pulse, impulse, friction, support_motion
+symvib.errors.ModelFileError: bad.toml: [[forces]] #1: unknown kind 'sprung' (did you mean 'spring'?); the kinds are spring, damper, weight, harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, pendulum_gravity, moment, pulse, impulse, friction, support_motion, hysteretic_damping
 
 A body on an angle reads as the figure does: ``angular = true`` (the coordinate
 is ``theta`` unless named), the mass moment of inertia as ``inertia``, the
@@ -189,6 +189,10 @@ class ModelFile:
         The equilibrium about which :meth:`free_body` linearizes the body
         ([derive] linearize_about), if the file asks for it; ``body`` and
         ``numeric_body`` stay as written.
+    loss_factor : Expr or None
+        The loss factor β of hysteretic damping (a ``hysteretic_damping``
+        element), which :meth:`derive` gives the model, ``SDOF(...,
+        loss_factor=β)``; it is no force of the free body.
     """
 
     title: str
@@ -201,6 +205,7 @@ class ModelFile:
     v0: sp.Expr | None = None
     substitute: bool = True
     linearize_about: sp.Expr | None = None
+    loss_factor: sp.Expr | None = None
     _assemble: Callable[[Mapping], FreeBody] | None = field(default=None, repr=False,
                                                              compare=False)
 
@@ -307,7 +312,11 @@ class ModelFile:
         conditions = {name: value for name, value in
                       (("x0", initial[0] if x0 is None else x0),
                        ("v0", initial[1] if v0 is None else v0)) if value is not None}
-        return derive(self.free_body(substitute=substitute), **conditions)
+        body = self.free_body(substitute=substitute)
+        if self.loss_factor is not None:
+            beta = self.loss_factor.xreplace(self.substituted(substitute=substitute))
+            return derive(body.sdof().replace(loss_factor=beta), **conditions)
+        return derive(body, **conditions)
 
     def heading(self) -> str:
         """Return the title, with the figure if there is one: ``"Rotating unbalance (Fig. 10)"``."""
@@ -446,6 +455,11 @@ def _support_motion(x, v):
     return [Force("support acceleration", -v["mass"] * v["acceleration"])], []
 
 
+def _hysteretic_damping(x, v):
+    """No force: the loss factor is the model's (read by ``_Reader.read``)."""
+    return [], []
+
+
 def _require_angular(x, kind: str) -> None:
     if not is_angular(x):
         raise ModelFileError(
@@ -474,6 +488,7 @@ KINDS: dict[str, _Kind] = {
     "friction": _Kind((), ("friction_force", "coefficient", "normal_force"), _friction),
     "support_motion": _Kind(("acceleration", "mass"), (), _support_motion,
                             moving=("acceleration",)),
+    "hysteretic_damping": _Kind(("loss_factor",), (), _hysteretic_damping, labelled=False),
 }
 
 #: The kinds whose ``stiffness`` may be an equivalent-stiffness table.
@@ -750,6 +765,11 @@ class _Reader:
                       + ("masses" if inertia == "mass" else "inertias"))
         mass = [self.expression(m, f"[model] {inertia}") for m in masses]
         elements = [self.element(i, raw) for i, raw in enumerate(self.items(data, "forces"), 1)]
+        hysteretic = [parts["loss_factor"] for _, spec, _, parts in elements
+                      if spec.build is _hysteretic_damping]
+        if len(hysteretic) > 1:
+            self.fail("[[forces]]", "give hysteretic_damping once: the loss factor is the "
+                                    "model's")
         attached = [self.attached(i, raw) for i, raw in enumerate(self.items(data, "attached"), 1)]
         x0, v0 = self.initial(data.get("initial", {}))
         substitute, about = self.derive_options(data.get("derive", {}))
@@ -765,7 +785,7 @@ class _Reader:
                     self.fail("[derive] linearize_about", _with_values(exc, given)
                               + self.unbalanced(elements, about.xreplace(given), given))
         return ModelFile(title, figure, self.source, body, numeric, parameters, x0, v0,
-                         substitute, about, assemble)
+                         substitute, about, hysteretic[0] if hysteretic else None, assemble)
 
     def unbalanced(self, elements, about: sp.Expr, values: Mapping) -> str:
         """The elements whose loads do not vanish at rest at ``about``, with their keys."""

@@ -268,11 +268,11 @@ BAD = [
     (HEAD + '[[forces]]\nkind = "sprung"\n', r"\[\[forces\]\] #1: unknown kind 'sprung' \(did "
      r"you mean 'spring'\?\); the kinds are spring, damper, weight, harmonic_force, unbalance, "
      r"base_motion, force, torsional_spring, torsional_damper, pendulum_gravity, moment, "
-     r"pulse, impulse, friction, support_motion$"),
+     r"pulse, impulse, friction, support_motion, hysteretic_damping$"),
     (HEAD + '[[forces]]\nkind = 3\n', r"\[\[forces\]\] #1 kind: expected one of spring, damper, "
      r"weight, harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, "
-     r"pendulum_gravity, moment, pulse, impulse, friction, support_motion \(a string\), got an "
-     r"integer 3$"),
+     r"pendulum_gravity, moment, pulse, impulse, friction, support_motion, hysteretic_damping "
+     r"\(a string\), got an integer 3$"),
     (HEAD + '[[forces]]\nstiffness = "k"\n', r"#1: missing the required key 'kind' \(one of "),
     (HEAD + '[[forces]]\nkind = "damper"\n', r"\(damper\): missing the required key "
      r"'coefficient'$"),

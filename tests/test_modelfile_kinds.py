@@ -234,3 +234,52 @@ mass = "m"
     body = read_model(text).numeric_body
     reference = support_motion(5, 10, 2000, 3 * sp.sin(10 * t))
     assert body.sdof().forcing == -15 * sp.sin(10 * t) == reference.model.forcing
+
+
+# --- hysteretic damping -------------------------------------------------------------------
+
+HYSTERETIC = """
+[model]
+mass = "m"
+[symbols]
+m = { value = 1 }
+k = { value = 400 }
+beta = { value = 0.05 }
+[[forces]]
+kind = "spring"
+stiffness = "k"
+[[forces]]
+kind = "hysteretic_damping"
+loss_factor = "beta"
+[[forces]]
+kind = "harmonic_force"
+amplitude = 10
+frequency = 20
+"""
+
+
+def test_hysteretic_damping_in_a_model_file_derives_the_textbook_steady_state():
+    """k(1 + iβ), F0 = 10 at ω = ωn = 20: X = F0/(k β) = 10/(400·0.05) = 1/2 (by hand)."""
+    model = read_model(HYSTERETIC)
+    assert model.loss_factor == sp.Symbol("beta", positive=True)
+    assert model.body.forces[0].expr == -sp.Symbol("k", positive=True) * model.body.x
+    derivation = model.derive()
+    assert derivation.title == "Derivation for the hysteretic model"
+    assert _step(derivation, "Steady-state amplitude").relation.rhs == sp.Rational(1, 2)
+    kept = model.derive(substitute=False)
+    beta, k, m = sp.symbols("beta k m", positive=True)
+    amplitude = _step(kept, "Steady-state amplitude").relation.rhs
+    assert sp.simplify(amplitude - 10 / sp.sqrt((k - 400 * m)**2 + (beta * k)**2)) == 0
+
+
+def test_hysteretic_damping_is_given_once():
+    text = HYSTERETIC + '[[forces]]\nkind = "hysteretic_damping"\nloss_factor = "beta"\n'
+    with pytest.raises(ModelFileError, match="give hysteretic_damping once"):
+        read_model(text)
+
+
+def test_a_hysteretic_model_file_is_not_drawn():
+    from symvib.model_plots import model_figure
+    from symvib.plots import PlotError
+    with pytest.raises(PlotError, match="hysteretic damping, defined for harmonic motion only"):
+        model_figure(read_model(HYSTERETIC), response="magnification")
