@@ -928,7 +928,7 @@ def shock_spectrum(*, pulse: str = "half_sine", zetas=None, ratio=(0.01, 4.0),
     --------
     >>> fig = shock_spectrum(pulse="rectangular", zetas=[0])
     >>> fig.axes[0].get_xlabel(), fig.axes[0].get_ylabel()
-    ('$t_1/\\tau_n$', '$x_{max}\\,k/F_0$')
+    ('$t_1/\\\\tau_n$', '$x_{max}\\\\,k/F_0$')
     """
     if not isinstance(pulse, str) or pulse not in PULSES:
         raise PlotError(f"no pulse named {pulse!r}; choose one of {', '.join(PULSES)}")

@@ -109,7 +109,7 @@ def test_figure_structure(name, options, n_axes, xlabel, ylabel, n_lines):
     assert fig.axes[0].get_ylabel() == ylabel
     assert len(labelled(fig.axes[0])) == n_lines
     titles = [ax.get_title() for ax in fig.axes] + [fig.get_suptitle()]
-    assert any("Fig." in text or "Eq." in text for text in titles)
+    assert any("Fig." in text or "Eq." in text or "Eqs." in text for text in titles)
 
 
 @pytest.mark.parametrize("name, seed", [
@@ -143,7 +143,7 @@ def test_log_frequency_axis():
 
 def test_registry_names_and_descriptions():
     assert list(FIGURES) == ["free", "underdamped", "overdamped", "critical", "magnification",
-                             "unbalance", "harmonic", "envelope"]
+                             "unbalance", "harmonic", "envelope", "shock"]
     for name, spec in FIGURES.items():
         assert spec.name == name and spec.description and callable(spec.function)
         assert spec.damping in ("zetas", "zeta", None)
