@@ -92,6 +92,12 @@ class _TextbookOrder:
             _rank(term), not _has_radical(expr) and term.could_extract_minus_sign()))
 
 
+    def _print_Heaviside(self, expr, exp=None):
+        """The unit step as a textbook writes it, H(t - a): SymPy's θ would read as an angle."""
+        shown = self._print(sp.Function("H")(expr.args[0]))
+        return shown if exp is None else f"{shown}^{{{exp}}}"
+
+
 class _Latex(_TextbookOrder, LatexPrinter):
     pass
 
