@@ -22,7 +22,7 @@ from .forces import Spring, TorsionalSpring
 from .friction import CoulombDamped
 from .latex import Prose
 from .loads import decompose
-from .symbols import is_angular, omega, s, t
+from .symbols import is_angular, omega, omega_n, s, t
 from .symbols import r as r_symbol
 
 __all__ = ["equivalent_rows", "linearization_rows", "load_rows", "coulomb_rows",
@@ -181,16 +181,41 @@ def load_rows(model, x0=None, v0=None) -> list[tuple]:
 def coulomb_rows(model: CoulombDamped, x0, v0) -> list[tuple]:
     """The half-cycle derivation of :meth:`CoulombDamped.steps`, then the response up to the
     stop when the initial conditions decide the count of half cycles."""
-    rows = [(title, relation, Prose((text[0].upper() if text[0].isascii() else text[0])
-                                    + text[1:] + "."), equation)
-            for title, relation, text, equation in model.steps()]
+    x = model.coordinate
+    name = x.func.__name__
+    F, k, m = sp.symbols("F k m", positive=True)
+    start, v = sp.Symbol(f"{name}_i"), x.diff(t)
+    prose = {
+        "Equation of motion": Prose("Newton's second law with the spring and dry friction ",
+                                    ("F = μN", r"F = \mu N"), ", which opposes the "
+                                    "velocity ", v, "."),
+        "Natural frequency": Prose("Friction does not change the frequency of a half cycle, ",
+                                   sp.Eq(omega_n**2, k / m, evaluate=False), "."),
+        "One half cycle": Prose("Moving from rest at ", sp.Gt(start, F / k, evaluate=False),
+                                " toward 0, ", sp.Lt(v, 0, evaluate=False), " and ",
+                                sp.Eq(m * x.diff(t, 2) + k * x, F, evaluate=False),
+                                ": a cosine about the shifted center ", F / k, "."),
+        "Decay per half cycle": Prose("After half a period, ", sp.pi / omega_n, ", the mass "
+                                      "stops at ", 2 * F / k - start, ": the amplitude drops "
+                                      "by ", 2 * F / k, "."),
+        "Decay per cycle": Prose("Two half cycles: a linear, not exponential, decay of ",
+                                 4 * F / k, " per cycle."),
+        "Stop condition": Prose("The mass sticks where it comes to rest with ",
+                                ("|k x| ≤ F", r"|k x| \le F"), ": the spring "
+                                "cannot overcome the friction."),
+    }
+    loss = sp.Symbol(f"Delta_{name}")
+    rows = []
+    for title, relation, text, equation in model.steps():
+        if title == "Decay per cycle":
+            relation = sp.Eq(loss, relation.rhs, evaluate=False)
+        rows.append((title, relation, prose.get(title) or Prose(text + "."), equation))
     try:
         response = model.free_response(x0, v0)
         stop, rest = model.stop_time(x0, v0), model.rest_position(x0, v0)
         count = len(model.half_cycles(x0, v0))
     except SymvibError:
         return rows                     # undecided by symbols: the half cycles stand
-    x = model.coordinate
     rows += [
         ("Free response, half cycle by half cycle", response,
          Prose(f"From ", x, f"(0) = ", x0, " and ", x.diff(t), "(0) = ", v0, f": {count} half "
