@@ -70,7 +70,37 @@ sqrt(g)/sqrt(l)
 An equivalent stiffness is written as a table, built by :mod:`symvib.stiffness`:
 ``stiffness = { series = ["k_1", "k_2"] }``, ``{ parallel = [...] }`` (whose
 entries may be tables again), or one of the beams, rods, shafts and coils,
-``{ cantilever = { E = "E", I = "I", l = "l" } }`` (see :data:`STIFFNESSES`).
+``{ cantilever = { E = "E", I = "I", l = "l" } }`` (see :data:`STIFFNESSES`);
+the derivation then shows the step "Equivalent stiffness".
+
+Loads and damping beyond the viscous dashpot: ``kind = "pulse"`` (``shape`` one
+of :data:`PULSES`, ``amplitude`` F0, ``duration`` t1, optional ``delay``),
+``kind = "impulse"`` (``magnitude``, optional ``time``), ``kind =
+"support_motion"`` (the support's ``acceleration`` a(t) acting on the relative
+coordinate as −m a(t), with the ``mass`` m), ``kind = "friction"`` (dry
+friction: ``friction_force``, or ``coefficient`` with ``normal_force``; derived
+by its half cycles, :class:`~symvib.CoulombDamped`) and ``kind =
+"hysteretic_damping"`` (``loss_factor`` β: the model's complex stiffness
+k(1 + iβ), derived by its steady state):
+
+>>> model = read_model('''
+... [model]
+... mass = "m"
+... [symbols]
+... m = "positive"
+... k = "positive"
+... mu = "positive"
+... g = "positive"
+... [[forces]]
+... kind = "spring"
+... stiffness = "k"
+... [[forces]]
+... kind = "friction"
+... coefficient = "mu"
+... normal_force = "m*g"
+... ''')
+>>> model.body.coulomb_damped().decay_per_cycle
+4*g*m*mu/k
 """
 
 from __future__ import annotations
