@@ -185,10 +185,13 @@ def model_figure(model, *, response: str = "free", x0=None, v0=None, t_max=None,
         return _free_friction(body, x0, v0, t_max, num, ax, words, title)
     sdof = body.sdof() if isinstance(body, FreeBody) else body
     _numeric_only(sp.Add(sdof.mass, sdof.damping, sdof.stiffness, sdof.forcing), title)
-    if sdof.stiffness.is_zero or not sdof.stiffness.is_positive:
-        raise PlotError(f"cannot draw {title}: it needs a positive {words.stiffness} "
-                        f"(got {sdof.stiffness})")
+    if sdof.stiffness.is_zero:
+        raise PlotError(f"cannot draw {title}: it has no {words.stiffness}, so no natural "
+                        "frequency to set the time axis")
     if response == "magnification":
+        if not sdof.stiffness.is_positive:
+            raise PlotError(f"{title} is unstable ({words.stiffness} = {sdof.stiffness}): it "
+                            "has no magnification curve")
         return _magnification(sdof, ratio, num, ax, words, title)
     forced = response == "forced"
     if forced and sdof.forcing == 0:
@@ -197,8 +200,8 @@ def model_figure(model, *, response: str = "free", x0=None, v0=None, t_max=None,
     default = sp.Integer(0) if forced else sp.Integer(1)
     x0 = default if x0 is None else x0
     v0 = sp.Integer(0) if v0 is None else v0
-    wn = float(sdof.natural_frequency)
-    rate = float(sdof.damping / (2 * sdof.mass))
+    wn = math.sqrt(abs(float(sdof.stiffness / sdof.mass)))   # an unstable model: its growth rate
+    rate = float(sdof.damping / (2 * sdof.mass)) if sdof.stiffness.is_positive else 0.0
     breaks = [float(b) for b in decompose(sdof.forcing).breaks] if forced and is_switched(
         sdof.forcing) else []
     duration = _duration(wn, rate, breaks, t_max)

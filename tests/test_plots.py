@@ -612,16 +612,34 @@ def test_dry_friction_is_drawn_to_its_stop_with_the_dead_band():
     assert _legend_clear_of_axes(fig)
 
 
+#: The disc with a negative stiffness moment, as an inverted pendulum's linearization has.
+UNSTABLE = DISC.replace('kind = "torsional_spring"\nstiffness = "k_t"',
+                        'kind = "moment"\nexpr = "-k_t*theta"').replace(
+    "k_t = { value = 160 }", 'k_t = { assume = "real", value = -160 }')
+
+
 @pytest.mark.parametrize("text, response, message", [
     (DISC.replace("k_t = { value = 160 }", 'k_t = "positive"'), "free",
      "Disc on a shaft: k_t has no value"),
     (DISC.replace('expr = "M_0*sin(12*t)"', 'expr = "0"'), "forced", "has no load"),
     (DISC, "steady", "no response 'steady'"),
     (RAO, "forced", "dry friction has a free response only"),
+    (UNSTABLE, "magnification", "is unstable"),
+    (DISC.replace("k_t = { value = 160 }", "k_t = { assume = \"real\", value = 0 }"),
+     "free", "it has no k_t"),
 ])
 def test_model_figure_errors(text, response, message):
+    """Each refusal names the model and the reason."""
     with pytest.raises(PlotError, match=message):
         model_figure(read_model(text), response=response)
+
+
+def test_an_unstable_model_is_drawn_growing():
+    """k_t = -160 (an inverted pendulum's sign): θ grows like cosh(sqrt(320) t) from rest."""
+    text = UNSTABLE.replace("c_t = { value = 0.8 }", "c_t = { assume = \"nonnegative\", value = 0 }")
+    fig = model_figure(read_model(text), response="free", t_max=0.2, num=50)
+    (times, values), = labelled(fig.axes[0]).values()
+    assert_allclose(values, 0.05 * np.cosh(np.sqrt(320) * times), rtol=1e-12)
 
 
 def test_symvib_plot_draws_a_model_file(tmp_path, capsys):
