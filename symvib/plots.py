@@ -1,4 +1,5 @@
-"""Figures of the lecture note: Figs. 1, 4-6, 9 and the rotating-unbalance curve.
+"""Figures of the lecture note: Figs. 1, 4-6, 9, the rotating-unbalance curve, and the
+shock spectrum of a pulse.
 
 Every function draws one textbook figure and returns the matplotlib
 ``Figure``; nothing is shown, so the figures work headless (Agg) and in
@@ -14,7 +15,10 @@ matplotlib is optional (``pip install symvib[plot]``): it is imported when a
 figure is drawn, so ``import symvib`` and ``import symvib.plots`` never load it.
 
 :data:`FIGURES` names the figures for the ``symvib plot`` command, and
-:func:`save_figure` writes one to a .png, .svg or .pdf file.
+:func:`save_figure` writes one to a .png, .svg or .pdf file. A figure's title
+says what it draws (:func:`free_title`), and a legend sits under the axes,
+off the curves. The figures of one's own model file, in the words of its
+coordinate, are in :mod:`symvib.model_plots`.
 """
 
 from __future__ import annotations
