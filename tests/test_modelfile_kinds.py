@@ -99,6 +99,12 @@ def test_an_unknown_pulse_shape_is_named():
         read_model(PULSE.replace('"rectangular"', '"half-sine"'))
 
 
+def test_a_pulse_shape_is_a_word():
+    with pytest.raises(ModelFileError, match=r"\(pulse\) shape: expected a string, got an "
+                                             r"integer 3"):
+        read_model(PULSE.replace('"rectangular"', "3"))
+
+
 def test_a_pulse_needs_its_shape():
     with pytest.raises(ModelFileError, match="shape"):
         read_model(PULSE.replace('shape = "rectangular"\n', ""))

@@ -182,15 +182,18 @@ def test_a_value_of_any_type_anywhere_is_read_or_refused_naming_the_key(name, ki
     ('[model]\nmass = "m"\n[symbols]\nm = "positive"\n[[forces]]\nkind = []\n',
      r"^bad\.toml: \[\[forces\]\] #1 kind: expected one of spring, damper, weight, "
      r"harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, "
-     r"pendulum_gravity, moment \(a string\), got an array$"),
+     r"pendulum_gravity, moment, pulse, impulse, friction, support_motion, hysteretic_damping "
+     r"\(a string\), got an array$"),
     ('[model]\nmass = "m"\n[symbols]\nm = "positive"\n[[forces]]\nkind = {}\n',
      r"^bad\.toml: \[\[forces\]\] #1 kind: expected one of spring, damper, weight, "
      r"harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, "
-     r"pendulum_gravity, moment \(a string\), got a table$"),
+     r"pendulum_gravity, moment, pulse, impulse, friction, support_motion, hysteretic_damping "
+     r"\(a string\), got a table$"),
     ('[model]\nmass = "m"\n[symbols]\nm = "positive"\n[[forces]]\nkind = 3\n',
      r"^bad\.toml: \[\[forces\]\] #1 kind: expected one of spring, damper, weight, "
      r"harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, "
-     r"pendulum_gravity, moment \(a string\), got an integer 3$"),
+     r"pendulum_gravity, moment, pulse, impulse, friction, support_motion, hysteretic_damping "
+     r"\(a string\), got an integer 3$"),
     ('[model]\nmass = "m"\n[symbols]\nm = "positive"\n[derive]\nsubstitute = "yes"\n',
      r"^bad\.toml: \[derive\] substitute: expected true or false, got a string 'yes'$"),
     ('[model]\nmass = "m"\n[symbols]\nm = "positiv"\n',
