@@ -35,7 +35,7 @@ else:                                   # pragma: no cover
 
 from .checking import QUANTITIES, check, check_steps, grade
 from .checking.candidate import read_text
-from .errors import ModelFileError, SymvibError, SymvibTypeError
+from .errors import SymvibError, SymvibTypeError
 from .latex import inline_text, parameter_latex, unit_text
 from .modelfile import ModelFile, example_path, load_model
 from .models import MODELS
@@ -575,7 +575,7 @@ def _plot(args) -> int:
     if path.suffix.lower() != ".toml" and not path.exists():
         try:
             path = example_path(args.name)
-        except ModelFileError:
+        except SymvibError:             # no shipped model of that name (ModelFileError)
             raise PlotError(f"no figure, model file or shipped model named {args.name!r}; the "
                             f"figures are {', '.join(FIGURES)}, the models: symvib models"
                             ) from None

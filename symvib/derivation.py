@@ -26,7 +26,6 @@ from .errors import IndeterminateStabilityError, SymvibTypeError, VerificationEr
 from .forces import Friction, is_torsional
 from .friction import CoulombDamped
 from .identification import damping_ratio_from_decrement, quality_factor
-from .loads import is_switched
 from .latex import (
     Prose,
     derivation_document,
@@ -36,6 +35,7 @@ from .latex import (
     relation_text,
     text_latex,
 )
+from .loads import is_switched
 from .routes import (coulomb_rows, equivalent_rows, hysteretic_rows, linearization_rows,
                      load_rows)
 from .sdof import SDOF
