@@ -36,7 +36,7 @@ Eq(m*Derivative(x(t), (t, 2)), -100*x(t))
 ...            '[[forces]]\nkind = "sprung"', source="bad.toml")
 Traceback (most recent call last):
 ...
-symvib.errors.ModelFileError: bad.toml: [[forces]] #1: unknown kind 'sprung' (did you mean 'spring'?); the kinds are spring, damper, weight, harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, pendulum_gravity, moment
+symvib.errors.ModelFileError: bad.toml: [[forces]] #1: unknown kind 'sprung' (did you mean 'spring'?); the kinds are spring, damper, weight, harmonic_force, unbalance, base_motion, force, torsional_spring, torsional_damper, pendulum_gravity, moment, pulse, impulse, friction, support_motion, hysteretic_damping
 
 A body on an angle reads as the figure does: ``angular = true`` (the coordinate
 is ``theta`` unless named), the mass moment of inertia as ``inertia``, the
@@ -70,7 +70,37 @@ sqrt(g)/sqrt(l)
 An equivalent stiffness is written as a table, built by :mod:`symvib.stiffness`:
 ``stiffness = { series = ["k_1", "k_2"] }``, ``{ parallel = [...] }`` (whose
 entries may be tables again), or one of the beams, rods, shafts and coils,
-``{ cantilever = { E = "E", I = "I", l = "l" } }`` (see :data:`STIFFNESSES`).
+``{ cantilever = { E = "E", I = "I", l = "l" } }`` (see :data:`STIFFNESSES`);
+the derivation then shows the step "Equivalent stiffness".
+
+Loads and damping beyond the viscous dashpot: ``kind = "pulse"`` (``shape`` one
+of :data:`PULSES`, ``amplitude`` F0, ``duration`` t1, optional ``delay``),
+``kind = "impulse"`` (``magnitude``, optional ``time``), ``kind =
+"support_motion"`` (the support's ``acceleration`` a(t) acting on the relative
+coordinate as −m a(t), with the ``mass`` m), ``kind = "friction"`` (dry
+friction: ``friction_force``, or ``coefficient`` with ``normal_force``; derived
+by its half cycles, :class:`~symvib.CoulombDamped`) and ``kind =
+"hysteretic_damping"`` (``loss_factor`` β: the model's complex stiffness
+k(1 + iβ), derived by its steady state):
+
+>>> model = read_model('''
+... [model]
+... mass = "m"
+... [symbols]
+... m = "positive"
+... k = "positive"
+... mu = "positive"
+... g = "positive"
+... [[forces]]
+... kind = "spring"
+... stiffness = "k"
+... [[forces]]
+... kind = "friction"
+... coefficient = "mu"
+... normal_force = "m*g"
+... ''')
+>>> model.body.coulomb_damped().decay_per_cycle
+4*g*m*mu/k
 """
 
 from __future__ import annotations
@@ -100,8 +130,10 @@ from .derivation import Derivation, derive
 from .errors import ModelFileError, ParseError, SymvibError, SymvibTypeError, UnitError
 from .excitation import BaseExcitation
 from . import stiffness as equivalent
-from .forces import (Force, damper, harmonic_force, spring, torsional_damper, torsional_spring,
-                     weight)
+from .equivalent import equivalent_stiffness
+from .forces import (Force, damper, dry_friction, harmonic_force, spring, torsional_damper,
+                     torsional_spring, weight)
+from . import loads
 from .latex import parameter_latex
 from .modelfile_mdof import read_system
 from .parsing import _FUNCTIONS, _SPECIAL, NAME, Limits, parse, require_terms
@@ -198,6 +230,10 @@ class ModelFile:
         The equilibrium about which :meth:`free_body` linearizes the body
         ([derive] linearize_about), if the file asks for it; ``body`` and
         ``numeric_body`` stay as written.
+    loss_factor : Expr or None
+        The loss factor β of hysteretic damping (a ``hysteretic_damping``
+        element), which :meth:`derive` gives the model, ``SDOF(...,
+        loss_factor=β)``; it is no force of the free body.
     """
 
     title: str
@@ -210,6 +246,7 @@ class ModelFile:
     v0: sp.Expr | None = None
     substitute: bool = True
     linearize_about: sp.Expr | None = None
+    loss_factor: sp.Expr | None = None
     _assemble: Callable[[Mapping], FreeBody] | None = field(default=None, repr=False,
                                                              compare=False)
 
@@ -322,8 +359,13 @@ class ModelFile:
         conditions = {name: value for name, value in
                       (("x0", initial[0] if x0 is None else x0),
                        ("v0", initial[1] if v0 is None else v0)) if value is not None}
-        derivation = derive(self.free_body(substitute=substitute), **conditions)
+        body = self.free_body(substitute=substitute)
         check_digits(digits)
+        if self.loss_factor is not None:
+            beta = self.loss_factor.xreplace(self.substituted(substitute=substitute))
+            derivation = derive(body.sdof().replace(loss_factor=beta), **conditions)
+        else:
+            derivation = derive(body, **conditions)
         if not substitute or not self.values:
             return derivation
         return with_decimals(derivation, self, digits=digits)
@@ -363,6 +405,7 @@ class _Kind:
     defaults: Mapping[str, str] = field(default_factory=dict)
     moving: tuple[str, ...] = ()     # keys whose expressions may hold x, x' and t
     labelled: bool = True
+    words: tuple[str, ...] = ()      # keys whose values are words, not expressions
 
 
 def _spring(x, v):
@@ -425,6 +468,50 @@ def _moment(x, v):
     return [Force("moment", v["expr"])], []
 
 
+#: The shapes of a ``pulse``: shape -> the load of :mod:`symvib.loads`.
+PULSES = {"rectangular": loads.rectangular_pulse, "half_sine": loads.half_sine_pulse,
+          "triangular": loads.triangular_pulse}
+
+
+def _pulse(x, v):
+    """A pulse of :mod:`symvib.loads` of height F0 and duration t1, starting at the delay."""
+    shape = v["shape"]
+    if shape not in PULSES:
+        close = difflib.get_close_matches(shape, PULSES, n=1)
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
+        raise ModelFileError(f"unknown pulse shape {shape!r}{hint}; the shapes are "
+                             f"{', '.join(PULSES)}")
+    load = PULSES[shape](v["amplitude"], v["duration"])
+    if "delay" in v:
+        load = loads.delayed(load, v["delay"])
+    return [Force(f"{shape.replace('_', '-')} pulse", load)], []
+
+
+def _impulse(x, v):
+    return [Force("impulse", loads.impulse(v["magnitude"], v.get("time", 0)))], []
+
+
+def _friction(x, v):
+    """Coulomb friction F = friction_force, or F = coefficient * normal_force."""
+    given = [key for key in ("friction_force", "coefficient", "normal_force") if key in v]
+    if given == ["friction_force"]:
+        return [dry_friction(v["friction_force"], x)], []
+    if given == ["coefficient", "normal_force"]:
+        return [dry_friction(v["coefficient"] * v["normal_force"], x)], []
+    raise ModelFileError("a friction takes friction_force = \"F\", or coefficient = \"mu\" "
+                         f"with normal_force = \"m*g\"; got {', '.join(given) or 'neither'}")
+
+
+def _support_motion(x, v):
+    """The support's acceleration a(t) acting on the relative coordinate as -m a(t)."""
+    return [Force("support acceleration", -v["mass"] * v["acceleration"])], []
+
+
+def _hysteretic_damping(x, v):
+    """No force: the loss factor is the model's (read by ``_Reader.read``)."""
+    return [], []
+
+
 def _require_angular(x, kind: str) -> None:
     if not is_angular(x):
         raise ModelFileError(
@@ -448,6 +535,12 @@ KINDS: dict[str, _Kind] = {
     "pendulum_gravity": _Kind(("mass", "length"), ("g",), _pendulum_gravity,
                               defaults={"g": "g"}),
     "moment": _Kind(("expr",), (), _moment, moving=("expr",)),
+    "pulse": _Kind(("shape", "amplitude", "duration"), ("delay",), _pulse, words=("shape",)),
+    "impulse": _Kind(("magnitude",), ("time",), _impulse),
+    "friction": _Kind((), ("friction_force", "coefficient", "normal_force"), _friction),
+    "support_motion": _Kind(("acceleration", "mass"), (), _support_motion,
+                            moving=("acceleration",)),
+    "hysteretic_damping": _Kind(("loss_factor",), (), _hysteretic_damping, labelled=False),
 }
 
 #: The kinds whose ``stiffness`` may be an equivalent-stiffness table.
@@ -776,6 +869,11 @@ class _Reader:
                       f"write coordinates = [\"x_1\", \"x_2\", ...] (symvib.modelfile_mdof)")
         mass = [self.expression(m, f"[model] {inertia}") for m in masses]
         elements = [self.element(i, raw) for i, raw in enumerate(self.items(data, "forces"), 1)]
+        hysteretic = [parts["loss_factor"] for _, spec, _, parts in elements
+                      if spec.build is _hysteretic_damping]
+        if len(hysteretic) > 1:
+            self.fail("[[forces]]", "give hysteretic_damping once: the loss factor is the "
+                                    "model's")
         attached = [self.attached(i, raw) for i, raw in enumerate(self.items(data, "attached"), 1)]
         x0, v0 = self.initial(data.get("initial", {}))
         substitute, about = self.derive_options(data.get("derive", {}))
@@ -791,14 +889,15 @@ class _Reader:
                     self.fail("[derive] linearize_about", _with_values(exc, given)
                               + self.unbalanced(elements, about.xreplace(given), given))
         return ModelFile(title, figure, self.source, body, numeric, parameters, x0, v0,
-                         substitute, about, assemble)
+                         substitute, about, hysteretic[0] if hysteretic else None, assemble)
 
     def unbalanced(self, elements, about: sp.Expr, values: Mapping) -> str:
         """The elements whose loads do not vanish at rest at ``about``, with their keys."""
         x, named = self.x, []
         for where, spec, _, parts in elements:
             try:
-                built, _ = spec.build(x, {k: v.xreplace(values) for k, v in parts.items()})
+                built, _ = spec.build(x, {k: v if isinstance(v, str) else v.xreplace(values)
+                                          for k, v in parts.items()})
             except SymvibError:
                 continue
             rest = sp.Add(*(f.expr for f in built)).subs(x.diff(t), 0).subs(x, about)
@@ -896,7 +995,9 @@ class _Reader:
         label = self.text(raw["label"], f"{where} label") if "label" in raw else None
         values = {}
         for key in (*spec.required, *spec.optional):
-            if key in raw and isinstance(raw[key], dict) and _STIFFNESS_KEY.get(kind) == key:
+            if key in raw and key in spec.words:
+                values[key] = self.text(raw[key], f"{where} {key}", limit=40)
+            elif key in raw and isinstance(raw[key], dict) and _STIFFNESS_KEY.get(kind) == key:
                 values[key] = self.stiffness(raw[key], f"{where} {key}")
             elif key in raw:
                 values[key] = self.expression(raw[key], f"{where} {key}",
@@ -906,9 +1007,10 @@ class _Reader:
                                               f"{where} {key} (by default {spec.defaults[key]})")
         return where, spec, label, values
 
-    def stiffness(self, raw, where: str, depth: int = 1) -> sp.Expr:
+    def stiffness(self, raw, where: str, depth: int = 1):
         """An equivalent stiffness: a constant expression, or a table naming one of
-        :data:`STIFFNESSES` and its parts, built by :mod:`symvib.stiffness`."""
+        :data:`STIFFNESSES` and its parts, built by :mod:`symvib.stiffness` and kept as
+        an :class:`~symvib.forces.EquivalentStiffness` for the derivation's step."""
         if not isinstance(raw, dict):
             return self.expression(raw, where)
         if depth > _MAX_DEPTH:
@@ -939,7 +1041,7 @@ class _Reader:
                       for key in (*required, *optional) if key in parts}
             args = []
         try:
-            return build(*args, **values)
+            return equivalent_stiffness(name, *args, **values)
         except SymvibError as exc:
             self.fail(where, str(exc))
 
@@ -969,7 +1071,8 @@ class _Reader:
         x = self.x
         forces, pairs = [], []
         for where, spec, label, parts in elements:
-            parts = {key: value.xreplace(values) for key, value in parts.items()}
+            parts = {key: value if isinstance(value, str) else value.xreplace(values)
+                     for key, value in parts.items()}
             try:
                 built, more = spec.build(x, parts)
                 if label is not None:
