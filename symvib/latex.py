@@ -17,6 +17,7 @@ from sympy.printing.pretty.pretty_symbology import pretty_symbol
 from sympy.printing.str import StrPrinter
 
 from .forces import is_torsional
+from .special import damped_cos, damped_sinc
 from .symbols import is_angular, omega_n, t, zeta
 
 __all__ = [
@@ -93,7 +94,22 @@ class _TextbookOrder:
 
 
 class _Latex(_TextbookOrder, LatexPrinter):
-    pass
+    def _print_damped_cos(self, expr):
+        """symvib.special's kernels as the lecture note writes them: e^{-σt} cos(ωd t),
+        sin(ωd t)/ωd (Eq. 26), or cosh, sinh when σ > ωn (Eq. 27)."""
+        return self._print(expr.rewrite(sp.cosh if (expr.args[0] - expr.args[1]).is_positive
+                                        else sp.cos))
+
+    _print_damped_sinc = _print_damped_cos
+
+    def _print_Piecewise(self, expr):
+        """The branch for ωn < σ (overdamped) shows its kernels as cosh and sinh."""
+        def shown(e, c):
+            over = {f: f.rewrite(sp.cosh) for f in e.atoms(damped_cos, damped_sinc)
+                    if isinstance(c, sp.StrictLessThan) and (c.gts, c.lts) == f.args[:2]}
+            return e.xreplace(over)
+        return super()._print_Piecewise(
+            sp.Piecewise(*[(shown(e, c), c) for e, c in expr.args], evaluate=False))
 
 
 class _Pretty(_TextbookOrder, PrettyPrinter):
