@@ -3,9 +3,30 @@
 Each lesson is written as a plain Python file in ``notebooks/src/`` in the
 "percent" format (``# %%`` starts a code cell, ``# %% [markdown]`` a Markdown
 cell whose lines are comments), so that a lesson reads and diffs as text.
-This script turns every source into ``notebooks/NAME.ipynb``, runs it top to
-bottom in a fresh Jupyter kernel of *this* Python (headless: MPLBACKEND=Agg)
-and writes it with its outputs, so a teacher sees the results on opening it::
+This script turns every source into two notebooks, runs each top to bottom in
+a fresh Jupyter kernel of *this* Python (headless: MPLBACKEND=Agg) and writes
+it with its outputs, so that it opens with its results:
+
+* ``notebooks/NAME.ipynb``, the student's version: each exercise's answer cell
+  holds ``answer = ""  # YOUR ANSWER HERE`` (executed, it shows "No answer
+  yet."), and the teacher's cells are left out;
+* ``notebooks/solutions/NAME.ipynb``, the teacher's version: the solutions in
+  nbgrader's markers and cell metadata, so nbgrader can take it as its source.
+
+In a source, a solution is written as nbgrader writes one, and must set
+``answer``; a cell only for the teacher (a worked answer, a common mistake)
+has ``solution`` after its marker::
+
+    # %%
+    ### BEGIN SOLUTION
+    answer = "1/(2*zeta)"
+    ### END SOLUTION
+    exercise.check(answer)
+
+    # %% [markdown] solution
+    # *Answer.* At r = 1 ...
+
+Run it as::
 
     python notebooks/_build.py                 # every lesson
     python notebooks/_build.py 03 05           # the lessons whose names start so
@@ -26,32 +47,42 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 SOURCES = HERE / "src"
+SOLUTIONS = HERE / "solutions"
+VERSIONS = ("student", "teacher")
+BEGIN, END = "### BEGIN SOLUTION", "### END SOLUTION"
+#: What a student's answer cell holds in place of the solution.
+STUB = 'answer = ""  # YOUR ANSWER HERE'
 KERNEL_NAME = "symvib-notebooks"
 #: Seconds one cell may run before the notebook fails.
 CELL_TIMEOUT = 120
 
-_CELL = re.compile(r"^# %%(?P<markdown> \[markdown\])?[ \t]*$")
+_CELL = re.compile(r"^# %%(?P<markdown> \[markdown\])?(?P<solution> solution)?[ \t]*$")
 
 
 def sources() -> list[Path]:
-    """The lesson sources, in the order of the seed note (01_..., 02_..., ...)."""
+    """The lesson sources, in the order of the lecture note (01_..., 02_..., ...)."""
     return sorted(SOURCES.glob("[0-9][0-9]_*.py"))
 
 
-def parse(path: Path) -> list[tuple[str, str]]:
-    """Read a percent-format source as ``[(kind, text), ...]``, kind "markdown" or "code"."""
+def parse(path: Path, *, teacher: bool = False) -> list[tuple[str, str]]:
+    """Read a percent-format source as ``[(kind, text), ...]``, kind "markdown" or "code".
+
+    Cells marked ``solution`` are the teacher's only (kind "markdown solution" or
+    "code solution"); without ``teacher`` they are left out.
+    """
     cells: list[tuple[str, list[str]]] = []
     for line in Path(path).read_text(encoding="utf-8").splitlines():
         match = _CELL.match(line)
         if match:
-            cells.append(("markdown" if match["markdown"] else "code", []))
+            kind = "markdown" if match["markdown"] else "code"
+            cells.append((kind + " solution" if match["solution"] else kind, []))
         elif cells:
             cells[-1][1].append(line)
         elif line.strip() and not line.startswith("#"):
             raise ValueError(f"{path}: code before the first '# %%' marker: {line!r}")
     out = []
     for kind, lines in cells:
-        if kind == "markdown":
+        if kind.startswith("markdown"):
             bad = [l for l in lines if l and not (l == "#" or l.startswith("# "))]
             if bad:
                 raise ValueError(f"{path}: a Markdown line must start with '# ': {bad[0]!r}")
@@ -59,18 +90,61 @@ def parse(path: Path) -> list[tuple[str, str]]:
         text = "\n".join(lines).strip("\n")
         if text:
             out.append((kind, text))
-    return out
+    return [(kind, text) for kind, text in out if teacher or not kind.endswith(" solution")]
 
 
-def notebook(path: Path):
-    """The unexecuted notebook of a source, with stable cell ids."""
+def student_code(text: str, where: str = "a cell") -> str:
+    """``text`` with each nbgrader solution region replaced by :data:`STUB`."""
+    out, inside = [], None
+    for line in text.splitlines():
+        if line.strip() == BEGIN:
+            if inside is not None:
+                raise ValueError(f"{where}: {BEGIN!r} inside a solution")
+            inside = []
+        elif line.strip() == END:
+            if inside is None:
+                raise ValueError(f"{where}: {END!r} without {BEGIN!r}")
+            if not any(re.match(r"(answer\s*=|def answer\()", l.strip()) for l in inside):
+                raise ValueError(f"{where}: a solution must set answer")
+            out.append(STUB)
+            inside = None
+        elif inside is not None:
+            inside.append(line)
+        else:
+            out.append(line)
+    if inside is not None:
+        raise ValueError(f"{where}: {BEGIN!r} is never closed by {END!r}")
+    return "\n".join(out)
+
+
+def notebook(path: Path, version: str = "student"):
+    """The unexecuted notebook of a source in one version, with stable cell ids."""
     import nbformat
 
+    if version not in VERSIONS:
+        raise ValueError(f"version must be one of {VERSIONS}, got {version!r}")
+    teacher = version == "teacher"
     nb = nbformat.v4.new_notebook()
     stem = Path(path).stem
-    for number, (kind, text) in enumerate(parse(path), 1):
-        make = nbformat.v4.new_markdown_cell if kind == "markdown" else nbformat.v4.new_code_cell
-        nb.cells.append(make(text, id=f"{stem[:2]}-{number:02d}"))
+    answers = 0
+    for number, (kind, text) in enumerate(parse(path, teacher=True), 1):
+        if kind.endswith(" solution") and not teacher:
+            continue
+        cell_id = f"{stem[:2]}-{number:02d}"
+        if kind.startswith("markdown"):
+            cell = nbformat.v4.new_markdown_cell(text, id=cell_id)
+        elif BEGIN in text:
+            answers += 1
+            student = student_code(text, f"{Path(path).name}, cell {number}")
+            cell = nbformat.v4.new_code_cell(text if teacher else student, id=cell_id)
+            cell.metadata["nbgrader"] = {"grade": False, "solution": True, "locked": False,
+                                         "grade_id": f"{stem[:2]}-answer-{answers}",
+                                         "schema_version": 3}
+        else:
+            cell = nbformat.v4.new_code_cell(text, id=cell_id)
+        if kind.endswith(" solution"):
+            cell.metadata["tags"] = ["solution"]
+        nb.cells.append(cell)
     nb.metadata = {
         "kernelspec": {"name": "python3", "display_name": "Python 3 (ipykernel)",
                        "language": "python"},
@@ -140,20 +214,27 @@ def problems(nb) -> list[str]:
     return found
 
 
-def build(path: Path) -> tuple[Path, float]:
-    """Write ``notebooks/NAME.ipynb`` for one source, executed; return it and the seconds."""
+def target(path: Path, version: str = "student") -> Path:
+    """Where a source's notebook of that version is stored."""
+    folder = SOLUTIONS if version == "teacher" else HERE
+    return folder / f"{Path(path).stem}.ipynb"
+
+
+def build(path: Path, version: str = "student") -> tuple[Path, float]:
+    """Write one version of a source's notebook, executed; return its path and the seconds."""
     import nbformat
 
     start = time.perf_counter()
-    nb = execute(notebook(path))
+    nb = execute(notebook(path, version))
     seconds = time.perf_counter() - start
     found = problems(nb)
     if found:
-        raise RuntimeError(f"{path.name}: " + "; ".join(found))
-    target = HERE / f"{Path(path).stem}.ipynb"
+        raise RuntimeError(f"{path.name} ({version}): " + "; ".join(found))
+    stored = target(path, version)
+    stored.parent.mkdir(exist_ok=True)
     nbformat.validate(nb)
-    nbformat.write(nb, target)
-    return target, seconds
+    nbformat.write(nb, stored)
+    return stored, seconds
 
 
 def main(argv: list[str]) -> int:
@@ -162,9 +243,10 @@ def main(argv: list[str]) -> int:
         print(f"no lesson matches {argv}", file=sys.stderr)
         return 2
     for path in chosen:
-        target, seconds = build(path)
-        size = target.stat().st_size / 1024
-        print(f"{target.name:45s} {seconds:5.1f} s {size:7.0f} KB")
+        for version in VERSIONS:
+            stored, seconds = build(path, version)
+            size = stored.stat().st_size / 1024
+            print(f"{str(stored.relative_to(HERE)):50s} {seconds:5.1f} s {size:7.0f} KB")
     return 0
 
 

@@ -342,27 +342,28 @@ class InteractiveFigure:
         for artist in self._artists:
             self.figure.draw_artist(artist)
 
-    def png(self) -> bytes:
-        """The figure as it stands, as PNG bytes."""
+    def png(self, *, compress_level: int = 6) -> bytes:
+        """The figure as it stands, as PNG bytes (a slider move sends them least compressed)."""
         from PIL import Image
 
         canvas = self.figure.canvas
         width, height = canvas.get_width_height(physical=True)
         image = Image.frombuffer("RGBA", (width, height), canvas.buffer_rgba()).convert("RGB")
         out = io.BytesIO()
-        image.save(out, format="png", compress_level=1)
+        image.save(out, format="png", compress_level=compress_level)
         return out.getvalue()
 
     def redraw(self, **values) -> bytes:
         """What a slider move runs: update the curves and encode the picture."""
         self.update(**values)
-        return self.png()
+        return self.png(compress_level=1)
 
     def widget(self):
         """The sliders over the picture (ipywidgets); each move redraws."""
         import ipywidgets as widgets
 
-        image = widgets.Image(value=self.png(), format="png")
+        width = self.figure.canvas.get_width_height()[0]
+        image = widgets.Image(value=self.png(), format="png", width=width)
         sliders = []
         for control in self.controls:
             slider = widgets.FloatSlider(value=self.values[control.name], min=control.low,
@@ -505,14 +506,14 @@ def magnification(*, zeta: float = 0.2, r: float = 1.0, r_max: float = 3.0,
 
 def unbalance(*, zeta: float = 0.2, r: float = 1.0, r_max: float = 3.0,
               num: int = POINTS) -> InteractiveFigure:
-    """The rotating-unbalance curve m X/(m_e e) against r, sliders ζ and r (Eq. 40).
+    """The rotating-unbalance curve M X/(m e) against r, sliders ζ and r (Eq. 40).
 
     Examples
     --------
     >>> unbalance().values
     {'zeta': 0.2, 'r': 1.0}
     """
-    return _ratio_figure([(r"$m X / (m_e e)$", "m X/(m_e e)", _curve_evaluator("unbalance"), 6.0, 1.0)],
+    return _ratio_figure([(r"$M X / (m e)$", "M X/(m e)", _curve_evaluator("unbalance"), 6.0, 1.0)],
                          "Rotating unbalance", zeta, r, r_max, num)
 
 

@@ -203,7 +203,7 @@ def test_a_slider_move_redraws_the_picture():
     before = image.value
     sliders.children[0].value = 1.2
     assert figure.values["zeta"] == 1.2 and image.value != before
-    assert image.value == figure.png()
+    assert (_pixels(image.value) == _pixels(figure.png())).all()
 
 
 @pytest.mark.parametrize("values, match", [

@@ -1,10 +1,13 @@
-"""The teaching notebooks (issue 7): the seed note as an executable course.
+"""The teaching notebooks (issues 7 and 16): the lecture note as an executable course.
 
-Every lesson in ``notebooks/src/`` is run top to bottom in a real Jupyter
-kernel of this Python (nbclient + ipykernel, headless: MPLBACKEND=Agg), and
-fails the suite on any error. The stored ``notebooks/*.ipynb`` must be their
-sources, executed in order, free of errors and tracebacks, and small enough to
-hand out. Rebuild them with ``python notebooks/_build.py``.
+Every lesson in ``notebooks/src/`` is run top to bottom, in its student's and
+its teacher's version, in a real Jupyter kernel of this Python (nbclient +
+ipykernel, headless: MPLBACKEND=Agg), and fails the suite on any error. The
+student's version, with its answer cells empty, shows "No answer yet."; the
+teacher's, with the solutions, shows them graded correct. The stored notebooks
+(``notebooks/*.ipynb``, ``notebooks/solutions/*.ipynb``) must be their sources,
+executed in order, free of errors and tracebacks, and small enough to hand
+out. Rebuild them with ``python notebooks/_build.py``.
 """
 
 from __future__ import annotations
@@ -27,7 +30,11 @@ LESSONS = [
     "05_rotating_unbalance",
     "06_checking_a_hand_derivation",
     "07_symbols_to_numbers",
+    "08_pendulum_linearization",
+    "09_energy_method",
+    "10_two_degrees_of_freedom",
 ]
+VERSIONS = build.VERSIONS
 #: Seconds one lesson may take to run, kernel start included.
 NOTEBOOK_SECONDS = 60
 #: Largest stored notebook, bytes.
@@ -52,16 +59,15 @@ def _cells(nb) -> list[tuple[str, str]]:
     return [(cell.cell_type, cell.source) for cell in nb.cells]
 
 
-def _exercise_output(nb) -> str:
-    """The text printed by the code cells after the "## Exercise" heading."""
-    start = next(i for i, cell in enumerate(nb.cells)
-                 if cell.cell_type == "markdown" and cell.source.startswith("## Exercise"))
-    return "".join(output.get("text", "") for cell in nb.cells[start:]
-                   if cell.cell_type == "code" for output in cell.outputs)
+def _answers(nb) -> list[str]:
+    """The plain-text verdicts shown by the answer cells (nbgrader's solution cells)."""
+    return ["".join(output.get("data", {}).get("text/plain", "") for output in cell.outputs)
+            for cell in nb.cells
+            if cell.cell_type == "code" and cell.metadata.get("nbgrader", {}).get("solution")]
 
 
-def test_the_course_follows_the_seed_note():
-    """One lesson per part of the seed note, in its order (issue 7)."""
+def test_the_course_follows_the_lecture_note():
+    """One lesson per part of the lecture note, in its order, then its extensions (issue 16)."""
     assert [path.stem for path in build.sources()] == LESSONS
 
 
@@ -76,26 +82,31 @@ def test_kernel_is_this_python_and_headless():
     assert backend == "Agg"
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", LESSONS)
-def test_notebook_runs_top_to_bottom(name):
-    """Each lesson runs in a fresh kernel without an error, a traceback or stderr output,
-    and its exercise shows a correct answer accepted and a wrong one rejected."""
+def test_notebook_runs_top_to_bottom(name, version):
+    """Each lesson runs in a fresh kernel without an error, a traceback or stderr output;
+    the student's empty answers show "No answer yet.", the teacher's are graded correct."""
     start = time.perf_counter()
-    nb = build.execute(build.notebook(_source(name)))        # raises on any cell's error
+    nb = build.execute(build.notebook(_source(name), version))   # raises on any cell's error
     seconds = time.perf_counter() - start
     assert build.problems(nb) == []
     assert seconds < NOTEBOOK_SECONDS, f"{name} took {seconds:.0f} s"
-    printed = _exercise_output(nb).split()
-    assert "True" in printed and "False" in printed
+    answers = _answers(nb)
+    assert answers, f"{name} has no answer cell"
+    expected = "No answer yet." if version == "student" else "Correct: equivalent"
+    assert all(answer.startswith(expected) for answer in answers), answers
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", LESSONS)
-def test_stored_notebook_is_its_source_freshly_executed(name):
-    """notebooks/NAME.ipynb holds the source's cells, run in order 1..n, with no error."""
-    path = NOTEBOOKS / f"{name}.ipynb"
+def test_stored_notebook_is_its_source_freshly_executed(name, version):
+    """The stored notebook holds the source's cells, run in order 1..n, with no error."""
+    path = build.target(_source(name), version)
     stored = nbformat.read(path, as_version=4)
     nbformat.validate(stored)
-    assert _cells(stored) == _cells(build.notebook(_source(name))), (
+    assert _cells(stored) == _cells(build.notebook(_source(name), version)), (
         f"{path.name} is stale: run python notebooks/_build.py {name[:2]}")
     assert build.problems(stored) == []
     code = [cell for cell in stored.cells if cell.cell_type == "code"]
@@ -105,7 +116,7 @@ def test_stored_notebook_is_its_source_freshly_executed(name):
 
 @pytest.mark.parametrize("name", [n for n in LESSONS if not n.startswith("06")])
 def test_stored_notebook_shows_figures_and_latex(name):
-    """A teacher opening a lesson sees its figures (PNG) and its equations (LaTeX)."""
+    """A student opening a lesson sees its figures (PNG) and its equations (LaTeX)."""
     stored = nbformat.read(NOTEBOOKS / f"{name}.ipynb", as_version=4)
     kinds = [kind for cell in stored.cells if cell.cell_type == "code"
              for output in cell.outputs for kind in output.get("data", {})]
@@ -136,3 +147,59 @@ def test_parse_reads_the_percent_format(tmp_path):
     source.write_text("# %% [markdown]\nnot a comment\n")
     with pytest.raises(ValueError, match="must start with '# '"):
         build.parse(source)
+
+
+@pytest.mark.parametrize("name", ["03_damped_free_vibration", "04_forced_vibration_resonance",
+                                  "05_rotating_unbalance"])
+def test_interactive_figures_are_stored_as_pictures_too(name):
+    """A slider figure's output carries the widget and the PNG: without a kernel the picture."""
+    stored = nbformat.read(NOTEBOOKS / f"{name}.ipynb", as_version=4)
+    figures = [output["data"] for cell in stored.cells if cell.cell_type == "code"
+               and "interactive." in cell.source for output in cell.outputs
+               if "application/vnd.jupyter.widget-view+json" in output.get("data", {})]
+    assert figures and all("image/png" in data for data in figures)
+
+
+def test_no_lesson_redefines_show_or_speaks_of_the_seed():
+    """show() is symvib.interactive's; the source is "the lecture note" (docs/theory.md)."""
+    for path in build.sources():
+        text = path.read_text(encoding="utf-8")
+        assert "def show(" not in text and "symvib.latex" not in text, path.name
+        assert "seed" not in text.lower(), path.name
+        assert "../docs/theory.md" in text, path.name
+
+
+def test_student_and_teacher_versions_come_from_one_source(tmp_path):
+    """The solution becomes the stub for the student; teacher-only cells are left out."""
+    source = tmp_path / "01_x.py"
+    source.write_text("# %%\nx = 1\n\n# %%\n### BEGIN SOLUTION\nanswer = \"k/m\"\n"
+                      "### END SOLUTION\nexercise.check(answer)\n\n"
+                      "# %% [markdown] solution\n# *Answer.* k/m\n")
+    student, teacher = (build.notebook(source, v) for v in ("student", "teacher"))
+    assert _cells(student) == [("code", "x = 1"),
+                               ("code", build.STUB + "\nexercise.check(answer)")]
+    assert _cells(teacher) == [("code", "x = 1"),
+                               ("code", "### BEGIN SOLUTION\nanswer = \"k/m\"\n"
+                                        "### END SOLUTION\nexercise.check(answer)"),
+                               ("markdown", "*Answer.* k/m")]
+    assert teacher.cells[1].metadata["nbgrader"]["solution"] is True
+    assert teacher.cells[2].metadata["tags"] == ["solution"]
+    assert [c.id for c in student.cells] == [c.id for c in teacher.cells[:2]]
+
+
+@pytest.mark.parametrize("text, match", [
+    ("### BEGIN SOLUTION\nanswer = 1", "is never closed"),
+    ("### END SOLUTION", "without '### BEGIN SOLUTION'"),
+    ("### BEGIN SOLUTION\n### BEGIN SOLUTION", "inside a solution"),
+    ("### BEGIN SOLUTION\nx = 1\n### END SOLUTION", "a solution must set answer"),
+])
+def test_a_malformed_solution_is_refused(text, match):
+    with pytest.raises(ValueError, match=match):
+        build.student_code(text)
+
+
+def test_an_unknown_version_is_refused(tmp_path):
+    source = tmp_path / "01_x.py"
+    source.write_text("# %%\nx = 1\n")
+    with pytest.raises(ValueError, match="version must be one of"):
+        build.notebook(source, "grader")

@@ -17,19 +17,14 @@
 %matplotlib inline
 import matplotlib as mpl
 import sympy as sp
-from IPython.display import Math, display
+from IPython.display import display
 
 from symvib import check, coordinate, plots, t
 from symvib.harmonic import HarmonicMotion
-from symvib.latex import relation_latex
+from symvib.interactive import Exercise, show
 
 mpl.rcParams["figure.dpi"] = 80
 
-
-def show(relation, eq=None):
-    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its equation number (docs/theory.md)."""
-    tag = rf"\qquad\text{{(Eq. {eq})}}" if eq else ""
-    display(Math(relation_latex(relation) + tag))
 
 # %% [markdown]
 # ## The projection of a rotating point (Fig. 1, Eq. 1)
@@ -128,21 +123,26 @@ else:
 # Write the largest acceleration of the harmonic motion x = A sin ωt in terms of the
 # amplitude A and the frequency f in hertz.
 #
+# Type your answer between the quotes of `answer = ""` (plain text such as `sqrt(k/m)`,
+# or LaTeX) and run the cell: `symvib.check` grades it and explains its verdict. In
+# JupyterLab or Voilà the box below the question does the same.
+
+# %%
+exercise = Exercise("The largest acceleration of x = A sin ωt, in terms of A and f (Hz)?",
+                    (omega**2 * A).subs(omega, 2 * sp.pi * f),
+                    hint="Eq. 4 gives the largest acceleration ω²A, Eq. 2 gives ω from f.")
+exercise
+
+# %%
+### BEGIN SOLUTION
+answer = "4*pi^2*f^2*A"
+### END SOLUTION
+exercise.check(answer)
+
+# %% [markdown] solution
 # *Answer.* From Eq. 4 the largest acceleration is ω²A, and from Eq. 2 ω = 2πf, so it
-# is 4π²f²A. `symvib.check` compares a student's answer, typed as plain text, with that
-# reference.
+# is 4π²f²A. A common mistake, and what the check says of it:
 
-# %%
-reference = (omega**2 * A).subs(omega, 2 * sp.pi * f)
-show(sp.Eq(sp.Symbol("a_max"), reference))
-
-# %%
-verdict = check("4*pi^2*f^2*A", reference)       # a correct answer
-print(verdict.equivalent)
-verdict
-
-# %%
-verdict = check("2*pi*f^2*A", reference)         # forgot to square 2π
-print(verdict.equivalent)
-print(verdict.explanation)
-verdict
+# %% solution
+show(sp.Eq(sp.Symbol("a_max"), exercise.reference))
+exercise.check("2*pi*f^2*A")         # forgot to square 2π

@@ -17,20 +17,14 @@
 %matplotlib inline
 import matplotlib as mpl
 import sympy as sp
-from IPython.display import Math, display
 
 import symvib
 from symvib import FreeBody, check, coordinate, omega_n, plots, spring, t, weight
 from symvib.derivation import derive
-from symvib.latex import relation_latex
+from symvib.interactive import Exercise, show
 
 mpl.rcParams["figure.dpi"] = 80
 
-
-def show(relation, eq=None):
-    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its equation number (docs/theory.md)."""
-    tag = rf"\qquad\text{{(Eq. {eq})}}" if eq else ""
-    display(Math(relation_latex(relation) + tag))
 
 # %% [markdown]
 # ## The free body (Fig. 2)
@@ -151,22 +145,27 @@ derivation
 # ## Exercise
 #
 # A spring scale stretches by Δ under its load. Write its natural frequency fn in hertz in
-# terms of Δ and g.
+# terms of Δ and g (names in your answer, `g` and `Delta`, take the reference's symbols).
 #
-# *Answer.* Eq. 13, fn = √(g/Δ)/(2π). A student's answer is typed as text; names in it
-# (`g`, `Delta`) take the reference's symbols.
+# Type your answer between the quotes of `answer = ""` (plain text such as `sqrt(k/m)`,
+# or LaTeX) and run the cell: `symvib.check` grades it and explains its verdict. In
+# JupyterLab or Voilà the box below the question does the same.
 
 # %%
-reference = symvib.natural_frequency_from_deflection(Delta)
-show(sp.Eq(f_n, reference), eq=13)
+exercise = Exercise("The natural frequency fn (Hz) of a spring scale that stretches by Δ?",
+                    symvib.natural_frequency_from_deflection(Delta),
+                    hint="k Δ = m g at rest (Eq. 5), and fn = ωn/(2π).")
+exercise
 
 # %%
-verdict = check("sqrt(g/Delta)/(2*pi)", reference)      # correct
-print(verdict.equivalent)
-verdict
+### BEGIN SOLUTION
+answer = "sqrt(g/Delta)/(2*pi)"
+### END SOLUTION
+exercise.check(answer)
 
-# %%
-verdict = check("sqrt(Delta/g)/(2*pi)", reference)      # upside down
-print(verdict.equivalent)
-print(verdict.explanation)
-verdict
+# %% [markdown] solution
+# *Answer.* Eq. 13, fn = √(g/Δ)/(2π). A common mistake:
+
+# %% solution
+show(sp.Eq(f_n, exercise.reference), eq=13)
+exercise.check("sqrt(Delta/g)/(2*pi)")      # upside down

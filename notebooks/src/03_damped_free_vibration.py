@@ -22,15 +22,11 @@ import symvib
 from symvib import (DampingCase, FreeBody, SDOF, check, coordinate, damper, omega_n, plots, s,
                     spring, t, weight, zeta)
 from symvib.derivation import derive
-from symvib.latex import relation_latex
+from symvib import interactive
+from symvib.interactive import Exercise, show
 
 mpl.rcParams["figure.dpi"] = 80
 
-
-def show(relation, eq=None):
-    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its equation number (docs/theory.md)."""
-    tag = rf"\qquad\text{{(Eq. {eq})}}" if eq else ""
-    display(Math(relation_latex(relation) + tag))
 
 # %% [markdown]
 # ## The equation of motion (Fig. 3, Eqs. 14–16)
@@ -177,40 +173,42 @@ plots.envelope()
 derive(SDOF(1, 1, 4), x0=sp.Rational(1, 100), v0=0)
 
 # %% [markdown]
-# ## Try it: vary ζ
+# ## Try it: move ζ, x₀ and v₀
 #
-# With `ipywidgets` installed a slider redraws Fig. 6 for any ζ; without it the lesson
-# runs on unchanged.
+# The free response of ẍ + 2ζωn ẋ + ωn² x = 0, computed by symvib's evaluator of the
+# all-case response (one formula for every ζ). Move ζ through 1 and watch the oscillation
+# stop; give the mass a push v₀ and see the overdamped one overshoot once. Where no
+# Python runs (a stored notebook) it is the figure at its starting values.
 
 # %%
-try:
-    import ipywidgets as widgets
-except ImportError:
-    print("ipywidgets is not installed: no slider (pip install ipywidgets to get one).")
-else:
-    widgets.interact(lambda z: display(plots.damping_cases(zetas=[z])),
-                     z=widgets.FloatSlider(value=0.2, min=0.0, max=3.0, step=0.05,
-                                           description="ζ"))
+interactive.free_response(zeta=0.2)
 
 # %% [markdown]
 # ## Exercise
 #
-# A critically damped system (ζ = 1) is released from x(0) = x₀ at rest. Write x(t).
+# A critically damped system (ζ = 1) is released from x(0) = x₀ at rest. Write x(t)
+# (as `x(t) = ...`, with `x_0`, `omega_n` and `t`); the check compares functions of time.
 #
+# Type your answer between the quotes of `answer = ""` (plain text such as `sqrt(k/m)`,
+# or LaTeX) and run the cell: `symvib.check` grades it and explains its verdict. In
+# JupyterLab or Voilà the box below the question does the same.
+
+# %%
+exercise = Exercise("x(t) of a critically damped system released from x₀ at rest?",
+                    textbook.free_response(x0, 0, case="critically damped"),
+                    hint="Eq. 28: x = (A + B t) e^{−ωn t}; ẋ(0) = 0 fixes B.")
+exercise
+
+# %%
+### BEGIN SOLUTION
+answer = "x(t) = x_0*(1 + omega_n*t)*exp(-omega_n*t)"
+### END SOLUTION
+exercise.check(answer)
+
+# %% [markdown] solution
 # *Answer.* Eq. 28 with A = x₀ and, from ẋ(0) = 0, B = ωn x₀:
-# x = x₀(1 + ωn t)e^{−ωn t}. The check compares functions of time too.
+# x = x₀(1 + ωn t)e^{−ωn t}. A common mistake:
 
-# %%
-reference = textbook.free_response(x0, 0, case="critically damped")
-show(reference, eq=28)
-
-# %%
-verdict = check("x(t) = x_0*(1 + omega_n*t)*exp(-omega_n*t)", reference)   # correct
-print(verdict.equivalent)
-verdict
-
-# %%
-verdict = check("x(t) = x_0*exp(-omega_n*t)", reference)   # forgot the B t term
-print(verdict.equivalent)
-print(verdict.explanation)
-verdict
+# %% solution
+show(exercise.reference, eq=28)
+exercise.check("x(t) = x_0*exp(-omega_n*t)")   # forgot the B t term

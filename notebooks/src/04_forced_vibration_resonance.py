@@ -19,20 +19,16 @@ import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
-from IPython.display import Math, display
+from IPython.display import display
 
 import symvib
 from symvib import (FreeBody, SDOF, check, coordinate, damper, harmonic_force, omega, plots,
                     r, spring, t, zeta)
-from symvib.latex import relation_latex
+from symvib import interactive
+from symvib.interactive import Exercise, show
 
 mpl.rcParams["figure.dpi"] = 80
 
-
-def show(relation, eq=None):
-    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its equation number (docs/theory.md)."""
-    tag = rf"\qquad\text{{(Eq. {eq})}}" if eq else ""
-    display(Math(relation_latex(relation) + tag))
 
 # %% [markdown]
 # ## The equation of motion (Fig. 7, Eq. 29)
@@ -127,27 +123,38 @@ print(f"zeta = 0.1: peak at r = {float(tenth.ratio):.4f}, height {float(tenth.va
 # %% [markdown]
 # ## Transient plus steady state
 #
-# The total response adds the damped free vibration needed to meet the initial
-# conditions. From rest, a lightly damped system (ζ = 0.05) driven just below resonance
-# (r = 0.9) first beats — the transient at ωd and the steady state at ω drift in and out
-# of phase — then settles into the steady state as the transient decays like
-# e^{−ζωn t}.
+# The total response adds the free vibration needed to meet the initial conditions.
+# Driven from rest just below resonance (r = 0.9), the free vibration at ωn and the
+# steady state at ω drift in and out of phase: the two add, then cancel, once every
+# **beat period** 2π/(ωn − ω) = 2π/0.1 ≈ 63 in ωn t. Without damping (top) the beats go
+# on for ever, inside the envelope √(1 + r² − 2r cos((1 − r)ωn t))/(1 − r²); with light
+# damping (ζ = 0.02, bottom) the free part decays like e^{−ζωn t} and the beats fade into
+# the steady state.
 
 # %%
-driven = SDOF(1, sp.Rational(1, 10), 1, sp.sin(sp.Rational(9, 10) * t))
-total = driven.response(0, 0)
-show(total)
-x_total = symvib.evaluator(total, [t])
-x_steady = symvib.evaluator(driven.steady_state().expression, [t])
-times = np.linspace(0, 120, 3001)
-fig, ax = plt.subplots(figsize=(6.4, 3.4))
-ax.plot(times, x_total(times), label="total response")
-ax.plot(times, x_steady(times), "--", color="0.4", label="steady state")
-ax.set_xlabel(r"$\omega_n t$")
-ax.set_ylabel(r"$x\, k/F_0$")
-ax.set_title(r"Forced response from rest, $\zeta = 0.05$, $\omega/\omega_n = 0.9$")
-ax.set_ylim(-9, 9)
-ax.legend(loc="upper center", ncols=2, frameon=False)
+forcing = sp.sin(sp.Rational(9, 10) * t)
+undamped = SDOF(1, 0, 1, forcing).response(0, 0)
+damped = SDOF(1, sp.Rational(1, 25), 1, forcing)
+show(undamped)
+times = np.linspace(0, 250, 2500)
+ratio = 0.9
+beat_envelope = np.sqrt(1 + ratio**2 - 2 * ratio * np.cos((1 - ratio) * times)) / (1 - ratio**2)
+fig, (top, bottom) = plt.subplots(2, 1, figsize=(6.4, 4.6), sharex=True, layout="constrained")
+top.plot(times, symvib.evaluator(undamped, [t])(times), lw=0.8, label="total response")
+top.plot(times, beat_envelope, "--", color="C3", lw=1.2, label="beat envelope")
+top.plot(times, -beat_envelope, "--", color="C3", lw=1.2)
+top.set_title(r"Beats: forced from rest, $\omega/\omega_n = 0.9$, $\zeta = 0$")
+bottom.plot(times, symvib.evaluator(damped.response(0, 0), [t])(times), lw=0.8,
+            label="total response")
+bottom.plot(times, symvib.evaluator(damped.steady_state().expression, [t])(times), "--",
+            color="0.3", lw=1.2, label="steady state")
+bottom.set_title(r"$\zeta = 0.02$: the beats fade into the steady state")
+bottom.set_xlabel(r"$\omega_n t$")
+for ax in (top, bottom):
+    ax.set_ylabel(r"$x\, k/F_0$")
+    ax.set_ylim(-12, 17)
+    ax.grid(True, alpha=0.4)
+    ax.legend(loc="upper center", ncols=2, fontsize="small", frameon=False)
 plt.show()
 
 # %% [markdown]
@@ -159,40 +166,52 @@ omega_n_value = sp.sqrt(k / m)
 show(SDOF(m, 0, k, F0 * sp.sin(omega_n_value * t)).response(0, 0))
 
 # %% [markdown]
-# ## Try it: vary ζ in Fig. 9
+# ## Try it: move ζ and r in Fig. 9
 #
-# With `ipywidgets` installed a slider redraws Fig. 9 for any ζ; without it the lesson
-# runs on unchanged.
+# The magnification factor (Eq. 35) and the phase (Eq. 36) at one ζ, with the operating
+# point at r = ω/ωn marked and read out. Lower ζ and the peak near r = 1 grows like
+# 1/(2ζ); the phase passes 90° at r = 1 whatever ζ is.
 
 # %%
-try:
-    import ipywidgets as widgets
-except ImportError:
-    print("ipywidgets is not installed: no slider (pip install ipywidgets to get one).")
-else:
-    widgets.interact(lambda z: display(plots.magnification(zetas=[z])),
-                     z=widgets.FloatSlider(value=0.1, min=0.01, max=1.0, step=0.01,
-                                           description="ζ"))
+interactive.magnification(zeta=0.1)
+
+# %% [markdown]
+# ## Isolation: the transmissibility
+#
+# A machine on a base that moves as y = Y sin ωt moves as X sin(ωt − ψ) with
+# X/Y = √(1 + (2ζr)²)/√((1 − r²)² + (2ζr)²) (`symvib.displacement_transmissibility`).
+# Every curve passes through X/Y = 1 at r = √2 (dashed): isolation needs r > √2, and
+# there *more* damping transmits *more*.
+
+# %%
+show(sp.Eq(sp.Symbol("X") / sp.Symbol("Y"), symvib.displacement_transmissibility(r, zeta)))
+interactive.transmissibility(zeta=0.1, r=2.0)
 
 # %% [markdown]
 # ## Exercise
 #
-# What is the magnification factor X k/F₀ at resonance, ω = ωn?
+# What is the magnification factor X k/F₀ at resonance, ω = ωn? (Write it with `zeta`.)
 #
+# Type your answer between the quotes of `answer = ""` (plain text such as `sqrt(k/m)`,
+# or LaTeX) and run the cell: `symvib.check` grades it and explains its verdict. In
+# JupyterLab or Voilà the box below the question does the same.
+
+# %%
+exercise = Exercise("The magnification factor X k/F₀ at resonance, ω = ωn?",
+                    symvib.magnification_factor(1, zeta),
+                    hint="Put r = 1 in Eq. 35.")
+exercise
+
+# %%
+### BEGIN SOLUTION
+answer = "1/(2*zeta)"
+### END SOLUTION
+exercise.check(answer)
+
+# %% [markdown] solution
 # *Answer.* At r = 1 the first term under the root of Eq. 35 vanishes, leaving
-# 1/√((2ζ)²) = 1/(2ζ).
+# 1/√((2ζ)²) = 1/(2ζ). A common mistake:
 
-# %%
-reference = symvib.magnification_factor(1, zeta)
-show(sp.Eq(X * k / F0, reference), eq=35)
-
-# %%
-verdict = check("1/(2*zeta)", reference)        # correct
-print(verdict.equivalent)
-verdict
-
-# %%
-verdict = check("1/zeta", reference)            # lost the factor 2 of 2ζr
-print(verdict.equivalent)
-print(verdict.explanation)
-verdict
+# %% solution
+show(sp.Eq(X * k / F0, exercise.reference), eq=35)
+exercise.check("1/zeta")            # lost the factor 2 of 2ζr

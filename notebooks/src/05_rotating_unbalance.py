@@ -16,19 +16,14 @@
 %matplotlib inline
 import matplotlib as mpl
 import sympy as sp
-from IPython.display import Math, display
 
 import symvib
 from symvib import FreeBody, check, coordinate, damper, omega, plots, r, spring, t, zeta
-from symvib.latex import relation_latex
+from symvib import interactive
+from symvib.interactive import Exercise, show
 
 mpl.rcParams["figure.dpi"] = 80
 
-
-def show(relation, eq=None):
-    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its equation number (docs/theory.md)."""
-    tag = rf"\qquad\text{{(Eq. {eq})}}" if eq else ""
-    display(Math(relation_latex(relation) + tag))
 
 # %% [markdown]
 # ## The free body (Fig. 10, Eq. 37)
@@ -89,6 +84,15 @@ print("r -> oo :", sp.limit(symvib.unbalance_ratio(r, z), r, sp.oo))
 symvib.unbalance_peak(zeta)          # the true peak lies a little above r = 1
 
 # %% [markdown]
+# ## Try it: move ζ and r
+#
+# Eq. 40 at one ζ, with the running speed r = ω/ωn marked. Light damping gives a tall,
+# narrow peak; at any ζ the curve tends to 1 far above resonance.
+
+# %%
+interactive.unbalance(zeta=0.1, r=1.0)
+
+# %% [markdown]
 # ## The worked example (Fig. 11)
 #
 # *A counter-rotating eccentric-weight exciter is used to produce the forced oscillation
@@ -140,22 +144,27 @@ plots.unbalance(zetas=[float(reading.zeta)], ratio=(0, 4))
 # ## Exercise
 #
 # The same exciter on another machine gives 1.5 mm at resonance and 0.25 mm far above
-# it. What is ζ?
+# it. What is ζ? (A number, or an expression of the two readings such as `0.5/3`.)
 #
+# Type your answer between the quotes of `answer = ""` (plain text such as `sqrt(k/m)`,
+# or LaTeX) and run the cell: `symvib.check` grades it and explains its verdict. In
+# JupyterLab or Voilà the box below the question does the same.
+
+# %%
+exercise = Exercise("ζ from 1.5 mm at resonance and 0.25 mm far above it?",
+                    symvib.damping_ratio_from_unbalance(1.5, 0.25),
+                    hint="Far above resonance M X/(m e) → 1; at resonance it is 1/(2ζ).")
+exercise
+
+# %%
+### BEGIN SOLUTION
+answer = "0.25/(2*1.5)"
+### END SOLUTION
+exercise.check(answer)
+
+# %% [markdown] solution
 # *Answer.* ζ = X_high/(2 X_res) = 0.25/3 = 1/12 ≈ 0.083. Decimals typed by the student
-# are taken as the exact numbers they write.
+# are taken as the exact numbers they write. A common mistake:
 
-# %%
-reference = symvib.damping_ratio_from_unbalance(1.5, 0.25)
-reference
-
-# %%
-verdict = check("0.25/(2*1.5)", reference)     # correct
-print(verdict.equivalent)
-verdict
-
-# %%
-verdict = check("1.5/(2*0.25)", reference)     # the readings swapped
-print(verdict.equivalent)
-print(verdict.explanation)
-verdict
+# %% solution
+exercise.check("1.5/(2*0.25)")     # the readings swapped

@@ -20,16 +20,11 @@
 import math
 
 import sympy as sp
-from IPython.display import Math, display
+from IPython.display import display
 
 from symvib import SDOF, check, check_steps, models, omega_n, zeta
-from symvib.latex import relation_latex
+from symvib.interactive import Exercise, show
 
-
-def show(relation, eq=None):
-    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its equation number (docs/theory.md)."""
-    tag = rf"\qquad\text{{(Eq. {eq})}}" if eq else ""
-    display(Math(relation_latex(relation) + tag))
 
 # %% [markdown]
 # ## One answer, four ways to write it
@@ -85,7 +80,7 @@ verdict
 textbook = SDOF(1, 2 * zeta * omega_n, omega_n**2)
 verdict = check(
     "x(t) = exp(-zeta*omega_n*t)*(x_0*cos(omega_n*t) + zeta*x_0/sqrt(1 - zeta^2)*sin(omega_n*t))",
-    textbook, quantity="free_response", x0="x_0", v0=0, case="underdamped")
+    textbook, quantity="free_response", x0="x_0", v0=0, case="underdamped", timeout=30)
 print(verdict.diagnosis)
 print(verdict.explanation)
 print(verdict.counterexample)
@@ -145,10 +140,12 @@ check_steps(["(c/(2*m))^2 - k/m = 0",
 # 2. c_c = √(km)
 # 3. ζ = c/√(km)
 #
-# Which step is wrong, and what is ζ for m = 2 kg, k = 50 N/m, c = 4 N·s/m?
+# Find the wrong step with `check_steps`, then write the right ζ in terms of c, k and m,
+# and its value for m = 2 kg, k = 50 N/m, c = 4 N·s/m.
 #
-# *Answer.* Step 2: the square root of (c_c/2m)² = k/m is c_c = 2m√(k/m) = 2√(km)
-# (Eq. 22), so ζ = c/(2√(km)) (Eq. 23) — here 4/20 = 0.2, not 0.4.
+# Type your answer between the quotes of `answer = ""` (plain text such as `sqrt(k/m)`,
+# or LaTeX) and run the cell: `symvib.check` grades it and explains its verdict. In
+# JupyterLab or Voilà the box below the question does the same.
 
 # %%
 result = check_steps(["(c_c/(2*m))^2 = k/m",
@@ -158,20 +155,32 @@ print("first wrong step:", result.index + 1)
 print(result.explanation)
 
 # %%
-reference = model.damping_ratio
-show(sp.Eq(zeta, reference), eq=23)
-verdict = check("c/(2*sqrt(k*m))", reference)          # correct
-print(verdict.equivalent)
-verdict
+exercise = Exercise("ζ = c/c_c in terms of c, k and m?", model.damping_ratio,
+                    hint="c_c = 2m ωn (Eq. 22).")
+exercise
 
 # %%
-verdict = check("c/sqrt(k*m)", reference)              # the student's step 3
-print(verdict.equivalent)
-print(verdict.explanation)
-verdict
+### BEGIN SOLUTION
+answer = "c/(2*sqrt(k*m))"
+### END SOLUTION
+exercise.check(answer)
 
 # %%
-numeric = SDOF(2, 4, 50)
-show(sp.Eq(sp.Symbol("c_c"), numeric.critical_damping), eq=22)
-verdict = check("4/20", numeric.damping_ratio)
-print(verdict.headline())
+numeric = Exercise("ζ for m = 2 kg, k = 50 N/m, c = 4 N·s/m?", SDOF(2, 4, 50).damping_ratio)
+numeric
+
+# %%
+### BEGIN SOLUTION
+answer = "4/20"
+### END SOLUTION
+numeric.check(answer)
+
+# %% [markdown] solution
+# *Answer.* Step 2: the square root of (c_c/2m)² = k/m is c_c = 2m√(k/m) = 2√(km)
+# (Eq. 22), so ζ = c/(2√(km)) (Eq. 23) — here 4/20 = 0.2, not 0.4. The student's step 3,
+# checked:
+
+# %% solution
+show(sp.Eq(zeta, model.damping_ratio), eq=23)
+show(sp.Eq(sp.Symbol("c_c"), SDOF(2, 4, 50).critical_damping), eq=22)
+exercise.check("c/sqrt(k*m)")

@@ -26,20 +26,14 @@ import matplotlib.pyplot as plt
 import mpmath
 import numpy as np
 import sympy as sp
-from IPython.display import Math, display
 from scipy.integrate import solve_ivp
 
 import symvib
 from symvib import SDOF, check, omega_n, r, t, zeta
-from symvib.latex import relation_latex
+from symvib.interactive import Exercise, show
 
 mpl.rcParams["figure.dpi"] = 80
 
-
-def show(relation, eq=None):
-    """Display a relation as the textbook writes it (ẋ, ẍ), tagged with its equation number (docs/theory.md)."""
-    tag = rf"\qquad\text{{(Eq. {eq})}}" if eq else ""
-    display(Math(relation_latex(relation) + tag))
 
 # %% [markdown]
 # ## An evaluator of the free response for every ζ
@@ -205,30 +199,31 @@ print(f"40-value sweep: solve_ivp takes {integrated_time / closed_time:,.0f} tim
 # %% [markdown]
 # ## Exercise
 #
-# Write a Python function for the critically damped response from x(0) = x₀ at rest,
-# x(t) = x₀(1 + ωn t)e^{−ωn t} (Eq. 28), as you would for a numeric code. `symvib.check`
-# reads a function too: it calls it with the reference's symbols and compares what it
-# returns.
+# Write a Python function `answer(t, x_0, omega_n)` for the critically damped response
+# from x(0) = x₀ at rest (Eq. 28), as you would for a numeric code; `symvib.check` reads
+# a function too: it calls it with the reference's symbols and compares what it returns.
+# (A text answer is accepted as well.)
 
 # %%
-reference = model.free_response(sp.Symbol("x_0", real=True), 0, case="critically damped").rhs
-show(sp.Eq(sp.Symbol("x"), reference), eq=28)
+exercise = Exercise("A Python function for x(t) of the critically damped system from x₀ at rest?",
+                    model.free_response(sp.Symbol("x_0", real=True), 0,
+                                        case="critically damped").rhs,
+                    hint="x = x₀(1 + ωn t)e^{−ωn t} (Eq. 28).")
+exercise
 
 # %%
-def critical_response(t, x_0, omega_n):
+### BEGIN SOLUTION
+def answer(t, x_0, omega_n):
     return x_0 * (1 + omega_n * t) * np.exp(-omega_n * t)
+### END SOLUTION
+exercise.check(answer)
 
+# %% [markdown] solution
+# *Answer.* The function above. A sign slip, and what the check says of it:
 
-verdict = check(critical_response, reference)      # correct
-print(verdict.equivalent)
-verdict
-
-# %%
+# %% solution
 def critical_response_wrong(t, x_0, omega_n):
     return x_0 * (1 - omega_n * t) * np.exp(-omega_n * t)
 
 
-verdict = check(critical_response_wrong, reference)   # a sign slip
-print(verdict.equivalent)
-print(verdict.explanation)
-verdict
+exercise.check(critical_response_wrong)
