@@ -132,6 +132,8 @@ def notebook(path: Path, version: str = "student"):
             continue
         cell_id = f"{stem[:2]}-{number:02d}"
         if kind.startswith("markdown"):
+            if teacher:                               # one folder deeper: solutions/
+                text = text.replace("](../", "](../../")
             cell = nbformat.v4.new_markdown_cell(text, id=cell_id)
         elif BEGIN in text:
             answers += 1

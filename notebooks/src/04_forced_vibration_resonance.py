@@ -136,7 +136,7 @@ forcing = sp.sin(sp.Rational(9, 10) * t)
 undamped = SDOF(1, 0, 1, forcing).response(0, 0)
 damped = SDOF(1, sp.Rational(1, 25), 1, forcing)
 show(undamped)
-times = np.linspace(0, 250, 2500)
+times = np.linspace(0, 200, 2000)
 ratio = 0.9
 beat_envelope = np.sqrt(1 + ratio**2 - 2 * ratio * np.cos((1 - ratio) * times)) / (1 - ratio**2)
 fig, (top, bottom) = plt.subplots(2, 1, figsize=(6.4, 4.6), sharex=True, layout="constrained")
