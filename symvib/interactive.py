@@ -45,7 +45,8 @@ import numpy as np
 import sympy as sp
 
 from .checking import Verdict, check
-from .curves import displacement_transmissibility, magnification_factor, phase_angle, unbalance_ratio
+from .curves import (displacement_transmissibility, magnification_factor, phase_angle,
+                     unbalance_ratio)
 from .errors import SymvibError, SymvibTypeError
 from .latex import relation_latex, relation_text
 from .numeric import evaluator
@@ -448,8 +449,8 @@ def free_response(*, zeta: float = 0.1, x0: float = 1.0, v0: float = 0.0,
 def _fit_limits(ax, peak: float) -> bool:
     """Keep ±1.25 peak in view; change the limits (True) only when far off."""
     peak = max(peak, 1e-3)
-    low, high = ax.get_ylim()
-    if high == 1.0 and low == 0.0 or not (1.05 * peak <= high <= 4 * peak):
+    high = ax.get_ylim()[1]
+    if not 1.05 * peak <= high <= 4 * peak:
         ax.set_ylim(-1.25 * peak, 1.25 * peak)
         return True
     return False
@@ -513,7 +514,8 @@ def unbalance(*, zeta: float = 0.2, r: float = 1.0, r_max: float = 3.0,
     >>> unbalance().values
     {'zeta': 0.2, 'r': 1.0}
     """
-    return _ratio_figure([(r"$M X / (m e)$", "M X/(m e)", _curve_evaluator("unbalance"), 6.0, 1.0)],
+    curve = (r"$M X / (m e)$", "M X/(m e)", _curve_evaluator("unbalance"), 6.0, 1.0)
+    return _ratio_figure([curve],
                          "Rotating unbalance", zeta, r, r_max, num)
 
 

@@ -65,7 +65,8 @@ def test_an_empty_answer_is_no_answer_yet_not_an_error():
 
 
 def test_a_correct_answer_is_graded_by_check_with_its_explanation():
-    feedback = Exercise("Write x(t).", REFERENCE).check("x(t) = x_0*(1 + omega_n*t)*exp(-omega_n*t)")
+    answer = "x(t) = x_0*(1 + omega_n*t)*exp(-omega_n*t)"
+    feedback = Exercise("Write x(t).", REFERENCE).check(answer)
     assert feedback.correct and feedback.verdict.equivalent
     assert feedback.headline == f"Correct: {feedback.verdict.headline()}"
     assert feedback.verdict.explanation in str(feedback)
@@ -148,7 +149,7 @@ def test_free_response_figure_is_eq_26_underdamped(z, a, b):
 
 
 def test_free_response_figure_follows_the_sliders_into_the_overdamped_case():
-    """Eq. 27: x = A e^{s1 τ} + B e^{s2 τ}, s1,2 = −ζ ± √(ζ² − 1), A + B = x0, s1A + s2B = v0."""
+    """Eq. 27: x = A e^{s1 τ} + B e^{s2 τ}, s1,2 = −ζ ± √(ζ² − 1), A + B = x0, s1 A + s2 B = v0."""
     figure = interactive.free_response()
     figure.update(zeta=2.0, x0=1.0, v0=0.5)
     tau = figure.figure.axes[0].lines[0].get_xdata()

@@ -128,13 +128,13 @@ print(f"zeta = 0.1: peak at r = {float(tenth.ratio):.4f}, height {float(tenth.va
 # steady state at ω drift in and out of phase: the two add, then cancel, once every
 # **beat period** 2π/(ωn − ω) = 2π/0.1 ≈ 63 in ωn t. Without damping (top) the beats go
 # on for ever, inside the envelope √(1 + r² − 2r cos((1 − r)ωn t))/(1 − r²); with light
-# damping (ζ = 0.02, bottom) the free part decays like e^{−ζωn t} and the beats fade into
+# damping (ζ = 0.01, bottom) the free part decays like e^{−ζωn t} and the beats fade into
 # the steady state.
 
 # %%
 forcing = sp.sin(sp.Rational(9, 10) * t)
 undamped = SDOF(1, 0, 1, forcing).response(0, 0)
-damped = SDOF(1, sp.Rational(1, 25), 1, forcing)
+damped = SDOF(1, sp.Rational(1, 50), 1, forcing)
 show(undamped)
 times = np.linspace(0, 200, 2000)
 ratio = 0.9
@@ -148,7 +148,7 @@ bottom.plot(times, symvib.evaluator(damped.response(0, 0), [t])(times), lw=0.8,
             label="total response")
 bottom.plot(times, symvib.evaluator(damped.steady_state().expression, [t])(times), "--",
             color="0.3", lw=1.2, label="steady state")
-bottom.set_title(r"$\zeta = 0.02$: the beats fade into the steady state")
+bottom.set_title(r"$\zeta = 0.01$: the beats fade into the steady state")
 bottom.set_xlabel(r"$\omega_n t$")
 for ax in (top, bottom):
     ax.set_ylabel(r"$x\, k/F_0$")

@@ -42,7 +42,8 @@ mpl.rcParams["figure.dpi"] = 80
 # case, so its free response from x(0) = 1 at rest is a `Piecewise` over the cases
 # (Eqs. 10, 26–28). Its underdamped and overdamped branches are written with two
 # functions, `damped_cos` and `damped_sinc`, that are Eq. 25 below ζ = 1 and Eq. 27 above
-# it and are finite at ζ = 1; `.rewrite(sp.cos)` shows the textbook form.
+# it and are finite at ζ = 1. Displayed, each branch reads as the textbook writes it: sin
+# and cos of ωd t below ζ = 1, sinh and cosh above (`.rewrite(sp.cos)` gives the same).
 
 # %%
 model = SDOF(1, 2 * zeta * omega_n, omega_n**2)
