@@ -34,7 +34,6 @@ LESSONS = [
     "09_energy_method",
     "10_two_degrees_of_freedom",
 ]
-VERSIONS = build.VERSIONS
 #: Seconds one lesson may take to run, kernel start included.
 NOTEBOOK_SECONDS = 60
 #: Largest stored notebook, bytes.
@@ -49,6 +48,7 @@ def _load_build():
 
 
 build = _load_build()
+VERSIONS = build.VERSIONS
 
 
 def _source(name: str) -> Path:

@@ -47,6 +47,7 @@ mpl.rcParams["figure.dpi"] = 80
 
 # %%
 model = SDOF(1, 2 * zeta * omega_n, omega_n**2)
+show(model.standard_form(symbolic=True), eq=16)
 response = model.free_response(1, 0)
 show(response)
 x = symvib.evaluator(response, [t, zeta, omega_n])
