@@ -7,10 +7,11 @@ Run from the repository root:
 
 A move is what the slider's callback runs: evaluate the curves on 2000 points
 with symvib's evaluators, redraw them over the stored axes (blitting), and
-encode the PNG that the Image widget sends. It is timed whole, and in its
+encode the JPEG that the Image widget sends. It is timed whole, and in its
 parts, with the median and the slowest of the moves reported (these machines
-are shared and noisy: the median is the number to read). A full matplotlib
-redraw of the same figure is timed beside it, for comparison.
+are shared and noisy: the median is the number to read; the CPU time of the
+move is what it costs a core of its own). A whole matplotlib redraw of the same
+figure is timed beside it, for comparison.
 """
 
 from __future__ import annotations
@@ -43,27 +44,28 @@ def _ms(seconds: list[float]) -> str:
     return f"{1e3 * statistics.median(seconds):7.1f} {1e3 * max(seconds):7.1f}"
 
 
-def bench(moves: int) -> list[tuple[str, str, list[float], list[float], list[float]]]:
+def bench(moves: int) -> list[tuple]:
     rows = []
     for label, make, control, (low, high) in FIGURES:
         figure = make()
         values = np.linspace(low, high, moves)
-        whole, draw, full = [], [], []
+        whole, cpu, draw, full = [], [], [], []
         figure.redraw(**{control: float(values[0])})          # warm: evaluators built
         for value in values:                                   # the slider's callback
-            start = time.perf_counter()
+            start, start_cpu = time.perf_counter(), time.process_time()
             figure.redraw(**{control: float(value)})
             whole.append(time.perf_counter() - start)
-        for value in values:                                   # without the PNG
+            cpu.append(time.process_time() - start_cpu)
+        for value in values:                                   # without the JPEG
             start = time.perf_counter()
             figure.update(**{control: float(value)})
             draw.append(time.perf_counter() - start)
-        for value in values:                                   # a plain matplotlib redraw
+        for value in values:                                   # a whole matplotlib redraw
             figure._background = None
             start = time.perf_counter()
             figure.redraw(**{control: float(value)})
             full.append(time.perf_counter() - start)
-        rows.append((label, control, whole, draw, full))
+        rows.append((label, control, whole, cpu, draw, full))
     return rows
 
 
@@ -73,14 +75,19 @@ def main() -> int:
     moves = 10 if parser.parse_args().quick else 40
     print(f"{interactive.POINTS} points per curve, {moves} moves per slider; "
           "milliseconds, median and slowest\n")
-    print("| figure | slider | move (ms) med max | curves only, no PNG | full redraw + PNG |")
-    print("| --- | --- | --- | --- | --- |")
-    worst = 0.0
-    for label, control, whole, draw, full in bench(moves):
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores\n")
+    print("| figure | slider | move, wall | move, CPU | curves only, no JPEG | "
+          "whole redraw + JPEG |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    worst = worst_cpu = 0.0
+    for label, control, whole, cpu, draw, full in bench(moves):
         worst = max(worst, statistics.median(whole))
-        print(f"| {label} | {control} | {_ms(whole)} | {_ms(draw)} | {_ms(full)} |")
-    verdict = "within" if worst < BUDGET else "OVER"
-    print(f"\nslowest median move {1e3 * worst:.1f} ms: {verdict} the {1e3 * BUDGET:.0f} ms budget")
+        worst_cpu = max(worst_cpu, statistics.median(cpu))
+        print(f"| {label} | {control} | {_ms(whole)} | {_ms(cpu)} | {_ms(draw)} | {_ms(full)} |")
+    for what, seconds in (("wall clock", worst), ("CPU time", worst_cpu)):
+        verdict = "within" if seconds < BUDGET else "OVER"
+        print(f"slowest median move, {what}: {1e3 * seconds:.1f} ms, {verdict} the "
+              f"{1e3 * BUDGET:.0f} ms budget")
     return 0
 
 

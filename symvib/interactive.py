@@ -12,7 +12,7 @@ and in a notebook stored with its outputs:
 * :func:`free_response`, :func:`magnification`, :func:`unbalance` and
   :func:`transmissibility` are figures with sliders for ζ, r, x0 and v0,
   computed by symvib's evaluators. A slider move redraws only the curves
-  (blitting over the fixed axes) and sends one PNG: a few tens of
+  (blitting over the fixed axes) and sends one JPEG: a few tens of
   milliseconds for 2000 points (benchmarks/bench_interactive.py). Where no
   kernel runs they are the same figure as a static image.
 
@@ -140,6 +140,9 @@ class Feedback:
         if self.verdict is None:
             return self.headline
         return f"{self.headline}\n{self.verdict.explanation}"
+
+    def _repr_pretty_(self, printer, cycle: bool) -> None:     # IPython's text/plain
+        printer.text(str(self))
 
     def _repr_html_(self) -> str:
         graded = self.verdict is not None
@@ -343,21 +346,29 @@ class InteractiveFigure:
         for artist in self._artists:
             self.figure.draw_artist(artist)
 
-    def png(self, *, compress_level: int = 6) -> bytes:
-        """The figure as it stands, as PNG bytes (a slider move sends them least compressed)."""
+    def png(self) -> bytes:
+        """The figure as it stands, as PNG bytes (what is stored and shown without a kernel)."""
+        return self._encode("png")
+
+    def redraw(self, **values) -> bytes:
+        """What a slider move runs: update the curves and encode the picture as JPEG.
+
+        JPEG (quality 92) because PIL encodes it some twenty times faster than
+        PNG at this size, which keeps a move within its budget; the picture
+        stored in the notebook stays PNG.
+        """
+        self.update(**values)
+        return self._encode("jpeg")
+
+    def _encode(self, kind: str) -> bytes:
         from PIL import Image
 
         canvas = self.figure.canvas
         width, height = canvas.get_width_height(physical=True)
         image = Image.frombuffer("RGBA", (width, height), canvas.buffer_rgba()).convert("RGB")
         out = io.BytesIO()
-        image.save(out, format="png", compress_level=compress_level)
+        image.save(out, format=kind, **({"quality": 92} if kind == "jpeg" else {}))
         return out.getvalue()
-
-    def redraw(self, **values) -> bytes:
-        """What a slider move runs: update the curves and encode the picture."""
-        self.update(**values)
-        return self.png(compress_level=1)
 
     def widget(self):
         """The sliders over the picture (ipywidgets); each move redraws."""
@@ -371,9 +382,8 @@ class InteractiveFigure:
                                          max=control.high, step=control.step,
                                          description=control.label, continuous_update=True,
                                          readout_format=".2f")
-            slider.observe(lambda change, name=control.name:
-                           setattr(image, "value", self.redraw(**{name: change["new"]})),
-                           names="value")
+            slider.observe(lambda change, name=control.name: _show_frame(
+                image, self.redraw(**{name: change["new"]})), names="value")
             sliders.append(slider)
         return widgets.VBox([widgets.HBox(sliders, layout=widgets.Layout(flex_flow="row wrap")),
                              image], _dom_classes=["symvib-figure"])
@@ -389,6 +399,13 @@ class InteractiveFigure:
             bundle.update(self.widget()._repr_mimebundle_())
             bundle["text/plain"] = f"<InteractiveFigure: {shown}>"
         return bundle
+
+
+def _show_frame(image, frame: bytes) -> None:
+    """Put a slider move's JPEG into the Image widget (its first picture was a PNG)."""
+    with image.hold_sync():
+        image.format = "jpeg"
+        image.value = frame
 
 
 def _figure(rows: int = 1, *, height: float = 3.4):
@@ -476,11 +493,13 @@ def _ratio_figure(curves, title: str, zeta: float, r: float, r_max: float,
 
     def draw(values: dict) -> bool:
         z, at = values["zeta"], values["r"]
+        where = f"ζ = {z:.2f}, r = {at:.2f}: "            # once: text is slow to draw
         for line, point, readout, short, function, scale in parts:
             line.set_ydata(scale * function(grid, z))
             value = scale * float(function(at, z))
             point.set_data([at], [value])
-            readout.set_text(f"ζ = {z:.2f}, r = {at:.2f}: {short} = {value:.3g}")
+            readout.set_text(f"{where}{short} = {value:.3g}")
+            where = ""
         return False
 
     controls = [Control("zeta", "ζ", 0.01, 2.0, 0.01, zeta),

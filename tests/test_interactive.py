@@ -130,6 +130,14 @@ def test_feedback_of_no_verdict_is_not_correct():
     assert not Feedback(answer="").correct
 
 
+def test_ipython_shows_feedback_as_its_text():
+    from IPython.lib.pretty import pretty
+
+    feedback = Exercise("π?", sp.pi).check("pi")
+    assert pretty(feedback) == str(feedback) == "Correct: equivalent (exact)\n" + \
+        feedback.verdict.explanation
+
+
 # --- figures ------------------------------------------------------------------------
 
 
@@ -190,9 +198,9 @@ def test_the_marker_sits_on_the_curve_at_the_slider_r():
 def test_a_blitted_redraw_is_the_figure_drawn_whole_at_the_same_values(make, values):
     moved = make()
     moved.update(zeta=0.5)
-    picture = moved.redraw(**values)
+    moved.update(**values)
     fresh = make(**{**moved.values})
-    assert np.abs(_pixels(picture) - _pixels(fresh.png())).max() == 0
+    assert np.abs(_pixels(moved.png()) - _pixels(fresh.png())).max() == 0
 
 
 def test_a_slider_move_redraws_the_picture():
@@ -202,9 +210,12 @@ def test_a_slider_move_redraws_the_picture():
     names = [s.description for s in sliders.children]
     assert names == ["ζ", "x0", "v0"]
     before = image.value
+    assert image.format == "png" and before == figure.png()
     sliders.children[0].value = 1.2
-    assert figure.values["zeta"] == 1.2 and image.value != before
-    assert (_pixels(image.value) == _pixels(figure.png())).all()
+    assert figure.values["zeta"] == 1.2 and image.format == "jpeg"
+    assert image.value[:3] == b"\xff\xd8\xff"                # a JPEG
+    error = np.abs(_pixels(image.value) - _pixels(figure.png()))
+    assert error.mean() < 1.0 and np.abs(_pixels(before) - _pixels(figure.png())).mean() > 1
 
 
 @pytest.mark.parametrize("values, match", [
