@@ -238,7 +238,9 @@ class Exercise:
     def _repr_mimebundle_(self, include=None, exclude=None):
         bundle = {"text/markdown": self.question, "text/plain": self.question}
         if _kernel_with_widgets():
-            bundle.update(self.widget()._repr_mimebundle_())
+            view = self.widget()._repr_mimebundle_()
+            view.pop("text/plain", None)                 # the question, not "VBox(...)"
+            bundle.update(view)
         return bundle
 
 
@@ -396,8 +398,9 @@ class InteractiveFigure:
         bundle = {"image/png": base64.b64encode(self.png()).decode("ascii"),
                   "text/plain": f"<InteractiveFigure: {shown}>"}
         if _kernel_with_widgets():
-            bundle.update(self.widget()._repr_mimebundle_())
-            bundle["text/plain"] = f"<InteractiveFigure: {shown}>"
+            view = self.widget()._repr_mimebundle_()
+            view.pop("text/plain", None)
+            bundle.update(view)
         return bundle
 
 

@@ -231,3 +231,16 @@ def test_update_refuses_unknown_controls_and_values_out_of_range(values, match):
 def test_a_control_starts_inside_its_range():
     with pytest.raises(SymvibTypeError, match=r"control 'zeta': value 5 is outside \[0, 3\]"):
         Control("zeta", "ζ", 0, 3, 0.1, 5)
+
+
+def test_in_a_kernel_with_widgets_the_bundle_holds_the_widget_and_the_picture(monkeypatch):
+    """The widget view for live front ends; the PNG and the question's text for static ones."""
+    pytest.importorskip("ipywidgets")
+    monkeypatch.setattr(interactive, "_kernel_with_widgets", lambda: True)
+    view = "application/vnd.jupyter.widget-view+json"
+    bundle = Exercise("Write **x(t)**.", REFERENCE)._repr_mimebundle_()
+    assert set(bundle) == {view, "text/markdown", "text/plain"}
+    assert bundle["text/plain"] == "Write **x(t)**."
+    bundle = interactive.transmissibility()._repr_mimebundle_()
+    assert set(bundle) == {view, "image/png", "text/plain"}
+    assert bundle["text/plain"] == "<InteractiveFigure: zeta = 0.2, r = 1>"
