@@ -162,6 +162,11 @@ class Feedback:
         return f'<div class="symvib-feedback">{text}</div>'
 
 
+#: Seconds a student's answer may take to check (symvib.check's own default is 5): a
+#: classroom server shared by many kernels must not time out a right answer.
+CHECK_SECONDS = 30
+
+
 @dataclass(frozen=True)
 class Exercise:
     """A question with a reference answer that :func:`symvib.check` grades.
@@ -175,7 +180,8 @@ class Exercise:
     hint : str, optional
         Shown, with the verdict, to an answer that is not yet right.
     options : mapping, optional
-        Keyword options for :func:`symvib.check` (``assumptions``, ``tolerance``, ...).
+        Keyword options for :func:`symvib.check` (``assumptions``, ``tolerance``, ...);
+        ``timeout`` is :data:`CHECK_SECONDS` unless given.
 
     Examples
     --------
@@ -210,7 +216,8 @@ class Exercise:
         if answer is None or (isinstance(answer, str) and not answer.strip()) or answer is ...:
             return Feedback(answer="")
         try:
-            verdict = check(answer, self.reference, **dict(self.options))
+            verdict = check(answer, self.reference,
+                            **{"timeout": CHECK_SECONDS, **dict(self.options)})
         except SymvibError as error:
             return Feedback(answer=answer, error=str(error))
         if not verdict.equivalent and self.hint:

@@ -94,6 +94,15 @@ def test_check_options_reach_symvib_check():
     assert not Exercise("π?", sp.pi, options={"tolerance": 1e-6}).check("3.14").correct
 
 
+def test_a_check_gets_the_classroom_time_limit_unless_told_otherwise(monkeypatch):
+    seen = []
+    monkeypatch.setattr(interactive, "check", lambda *a, **kw: seen.append(kw) or
+                        interactive.Verdict(True, "exact", "fine"))
+    Exercise("π?", sp.pi).check("pi")
+    Exercise("π?", sp.pi, options={"timeout": 2, "tolerance": 1e-3}).check("pi")
+    assert seen == [{"timeout": interactive.CHECK_SECONDS}, {"timeout": 2, "tolerance": 1e-3}]
+
+
 @pytest.mark.parametrize("question, reference, match", [
     (3, sp.pi, "question must be a str, got int"),
     ("π?", 3.14, "reference must be a sympy expression or relation, got float"),
