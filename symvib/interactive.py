@@ -225,7 +225,7 @@ class Exercise:
         return Feedback(answer=answer, verdict=verdict)
 
     def widget(self):
-        """The answer box, a "Check" button and the verdict below them (ipywidgets)."""
+        """Return the answer box, a "Check" button and the verdict below them (ipywidgets)."""
         import ipywidgets as widgets
 
         box = widgets.Text(placeholder="your answer, e.g. x(t) = x_0*cos(omega_n*t)",
@@ -356,7 +356,7 @@ class InteractiveFigure:
             self.figure.draw_artist(artist)
 
     def png(self) -> bytes:
-        """The figure as it stands, as PNG bytes (what is stored and shown without a kernel)."""
+        """Return the figure as it stands as PNG bytes (stored, and shown without a kernel)."""
         return self._encode("png")
 
     def redraw(self, **values) -> bytes:
@@ -380,7 +380,7 @@ class InteractiveFigure:
         return out.getvalue()
 
     def widget(self):
-        """The sliders over the picture (ipywidgets); each move redraws."""
+        """Return the sliders over the picture (ipywidgets); each move redraws."""
         import ipywidgets as widgets
 
         width = self.figure.canvas.get_width_height()[0]
@@ -438,7 +438,7 @@ def _case(z: float) -> str:
 
 def free_response(*, zeta: float = 0.1, x0: float = 1.0, v0: float = 0.0,
                   duration: float = 30.0, num: int = POINTS) -> InteractiveFigure:
-    """The free response x(ωn t) with sliders for ζ, x0 and v0 (Eqs. 10, 26-28).
+    """Return the free response x(ωn t) with sliders for ζ, x0 and v0 (Eqs. 10, 26-28).
 
     Computed by the evaluator of the all-case free response of
     ẍ + 2ζωn ẋ + ωn² x = 0 (ωn = 1: time is ωn t, v0 is in units of x ωn).
@@ -519,7 +519,7 @@ def _ratio_figure(curves, title: str, zeta: float, r: float, r_max: float,
 
 def magnification(*, zeta: float = 0.2, r: float = 1.0, r_max: float = 3.0,
                   num: int = POINTS) -> InteractiveFigure:
-    """The magnification factor X k/F0 and the phase φ against r, sliders ζ and r (Eqs. 35, 36).
+    """Return the magnification X k/F0 and the phase φ against r, sliders ζ, r (Eqs. 35, 36).
 
     Examples
     --------
@@ -536,7 +536,7 @@ def magnification(*, zeta: float = 0.2, r: float = 1.0, r_max: float = 3.0,
 
 def unbalance(*, zeta: float = 0.2, r: float = 1.0, r_max: float = 3.0,
               num: int = POINTS) -> InteractiveFigure:
-    """The rotating-unbalance curve M X/(m e) against r, sliders ζ and r (Eq. 40).
+    """Return the rotating-unbalance curve M X/(m e) against r, sliders ζ and r (Eq. 40).
 
     Examples
     --------
@@ -550,7 +550,7 @@ def unbalance(*, zeta: float = 0.2, r: float = 1.0, r_max: float = 3.0,
 
 def transmissibility(*, zeta: float = 0.2, r: float = 1.0, r_max: float = 3.0,
                      num: int = POINTS) -> InteractiveFigure:
-    """The displacement transmissibility X/Y against r, sliders ζ and r; isolation past r = √2.
+    """Return the transmissibility X/Y against r, sliders ζ and r; isolation past r = √2.
 
     Examples
     --------
