@@ -127,8 +127,8 @@ __all__ = [
 
 
 def __getattr__(name: str):
-    """Load ``symvib.plots``, ``symvib.identify``, ``symvib.interactive`` on first use."""
-    if name in ("plots", "identify", "interactive"):
+    """Load ``symvib.plots`` and ``symvib.identify`` on first use (matplotlib, scipy)."""
+    if name in ("plots", "identify"):
         import importlib
 
         return importlib.import_module(f".{name}", __name__)
