@@ -126,6 +126,7 @@ import sympy as sp
 from ._sympify import sympify_strict
 from .body import FreeBody
 from .decimals import DEFAULT_DIGITS, check_digits, with_decimals
+from .mdof_derivation import is_several
 from .derivation import Derivation, derive
 from .errors import ModelFileError, ParseError, SymvibError, SymvibTypeError, UnitError
 from .excitation import BaseExcitation
@@ -366,8 +367,8 @@ class ModelFile:
             derivation = derive(body.sdof().replace(loss_factor=beta), **conditions)
         else:
             derivation = derive(body, **conditions)
-        if not substitute or not self.values:
-            return derivation
+        if not substitute or not self.values or is_several(body):
+            return derivation       # several coordinates: the MDOF steps carry their decimals
         return with_decimals(derivation, self, digits=digits)
 
     def heading(self) -> str:
