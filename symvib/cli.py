@@ -33,8 +33,8 @@ if sys.version_info >= (3, 11):
 else:                                   # pragma: no cover
     import tomli as tomllib
 
-from .checking import QUANTITIES, check, check_steps, grade
-from .checking.candidate import read_text
+from .checking import QUANTITIES, check, check_steps, grade, read_steps
+from .checking.grading import written_parameters
 from .errors import SymvibError, SymvibTypeError
 from .latex import inline_text, parameter_latex, unit_text
 from .modelfile import ModelFile, example_path, load_model
@@ -392,7 +392,8 @@ def _run_check_command(candidate: str | None, reference: str | None, *, model_pa
     return output, 0 if verdict.equivalent else 1
 
 
-def _read_steps(path) -> list[str]:
+def _read_steps(path) -> dict:
+    """The steps file as :func:`read_steps` reads it, so that errors name the line."""
     try:
         with open(path, encoding="utf-8") as handle:
             text = handle.read(256 * 1024 + 1)
@@ -401,26 +402,12 @@ def _read_steps(path) -> list[str]:
                               f"{error.strerror or error}") from None
     if len(text) > 256 * 1024:
         raise SymvibTypeError(f"the steps file {str(path)!r} is larger than 256 KiB")
-    return [line.strip() for line in text.splitlines()
-            if line.strip() and not line.lstrip().startswith(("#", "%"))]
+    return read_steps(text)
 
 
 def _written(candidate: str, model: ModelFile) -> set[str]:
-    """The parameters with numeric values that the candidate writes as symbols.
-
-    A model file's numbers are substituted into the reference, except for these:
-    ``sqrt(k_t/J)`` is compared with the symbolic ωn of a file that gives J and
-    k_t values, ``5`` with the number, ``sqrt(k_t/2)`` with the reference in k_t.
-    """
-    valued = {symbol.name for symbol in model.substituted()}
-    if not valued:
-        return set()
-    try:
-        expr, _ = read_text(candidate, symbols=[p.symbol for p in model.parameters],
-                            coordinate=model.body.x)
-    except SymvibError:          # check() reads it again and says what is wrong with it
-        return set()
-    return {symbol.name for symbol in expr.free_symbols} & valued
+    """The parameters with numeric values that the candidate writes as symbols."""
+    return written_parameters(candidate, model)
 
 
 # --------------------------------------------------------------------------- grade

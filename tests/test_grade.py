@@ -275,3 +275,36 @@ def test_bad_files_give_one_line_and_status_2(tmp_path, capsys, key_text, csv_te
 def test_missing_files_give_status_2(tmp_path, capsys):
     assert main(["grade", str(tmp_path / "no.toml"), str(tmp_path / "no.csv")]) == 2
     assert capsys.readouterr().err.startswith("symvib: error: cannot read the key ")
+
+
+NUMERIC_TORSIONAL = """
+[model]
+title = "Disc on a shaft, numeric"
+coordinate = "theta"
+angular = true
+inertia = "J"
+
+[symbols]
+J = { assume = "positive", value = 0.5, unit = "kg*m^2" }
+k_t = { assume = "positive", value = 200, unit = "N*m/rad" }
+
+[[forces]]
+kind = "torsional_spring"
+stiffness = "k_t"
+"""
+
+
+def test_a_model_file_key_keeps_the_students_symbols(tmp_path, capsys):
+    """Eq. 7 for a disc: sqrt(k_t/J) in the file's symbols is right, and so is 20 rad/s."""
+    (tmp_path / "disc.toml").write_text(NUMERIC_TORSIONAL, encoding="utf-8")
+    key = tmp_path / "key.toml"
+    key.write_text("[questions.wn]\nmodel = 'disc.toml'\nquantity = 'natural_frequency'\n",
+                   encoding="utf-8")
+    answers = tmp_path / "answers.csv"
+    answers.write_text("student,wn\nann,sqrt(k_t/J)\nbob,sqrt(J/k_t)\ncy,20\ndee,sqrt(2*k_t)\n"
+                       "eve,21\n", encoding="utf-8")
+    assert main(["grade", str(key), str(answers), "--format", "json", "--workers", "1",
+                 "--timeout", "20"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert [(a["student"], a["status"]) for a in data["answers"]] == [
+        ("ann", "right"), ("bob", "wrong"), ("cy", "right"), ("dee", "right"), ("eve", "wrong")]

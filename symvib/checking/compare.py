@@ -34,9 +34,9 @@ import sympy as sp
 from .diagnose import diagnose, explain
 from .domain import (
     DIGITS, DISPLAY, UNDEFINED, Context, Job, Outcome, Sides, Tolerance,
-    align_definitions, as_sympy, definitions_text, differs, domain_text, draw_sample, evaluate,
-    exact_at, exact_bound, is_monomial, join, nested_context, numbers_text, physical, point_pairs,
-    point_text, show, to_mpf, working_digits,
+    align_definitions, as_sympy, conjugate_allowed, definitions_text, differs, domain_text,
+    draw_sample, evaluate, exact_at, exact_bound, is_monomial, join, nested_context,
+    numbers_text, physical, point_pairs, point_text, show, to_mpf, working_digits,
 )
 from .budget import OutOfTime, budget
 from .._verify import is_identically_zero
@@ -129,11 +129,16 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
             full = {**point, **ctx.decimal_values}
             va = evaluate(sides.a_frozen, full, digits)
             allowed = tolerance.allowed(point, va if va is not None else vb, vb, sample.scale)
-            if _differ_at(sides, point, full, tolerance, va, vb, allowed, sample.scale, digits):
+            if _differ_at(sides, point, full, tolerance, va, vb, allowed, sample.scale, digits) \
+                    and not (conjugate_allowed(sample, index) and va is not None
+                             and not differs(va, mpmath.conj(vb), allowed)):
                 differing.append(index)
             values.append((va, allowed))
         if not differing and tolerance.approximate:
-            worst = tolerance.fits(sample.points, sample.reference, sample.scale)
+            targets = [mpmath.conj(vb) if conjugate_allowed(sample, i) and va is not None
+                       and abs(va - mpmath.conj(vb)) < abs(va - vb) else vb
+                       for i, ((va, _), vb) in enumerate(zip(values, sample.reference))]
+            worst = tolerance.fits(sample.points, targets, sample.scale)
             differing = [] if worst is None else [worst]
     if decided is False:
         return _offset_outcome(offset, sample, values, differing, context, digits)

@@ -196,7 +196,7 @@ def _undefined(sides, probe, sample, values, differing, ctx):
                             "infinite value, or too large to evaluate) at "
                             f"{point_text(sample.points[index])}, where the reference is "
                             "finite.", True)
-        if sample.real and not is_real(va):
+        if is_real(sample.reference[index]) and not is_real(va):
             return Finding("not real", "Your answer is not real at "
                             f"{point_text(sample.points[index])}, where the reference is: "
                             "check the sign under a square root (1 - ζ² for a damped "

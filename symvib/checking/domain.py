@@ -37,7 +37,7 @@ __all__ = [
     "Job", "Outcome", "Context", "Sides", "Points", "Sampler", "Tolerance", "DIGITS", "EXACT",
     "UNDEFINED", "DIAGNOSIS_POINTS", "DISPLAY", "physical", "substitute", "textbook",
     "align_definitions", "draw_sample", "evaluate", "exact_at", "working_digits", "exact_bound",
-    "differs", "is_real", "to_mpf", "show", "brief", "number_text", "numbers_text",
+    "differs", "is_real", "conjugate_allowed", "to_mpf", "show", "brief", "number_text", "numbers_text",
     "point_text", "point_pairs", "as_sympy", "definitions_text",
     "domain_text", "defined_label", "is_monomial", "join", "nested_context",
 ]
@@ -559,7 +559,10 @@ def is_real(value) -> bool:
 
 @dataclass
 class Points:
-    """The sample: points where the reference is defined, its values there, their digits."""
+    """The sample: points where the reference is defined, its values there, their digits.
+
+    ``real`` says whether the reference is real at every point.
+    """
 
     points: list
     reference: list
@@ -569,35 +572,51 @@ class Points:
 
 
 def draw_sample(b: sp.Expr, ctx: Context, extra_symbols=(), *, digits: int = DIGITS) -> Points:
+    """Points where the reference is defined -- real or complex there -- in the order drawn.
+
+    Points where the reference is complex are kept and compared like the others
+    (both parts): ζ is drawn on both sides of 1, and a characteristic root is
+    complex below 1, so an answer that is right only where the reference is real
+    (``sqrt(abs(ζ² - 1))``) is told apart.
+    """
     symbols = (b.free_symbols | set(extra_symbols)) - set(ctx.decimal_values)
     sampler = Sampler(symbols, ctx)
-    real, complex_ = [], []
+    found = []
     constants = dict(ctx.decimal_values)
     if not symbols:
         value = evaluate(b, constants, digits)
-        found = [({}, value)] if value is not None else []
-        return _finish(found, [], digits)
+        return _finish([({}, value)] if value is not None else [], digits)
     for _ in range(_DRAWS):
-        if ctx.remaining() < 0.4 * ctx.job.timeout and (real or complex_):
+        if ctx.remaining() < 0.4 * ctx.job.timeout and found:
             break
         point = sampler.draw()
         value = evaluate(b, {**point, **constants}, digits)
         if value is None:
             continue
-        (real if is_real(value) else complex_).append((point, value))
-        if len(real) >= _POINTS:
+        found.append((point, value))
+        if len(found) >= _POINTS:
             break
-    return _finish(real, complex_, digits)
+    return _finish(found, digits)
 
 
-def _finish(real, complex_, digits) -> Points:
-    use_complex = len(real) < _POINTS // 2 and len(complex_) > len(real)
-    chosen = (real + complex_)[:_POINTS] if use_complex else real
-    values = [v for _, v in chosen]
+def _finish(found, digits) -> Points:
+    values = [v for _, v in found]
     with mpmath.workdps(digits + 10):
         sizes = sorted(abs(v) for v in values if v != 0)
         scale = sizes[len(sizes) // 2] if sizes else mpmath.mpf(1)
-    return Points([p for p, _ in chosen], values, scale, not use_complex, digits)
+    return Points([p for p, _ in found], values, scale, all(is_real(v) for v in values),
+                  digits)
+
+
+def conjugate_allowed(sample: Points, index: int) -> bool:
+    """Whether the conjugate of the reference's value at point ``index`` counts as equal.
+
+    Where a reference that is real elsewhere turns complex (ωd = ωn sqrt(1 - ζ²)
+    for ζ > 1), which square root of a negative number is meant is a convention:
+    ``1/sqrt(1 - ζ²)`` and ``sqrt(1/(1 - ζ²))`` are both right. A reference that
+    is complex everywhere (a phasor) keeps its sign of i.
+    """
+    return not is_real(sample.reference[index]) and any(is_real(v) for v in sample.reference)
 
 
 class Tolerance:

@@ -338,12 +338,46 @@ def _submissions(submissions, questions) -> list:
 
 # --------------------------------------------------------------------------- grading
 
+def written_parameters(answer: str, model) -> set[str]:
+    """The parameters a model file gives values for that ``answer`` writes as symbols.
+
+    A model file's numbers are substituted into the reference, except for these:
+    ``sqrt(k_t/J)`` is compared with the symbolic ωn of a file that gives J and
+    k_t values, ``5`` with the number, ``sqrt(k_t/2)`` with the reference in k_t.
+    """
+    valued = {symbol.name for symbol in model.substituted()}
+    if not valued:
+        return set()
+    try:
+        expr, _ = read_text(answer, symbols=[p.symbol for p in model.parameters],
+                            coordinate=model.body.x)
+    except SymvibError:          # check() reads it again and says what is wrong with it
+        return set()
+    return {symbol.name for symbol in expr.free_symbols} & valued
+
+
+def _is_model_file(reference) -> bool:
+    return all(callable(getattr(reference, name, None))
+               for name in ("free_body", "substituted", "initial_conditions"))
+
+
+def _for_answer(answer: str, reference, options: dict) -> tuple:
+    """A model file's reference in the symbols ``answer`` writes (as ``check --model`` does)."""
+    if not _is_model_file(reference):
+        return reference, options
+    keep = written_parameters(answer, reference)
+    x0, v0 = reference.initial_conditions(keep=keep)
+    options = {"x0": x0, "v0": v0, **{k: v for k, v in options.items() if v is not None}}
+    return reference.free_body(keep=keep), options
+
+
 def _grade_one(student: str, question: str, answer: str, reference, options: dict,
                timeout: float, pool=None) -> GradedAnswer:
     """Check one answer; any error becomes the answer's error message, never the caller's."""
     if not answer.strip():
         return GradedAnswer(student, question, answer)
     try:
+        reference, options = _for_answer(answer, reference, options)
         verdict = check(answer, reference, timeout=timeout, pool=pool, **options)
     except CheckTimeout as error:
         return GradedAnswer(student, question, answer, error=str(error), timed_out=True)
