@@ -297,12 +297,16 @@ def _add_check(commands) -> None:
     c.add_argument("--case", help="damping case of a response quantity")
     c.add_argument("--timeout", type=float, default=None, metavar="SECONDS",
                    help="time limit per check")
+    c.add_argument("--sig-figs", type=int, default=None, metavar="N",
+                   help="require one number with N significant figures (STACK's NumSigFigs)")
     c.add_argument("--format", choices=("text", "json"), default="text")
     c.set_defaults(run=_check)
 
 
 def _check(args) -> int:
     options = {} if args.timeout is None else {"timeout": args.timeout}
+    if args.sig_figs is not None:
+        options["significant_figures"] = args.sig_figs
     text, status = _run_check_command(
         args.candidate, args.reference, model_path=args.model, quantity=args.quantity,
         steps_path=args.steps, fmt=args.format, x0=args.x0, v0=args.v0, case=args.case,
@@ -314,7 +318,8 @@ def _check(args) -> int:
 def _run_check_command(candidate: str | None, reference: str | None, *, model_path=None,
                       quantity: str | None = None, steps_path=None, fmt: str = "text",
                       x0: str | None = None, v0: str | None = None, case: str | None = None,
-                      timeout: float | None = None) -> tuple[str, int]:
+                      timeout: float | None = None,
+                      significant_figures: int | None = None) -> tuple[str, int]:
     """Run ``symvib check`` and return ``(output, exit status)``.
 
     Parameters
@@ -339,6 +344,8 @@ def _run_check_command(candidate: str | None, reference: str | None, *, model_pa
         Initial conditions and damping case of a model's response.
     timeout : float
         Seconds per check.
+    significant_figures : int, optional
+        Require one number with this many significant figures (``--sig-figs``).
 
     Returns
     -------
@@ -381,13 +388,15 @@ def _run_check_command(candidate: str | None, reference: str | None, *, model_pa
         x0 = x0 if x0 is not None else initial[0]
         v0 = v0 if v0 is not None else initial[1]
         verdict = check(candidate, model.free_body(keep=keep), quantity=quantity, x0=x0,
-                        v0=v0, case=case, timeout=timeout)
+                        v0=v0, case=case, timeout=timeout,
+                        significant_figures=significant_figures)
     else:
         if reference is None:
             raise SymvibTypeError("give a reference, or --model with --quantity")
         if quantity is not None or x0 is not None or v0 is not None:
             raise SymvibTypeError("--quantity, --x0 and --v0 go with --model")
-        verdict = check(candidate, reference, case=case, timeout=timeout)
+        verdict = check(candidate, reference, case=case, timeout=timeout,
+                        significant_figures=significant_figures)
     output = verdict.to_text() if fmt == "text" else json.dumps(verdict.to_dict(), indent=2)
     return output, 0 if verdict.equivalent else 1
 
@@ -434,7 +443,8 @@ def _add_grade(commands) -> None:
     g.set_defaults(run=_grade)
 
 
-_KEY_OPTIONS = ("reference", "model", "quantity", "x0", "v0", "case", "tolerance")
+_KEY_OPTIONS = ("reference", "model", "quantity", "x0", "v0", "case", "tolerance",
+                "significant_figures")
 
 
 def _read_key(path: str) -> dict:

@@ -80,13 +80,13 @@ import math
 import os
 import re
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from fractions import Fraction
 from numbers import Real
 
 import sympy as sp
 
-from . import sandbox
+from . import sandbox, sigfigs
 from .candidate import (
     as_basic, match_names, names_of, place_decimals, read_candidate, read_text,
     with_assumptions,
@@ -403,7 +403,8 @@ def _reference(reference, quantity, x0, v0, case) -> _Reference:
 def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None, case=None,
           assumptions: Mapping | None = None, domain: Mapping | None = None,
           definitions: Mapping | None = None, ode=None, tolerance: float | None = None,
-          timeout: float | None = None, pool: sandbox.Pool | None = None) -> Verdict:
+          timeout: float | None = None, pool: sandbox.Pool | None = None,
+          significant_figures: int | None = None) -> Verdict:
     r"""Check a candidate result against a reference and say how it differs.
 
     Parameters
@@ -439,6 +440,11 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
     timeout : float
         Seconds the check may take (default :func:`default_timeout`: 5 s, or
         ``SYMVIB_CHECK_TIMEOUT``).
+    significant_figures : int, optional
+        Require one number written with this many significant figures whose
+        value is the reference's rounded to them (STACK's ``NumSigFigs``; see
+        :mod:`symvib.checking.sigfigs`): a right value with other figures gets
+        "right value, but give 3 significant figures".
     pool : symvib.checking.sandbox.Pool, optional
         The worker processes that run the comparison (the shared pool of
         ``os.cpu_count()`` workers by default); :func:`symvib.grade` passes its own.
@@ -482,10 +488,28 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
     symbols, coordinates = names_of(reference_value)
     expr, decimals, latex = read_candidate(candidate, symbols, coordinates, assumed)
     expr = with_assumptions(expr, assumed)
-    return _decide(expr, reference_value, decimals, latex, ref, timeout=timeout,
-                   tolerance=tolerance, domain=_domain(domain),
-                   case=ref.case or _case(case), definitions=ref.definitions +
-                   _definitions(definitions), ode=_ode(ode, ref), pool=pool)
+    figures = sigfigs.figures_option(significant_figures)
+    verdict = None if figures is None else _figures_verdict(candidate, reference_value,
+                                                             figures, timeout, pool)
+    if verdict is not None:
+        return replace(verdict, candidate=expr, reference=reference_value)
+    decided = _decide(expr, reference_value, decimals, latex, ref, timeout=timeout,
+                      tolerance=tolerance, domain=_domain(domain),
+                      case=ref.case or _case(case), definitions=ref.definitions +
+                      _definitions(definitions), ode=_ode(ode, ref), pool=pool)
+    return decided if figures is None else sigfigs.wrong_value(decided, figures)
+
+
+def _figures_verdict(candidate, reference, figures: int, timeout: float, pool):
+    """The significant-figures verdict; None when the value is wrong (the check says how)."""
+    typed = sigfigs.read_number(candidate)
+    if typed is None:
+        return sigfigs.not_a_number(figures)
+    value = sandbox.run(sigfigs.numeric_value, reference, timeout=timeout, pool=pool)
+    if value is None:
+        raise SymvibTypeError("significant_figures= needs a reference that is a number (a "
+                              f"model's values substituted), got {sp.sstr(reference)}")
+    return sigfigs.judge(typed, value, figures)
 
 
 def _ode(value, ref: _Reference):

@@ -141,7 +141,14 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
             worst = tolerance.fits(sample.points, targets, sample.scale)
             differing = [] if worst is None else [worst]
     if decided is False:
-        return _offset_outcome(offset, sample, values, differing, context, digits)
+        outcome = _offset_outcome(offset, sample, values, differing, context, digits)
+        if not sides.b_frozen.free_symbols and differing and ctx.remaining() > 0.1:
+            with mpmath.workdps(digits + 10):        # a number: its factor says more
+                findings = diagnose(sides, sample, values, differing, ctx, time_response)
+            if findings and findings[0].tag != "offset":
+                return replace(outcome, explanation=join(context, findings[0].message),
+                               diagnosis=findings[0].tag)
+        return outcome
     if not differing:
         how = "numeric sampling"
         if tolerance.approximate:

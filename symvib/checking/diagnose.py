@@ -22,6 +22,7 @@ from .domain import (
     show, textbook, to_mpf,
 )
 from .budget import OutOfTime, budget
+from .factors import named_factor
 from ..symbols import t as time_symbol
 
 __all__ = ["Finding", "diagnose", "explain"]
@@ -437,6 +438,11 @@ def _factor(sides, probe, *_):
     except Exception:
         return None
     if quotient.free_symbols and is_monomial(quotient) and probe.matches(sides.b * quotient):
+        misread = _precedence(quotient, sides.b)
+        if misread is not None:
+            return Finding("precedence", f"Your answer is {show(quotient)} times the reference: "
+                            "check the order of operations -- a/b*d means (a/b)·d; to divide "
+                            f"by b·d, write a/(b*d) (here d = {show(misread)}).")
         numer, denom = sp.fraction(quotient)
         if numer.is_number:
             return Finding("factor", f"Your answer is the reference divided by {show(denom)}: "
@@ -444,6 +450,57 @@ def _factor(sides, probe, *_):
                             "the denominator.")
         return Finding("factor", f"Your answer is {show(quotient)} times the reference: a "
                         "factor is wrong (check the units of each side).")
+    return None
+
+
+def _named_factor(sides, probe, *_):
+    """The answer is a named factor times the reference: 2π, g, 180/π, π² (precedence), ..."""
+    zeta = next((v for s, v in probe.ctx.job.definitions
+                 if s.name == "zeta" and getattr(v, "is_number", False)), None)
+    number = not probe.ctx.freeze(sides.a).free_symbols
+    found = named_factor(probe.answer, probe.reference, probe.allowed, sides.b,
+                         None if zeta is None else sp.nsimplify(zeta), probe.digits,
+                         _WHOLE_NUMBER if number else 0.0)
+    return None if found is None else Finding(*found)
+
+
+#: Relative slack of a named factor for a number typed without decimals (440 for 2π · 70.04).
+_WHOLE_NUMBER = 5e-3
+
+
+def _precedence(quotient, reference) -> sp.Expr | None:
+    """The factor d of the reference's denominator with quotient = d²: a/b*d for a/(b d)."""
+    _, denominator = sp.fraction(sp.together(reference))
+    root = sp.sqrt(quotient)
+    factors = sp.Mul.make_args(denominator)
+    symbolic = sp.Mul(*[f for f in factors if not f.is_number])
+    for factor in (*factors, symbolic):
+        if not factor.is_number and sp.simplify(root - factor) == 0:
+            return factor
+    return None
+
+
+def _missing_factor(sides, probe, *_):
+    """One factor of the reference missing from the answer, or one too many in it."""
+    for factor in sp.Mul.make_args(sides.b):
+        if not factor.is_number and factor.free_symbols and probe.matches(sides.b / factor):
+            return Finding("factor", f"Your answer is missing the factor {show(factor)}: "
+                            "with it, it is the reference.")
+    for factor in sp.Mul.make_args(sides.a):
+        if not factor.is_number and factor.free_symbols and \
+                probe.matches(sides.b * factor):
+            return Finding("factor", f"Your answer has a factor {show(factor)} too many: "
+                            "without it, it is the reference.")
+    return None
+
+
+def _atan2_arguments(sides, probe, *_):
+    """atan2(x, y) for atan2(y, x): the arguments in the wrong order."""
+    for call in sides.b.atoms(sp.atan2):
+        swapped = sides.b.xreplace({call: sp.atan2(call.args[1], call.args[0])})
+        if probe.matches(swapped):
+            return Finding("atan2 arguments", f"The arguments of atan2 are swapped: it takes "
+                            f"the sine-like part first, {show(call)}.")
     return None
 
 
@@ -645,4 +702,5 @@ def explain(findings, point, va, vb, context, label) -> str:
 
 
 _FINDERS = (_undefined, _negated, _quadrant, _sin_cos, _branch, _frequency, _term_coefficients,
-            _extra_term, _power, _factor, _offset, _decay, _structural)
+            _extra_term, _power, _named_factor, _factor, _missing_factor, _atan2_arguments,
+            _offset, _decay, _structural)

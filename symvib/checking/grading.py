@@ -52,7 +52,7 @@ STATUSES = ("right", "wrong", "unreadable", "unanswered")
 
 #: The options a key entry may give besides its reference, passed on to :func:`check`.
 _OPTIONS = ("quantity", "x0", "v0", "case", "assumptions", "domain", "definitions", "ode",
-            "tolerance")
+            "tolerance", "significant_figures")
 
 _CSV_FIELDS = ("student", "question", "answer", "status", "method", "diagnosis",
                "explanation", "error", "reference")
@@ -418,7 +418,8 @@ def grade(submissions: Mapping, key: Mapping, *, workers: int | None = None,
         ``{question: reference}``: a reference as :func:`check` takes it (text,
         LaTeX, a SymPy object), or a dict ``{"model": model, "quantity": name}``
         (with optional ``x0``, ``v0``, ``case``, ``assumptions``, ``domain``,
-        ``definitions``, ``ode``, ``tolerance``), or ``{"reference": ..., options}``.
+        ``definitions``, ``ode``, ``tolerance``, ``significant_figures``), or
+        ``{"reference": ..., options}``.
     workers : int, optional
         Worker processes, and threads that feed them (``os.cpu_count()`` by default).
     timeout : float

@@ -84,13 +84,41 @@ class Verdict:
         A point where they differ (None when equivalent, or decided exactly
         without one).
     diagnosis : str or None
-        The kind of mistake found: ``"sign"``, ``"term sign"``,
-        ``"constant factor"``, ``"factor"``, ``"missing term"``, ``"extra term"``,
-        ``"term factor"``, ``"sin/cos swapped"``, ``"omega_n for omega_d"``,
-        ``"frequency"``, ``"decay rate"``, ``"quadrant"``, ``"case"``,
-        ``"region"``, ``"offset"``, ``"initial conditions"``,
-        ``"equation of motion"``, ``"extra symbols"``, ``"undefined"``,
-        ``"not real"``, ``"relation"``, ``"structure"``; None if none was found.
+        The kind of mistake found; None if none was found. One of:
+
+        * ``"sign"``: the negative of the reference (or a growing exponential);
+        * ``"term sign"``, ``"missing term"``, ``"extra term"``, ``"term factor"``:
+          one additive term with the wrong sign, missing, extra, or with a wrong
+          coefficient;
+        * ``"constant factor"``: a number times the reference (2, 1/2, π, ...);
+        * ``"factor"``: a symbolic factor wrong, missing or extra (sqrt(m/k) for
+          sqrt(k/m), ωn for ωn sqrt(1 - ζ²) as a value);
+        * ``"precedence"``: the square of a factor of the reference's denominator,
+          the mark of a/2*π typed for a/(2π) (or k/m*c for k/(m c));
+        * ``"Hz for rad/s"``, ``"rad/s for Hz"``: 1/(2π) or 2π times the reference;
+        * ``"degrees for radians"``, ``"radians for degrees"``: 180/π or π/180 times;
+        * ``"g factor"``: g (9.81) times the reference, or divided by it;
+        * ``"power of ten"``: 10^±1 to 10^±9 times (a unit prefix, a decimal point);
+        * ``"power"``: the square or the square root of the reference;
+        * ``"omega_n for omega_d"``, ``"omega_d for omega_n"``: the undamped
+          frequency where the damped one belongs (in sin/cos, or as a number with
+          a model's ζ), or the other way round;
+        * ``"frequency"``, ``"decay rate"``: another oscillation frequency or
+          exponential rate in a response;
+        * ``"sin/cos swapped"``; ``"quadrant"`` (tan⁻¹ where atan2 belongs);
+          ``"atan2 arguments"`` (atan2(x, y) for atan2(y, x));
+        * ``"part"``: one subexpression differs, everything else agrees (named);
+          ``"number"``: one number in it differs;
+        * ``"initial conditions"``, ``"equation of motion"``: a response that does
+          not meet x(0), x'(0), or does not satisfy the equation of motion;
+        * ``"case"``: the reference's value for one case only; ``"region"``: right
+          on one side of resonance or of ζ = 1 only;
+        * ``"offset"``: a constant added; ``"extra symbols"``: symbols the
+          reference lacks; ``"undefined"``: undefined where the reference is not;
+          ``"not real"``: complex where the reference is real;
+        * ``"relation"``, ``"structure"``: an equation or tuple of another shape;
+        * ``"significant figures"`` (``significant_figures=``): the right value with
+          other figures, or not one number.
     candidate, reference : sympy object
         Both as compared (the candidate parsed, its names matched).
     candidate_latex : str or None
