@@ -2,7 +2,7 @@
 
 Each answer below is wrong by the factor named; the numbers are worked by hand:
 ωn = sqrt(800/2) = 20 rad/s (Eq. 7), so fn = 20/(2π) = 3.183 Hz (Eq. 12);
-sqrt(9.81/0.002) = 70.04 rad/s, 70.04/(2π) = 11.15, 2π·70.04 = 440.1.
+sqrt(9.81/0.002) = 70.04 rad/s, 70.04/(2π) = 11.15, 2π·70.04 = 440.0.
 """
 
 import pytest
@@ -49,7 +49,7 @@ def test_the_mistake_is_named(candidate, reference, tag, phrase):
 
 
 @pytest.mark.parametrize("candidate, reference", [
-    ("11.15", "sqrt(9.81/0.002)/(2*pi)"), ("440.1", "2*pi*sqrt(9.81/0.002)"),
+    ("11.15", "sqrt(9.81/0.002)/(2*pi)"), ("440.0", "2*pi*sqrt(9.81/0.002)"),
     ("sqrt(k/m)/(2*pi)", "sqrt(k/m)/2/pi"), ("0.5*sqrt(k/m)/pi", "sqrt(k/m)/(2*pi)"),
 ])
 def test_the_same_numbers_written_right_are_accepted(candidate, reference):

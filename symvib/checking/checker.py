@@ -30,7 +30,9 @@ real of either sign; ``s`` stays complex. Declared assumptions are kept:
 parameters in [0.25, 5], t in (0, 6], real symbols on both sides of 0, ζ and
 r alternately below and above 1 (ζ within the damping case's range when there
 is one; with m, c, k and no ζ, c is drawn as 2 ζ sqrt(k m) the same way), and
-skip points where the reference is undefined or not real.
+skip points where the reference is undefined. Where it is complex (the roots for
+ζ < 1) both parts are compared; where a reference real elsewhere turns complex,
+either square root of the negative number is taken (its conjugate counts).
 ``domain={"r": (0, 1)}`` narrows a symbol to an interval. Textbook symbols are
 written in the other side's parameters when only one side uses them:
 ωn = sqrt(k/m), ζ = c/(2 sqrt(k m)), ωd = ωn sqrt(1 - ζ²), r = ω/ωn,

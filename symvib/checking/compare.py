@@ -34,8 +34,8 @@ import sympy as sp
 from .diagnose import diagnose, explain
 from .domain import (
     DIGITS, DISPLAY, UNDEFINED, Context, Job, Outcome, Sides, Tolerance,
-    align_definitions, as_sympy, conjugate_allowed, definitions_text, differs, domain_text,
-    draw_sample, evaluate, exact_at, exact_bound, is_monomial, join, nested_context,
+    align_definitions, as_sympy, definitions_text, differs, domain_text,
+    draw_sample, evaluate, exact_at, exact_bound, is_monomial, is_real, join, nested_context,
     numbers_text, physical, point_pairs, point_text, show, to_mpf, working_digits,
 )
 from .budget import OutOfTime, budget
@@ -130,12 +130,12 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
             va = evaluate(sides.a_frozen, full, digits)
             allowed = tolerance.allowed(point, va if va is not None else vb, vb, sample.scale)
             if _differ_at(sides, point, full, tolerance, va, vb, allowed, sample.scale, digits) \
-                    and not (conjugate_allowed(sample, index) and va is not None
+                    and not (_conjugate_allowed(sample, index) and va is not None
                              and not differs(va, mpmath.conj(vb), allowed)):
                 differing.append(index)
             values.append((va, allowed))
         if not differing and tolerance.approximate:
-            targets = [mpmath.conj(vb) if conjugate_allowed(sample, i) and va is not None
+            targets = [mpmath.conj(vb) if _conjugate_allowed(sample, i) and va is not None
                        and abs(va - mpmath.conj(vb)) < abs(va - vb) else vb
                        for i, ((va, _), vb) in enumerate(zip(values, sample.reference))]
             worst = tolerance.fits(sample.points, targets, sample.scale)
@@ -174,6 +174,17 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
     return Outcome(False, "exact" if decided is False else "numeric sampling", explanation,
                    findings[0].tag if findings else None, point_pairs(point),
                    as_sympy(va, digits), as_sympy(sample.reference[first], digits))
+
+
+def _conjugate_allowed(sample, index: int) -> bool:
+    """Whether the conjugate of the reference's value at point ``index`` counts as equal.
+
+    Where a reference that is real elsewhere turns complex (ωd = ωn sqrt(1 - ζ²)
+    for ζ > 1), which square root of a negative number is meant is a convention:
+    ``1/sqrt(1 - ζ²)`` and ``sqrt(1/(1 - ζ²))`` are both right. A reference that
+    is complex everywhere (a phasor) keeps its sign of i.
+    """
+    return not is_real(sample.reference[index]) and any(is_real(v) for v in sample.reference)
 
 
 def _differ_at(sides, point, full, tolerance, va, vb, allowed, scale, digits) -> bool:

@@ -37,7 +37,7 @@ __all__ = [
     "Job", "Outcome", "Context", "Sides", "Points", "Sampler", "Tolerance", "DIGITS", "EXACT",
     "UNDEFINED", "DIAGNOSIS_POINTS", "DISPLAY", "physical", "substitute", "textbook",
     "align_definitions", "draw_sample", "evaluate", "exact_at", "working_digits", "exact_bound",
-    "differs", "is_real", "conjugate_allowed", "to_mpf", "show", "brief", "number_text", "numbers_text",
+    "differs", "is_real", "to_mpf", "show", "brief", "number_text", "numbers_text",
     "point_text", "point_pairs", "as_sympy", "definitions_text",
     "domain_text", "defined_label", "is_monomial", "join", "nested_context",
 ]
@@ -572,12 +572,8 @@ class Points:
 
 
 def draw_sample(b: sp.Expr, ctx: Context, extra_symbols=(), *, digits: int = DIGITS) -> Points:
-    """Points where the reference is defined -- real or complex there -- in the order drawn.
-
-    Points where the reference is complex are kept and compared like the others
-    (both parts): ζ is drawn on both sides of 1, and a characteristic root is
-    complex below 1, so an answer that is right only where the reference is real
-    (``sqrt(abs(ζ² - 1))``) is told apart.
+    """Points where the reference is defined, real or complex there (compared in both parts:
+    ``sqrt(abs(ζ² - 1))`` is told from ``sqrt(ζ² - 1)``, complex for ζ < 1), in the order drawn.
     """
     symbols = (b.free_symbols | set(extra_symbols)) - set(ctx.decimal_values)
     sampler = Sampler(symbols, ctx)
@@ -606,17 +602,6 @@ def _finish(found, digits) -> Points:
         scale = sizes[len(sizes) // 2] if sizes else mpmath.mpf(1)
     return Points([p for p, _ in found], values, scale, all(is_real(v) for v in values),
                   digits)
-
-
-def conjugate_allowed(sample: Points, index: int) -> bool:
-    """Whether the conjugate of the reference's value at point ``index`` counts as equal.
-
-    Where a reference that is real elsewhere turns complex (ωd = ωn sqrt(1 - ζ²)
-    for ζ > 1), which square root of a negative number is meant is a convention:
-    ``1/sqrt(1 - ζ²)`` and ``sqrt(1/(1 - ζ²))`` are both right. A reference that
-    is complex everywhere (a phasor) keeps its sign of i.
-    """
-    return not is_real(sample.reference[index]) and any(is_real(v) for v in sample.reference)
 
 
 class Tolerance:
