@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import statistics
+import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -34,6 +35,7 @@ def _corpus():
     path = HERE.parent / "tests" / "test_check_corpus.py"
     spec = importlib.util.spec_from_file_location("check_corpus", path)
     module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module              # its dataclasses look themselves up there
     spec.loader.exec_module(module)
     return module
 
@@ -75,7 +77,7 @@ def main(argv=None) -> int:
           f"{_percentile(times, 0.9):.3f} s, maximum {max(times):.3f} s")
     print(f"verdicts: {false_accepts} false accepts, {false_rejects} false rejects of "
           f"{sum(truth)} right answers; planted mistake named for {named} of {len(wrong)} "
-          f"wrong answers ({100 * named / max(1, len(wrong)):.0f} %)")
+          f"wrong answers ({100 * named / max(1, len(wrong)):.1f} %)")
     return 0
 
 

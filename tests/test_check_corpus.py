@@ -121,9 +121,10 @@ RIGHT_FORMS = {
     "tr": ["sqrt((1 + 4*zeta^2*r^2)/((1 - r^2)^2 + 4*zeta^2*r^2))",
            "sqrt(1 + 4*zeta^2*r^2)/sqrt(1 - 2*r^2 + r^4 + 4*zeta^2*r^2)"],
     "dec": ["2*pi*zeta*(1 - zeta^2)^(-1/2)", "2*pi/sqrt(1/zeta^2 - 1)", "pi*zeta/sqrt((1 - zeta^2)/4)"],
-    "Q": ["0.5/zeta", "zeta^(-1)/2", "1/zeta/2"],
-    "series": ["1/(1/k_1 + 1/k_2)", "k_2*k_1/(k_2 + k_1)", "k_1/(1 + k_1/k_2)"],
-    "pend": ["sqrt(g)/sqrt(L)", "(g/L)^(1/2)", "sqrt(g*L)/L"],
+    "Q": ["0.5/zeta", "zeta^(-1)/2", "1/zeta/2", "1/(zeta + zeta)"],
+    "series": ["1/(1/k_1 + 1/k_2)", "k_2*k_1/(k_2 + k_1)", "k_1/(1 + k_1/k_2)",
+               "k_2/(k_2/k_1 + 1)", "k_1 - k_1^2/(k_1 + k_2)"],
+    "pend": ["sqrt(g)/sqrt(L)", "(g/L)^(1/2)", "sqrt(g*L)/L", "1/sqrt(L/g)", "g/sqrt(g*L)"],
     "energy": ["(k*x_0^2 + m*v_0^2)/2", "0.5*k*x_0^2 + 0.5*m*v_0^2", "1/2*m*v_0^2 + 1/2*k*x_0^2"],
     "roots": ["(-zeta*omega_n - omega_n*sqrt(zeta^2 - 1), -zeta*omega_n + omega_n*sqrt(zeta^2 - 1))",
               "(omega_n*(-zeta + sqrt(zeta^2 - 1)), omega_n*(-zeta - sqrt(zeta^2 - 1)))",
@@ -248,8 +249,10 @@ def _numbers() -> list[Answer]:
     out = []
     for name, (exact, value) in NUMBERS.items():
         zeta = {"definitions": {"zeta": "1/5"}} if name == "wd" else {}
-        for figures in (3, 4, 5, 6):
-            out.append(Answer(_sig(value, figures), exact, options=zeta))
+        for figures in (2, 3, 4, 5, 6, 7):
+            text = _sig(value, figures)
+            if not text.endswith("."):               # "20." is no decimal a student types
+                out.append(Answer(text, exact, options=zeta))
         out.append(Answer(f"{value:.4e}", exact, options=zeta))
         out.append(Answer(exact.replace("sqrt(800/2)", "20") if "sqrt(800/2)" in exact
                           else f"({exact})*1", exact))
