@@ -47,7 +47,7 @@ def test_the_model_roots_without_a_case_reject_the_absolute_value():
     verdict = check("-zeta*omega_n ± omega_n*sqrt(abs(zeta^2 - 1))", models.damped(),
                     quantity="characteristic_roots", timeout=20)
     assert verdict.equivalent is False
-    assert verdict.diagnosis == "part" and "Abs(ζ^2 - 1)" in verdict.explanation
+    assert verdict.diagnosis == "part" and "|ζ^2 - 1|" in verdict.explanation
     assert verdict.counterexample.reference.as_real_imag()[1] != 0     # ζ < 1 there
 
 

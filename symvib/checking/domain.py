@@ -126,6 +126,8 @@ def show(expr, *, limit: int = 120) -> str:
     >>> import sympy as sp
     >>> show(sp.Symbol("x_0") * sp.exp(-sp.Symbol("zeta") * sp.Symbol("omega_n")))
     'x0 exp(-ωn ζ)'
+    >>> show(sp.sqrt(sp.Abs(sp.Symbol("zeta")**2 - 1)))
+    '√(|ζ^2 - 1|)'
     """
 
     if isinstance(expr, sp.core.relational.Relational) and expr.rel_op in ("==", "<", "<=",
@@ -140,8 +142,24 @@ def show(expr, *, limit: int = 120) -> str:
     text = _NAME.sub(lambda m: _SHOWN_NAMES.get(m.group(), m.group().replace("_", "")
                                                if re.fullmatch(r"[A-Za-z]_\d", m.group())
                                                else m.group()), text)
-    text = text.replace("sqrt", "√")
+    text = _bars(text.replace("sqrt", "√"))
     return text if len(text) <= limit else text[:limit - 1] + "…"
+
+
+def _bars(text: str) -> str:
+    """``Abs(ζ^2 - 1)`` written ``|ζ^2 - 1|``."""
+    start = text.find("Abs(")
+    while start >= 0:
+        depth, end = 0, start + 3
+        for end in range(start + 3, len(text)):
+            depth += {"(": 1, ")": -1}.get(text[end], 0)
+            if depth == 0:
+                break
+        if depth:
+            return text
+        text = f"{text[:start]}|{text[start + 4:end]}|{text[end + 1:]}"
+        start = text.find("Abs(")
+    return text
 
 
 def _in_candidate_symbols(expr: sp.Basic, used) -> sp.Basic:
