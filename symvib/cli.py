@@ -37,8 +37,8 @@ else:                                   # pragma: no cover
 import sympy as sp
 
 from . import exercises
-from .checking import QUANTITIES, check, check_steps, grade
-from .checking.candidate import read_text
+from .checking import QUANTITIES, check, check_steps, grade, read_steps
+from .checking.grading import written_parameters
 from .decimals import DEFAULT_DIGITS, quantity_unit
 from .errors import ModelError, SymvibError, SymvibTypeError
 from .latex import inline_text, parameter_latex, unit_text
@@ -322,6 +322,8 @@ def _add_check(commands) -> None:
     c.add_argument("--unit", metavar="UNIT",
                    help="the reference's unit (rad/s, Hz, m, lbf/in, ...): a numeric answer "
                         "must then give a unit of the same kind, such as \"3.94 Hz\"")
+    c.add_argument("--sig-figs", type=int, default=None, metavar="N",
+                   help="require one number with N significant figures (STACK's NumSigFigs)")
     c.add_argument("--format", choices=("text", "json"), default="text")
     c.set_defaults(run=_check)
 
@@ -330,6 +332,8 @@ def _check(args) -> int:
     options = {} if args.timeout is None else {"timeout": args.timeout}
     if args.unit is not None:
         options["unit"] = args.unit
+    if args.sig_figs is not None:
+        options["significant_figures"] = args.sig_figs
     text, status = _run_check_command(
         args.candidate, args.reference, model_path=args.model, quantity=args.quantity,
         steps_path=args.steps, fmt=args.format, x0=args.x0, v0=args.v0, case=args.case,
@@ -341,7 +345,8 @@ def _check(args) -> int:
 def _run_check_command(candidate: str | None, reference: str | None, *, model_path=None,
                       quantity: str | None = None, steps_path=None, fmt: str = "text",
                       x0: str | None = None, v0: str | None = None, case: str | None = None,
-                      timeout: float | None = None, unit: str | None = None) -> tuple[str, int]:
+                      timeout: float | None = None, unit: str | None = None,
+                      significant_figures: int | None = None) -> tuple[str, int]:
     """Run ``symvib check`` and return ``(output, exit status)``.
 
     Parameters
@@ -368,6 +373,8 @@ def _run_check_command(candidate: str | None, reference: str | None, *, model_pa
         Seconds per check.
     unit : str, optional
         The reference's unit; the answer then gives its own (``"3.94 Hz"``).
+    significant_figures : int, optional
+        Require one number with this many significant figures (``--sig-figs``).
 
     Returns
     -------
@@ -416,18 +423,21 @@ def _run_check_command(candidate: str | None, reference: str | None, *, model_pa
         x0 = x0 if x0 is not None else initial[0]
         v0 = v0 if v0 is not None else initial[1]
         verdict = check(candidate, model.free_body(keep=keep), quantity=quantity, x0=x0,
-                        v0=v0, case=case, timeout=timeout, unit=unit)
+                        v0=v0, case=case, timeout=timeout, unit=unit,
+                        significant_figures=significant_figures)
     else:
         if reference is None:
             raise SymvibTypeError("give a reference, or --model with --quantity")
         if quantity is not None or x0 is not None or v0 is not None:
             raise SymvibTypeError("--quantity, --x0 and --v0 go with --model")
-        verdict = check(candidate, reference, case=case, timeout=timeout, unit=unit)
+        verdict = check(candidate, reference, case=case, timeout=timeout, unit=unit,
+                        significant_figures=significant_figures)
     output = verdict.to_text() if fmt == "text" else json.dumps(verdict.to_dict(), indent=2)
     return output, 0 if verdict.equivalent else 1
 
 
-def _read_steps(path) -> list[str]:
+def _read_steps(path) -> dict:
+    """The steps file as :func:`read_steps` reads it, so that errors name the line."""
     try:
         with open(path, encoding="utf-8") as handle:
             text = handle.read(256 * 1024 + 1)
@@ -436,26 +446,12 @@ def _read_steps(path) -> list[str]:
                               f"{error.strerror or error}") from None
     if len(text) > 256 * 1024:
         raise SymvibTypeError(f"the steps file {str(path)!r} is larger than 256 KiB")
-    return [line.strip() for line in text.splitlines()
-            if line.strip() and not line.lstrip().startswith(("#", "%"))]
+    return read_steps(text)
 
 
 def _written(candidate: str, model: ModelFile) -> set[str]:
-    """The parameters with numeric values that the candidate writes as symbols.
-
-    A model file's numbers are substituted into the reference, except for these:
-    ``sqrt(k_t/J)`` is compared with the symbolic ωn of a file that gives J and
-    k_t values, ``5`` with the number, ``sqrt(k_t/2)`` with the reference in k_t.
-    """
-    valued = {symbol.name for symbol in model.substituted()}
-    if not valued:
-        return set()
-    try:
-        expr, _ = read_text(candidate, symbols=[p.symbol for p in model.parameters],
-                            coordinate=model.body.x)
-    except SymvibError:          # check() reads it again and says what is wrong with it
-        return set()
-    return {symbol.name for symbol in expr.free_symbols} & valued
+    """The parameters with numeric values that the candidate writes as symbols."""
+    return written_parameters(candidate, model)
 
 
 # --------------------------------------------------------------------------- grade
@@ -484,7 +480,8 @@ def _add_grade(commands) -> None:
     g.set_defaults(run=_grade)
 
 
-_KEY_OPTIONS = ("reference", "model", "quantity", "x0", "v0", "case", "tolerance")
+_KEY_OPTIONS = ("reference", "model", "quantity", "x0", "v0", "case", "tolerance",
+                "significant_figures")
 
 
 def _read_key(path: str) -> dict:

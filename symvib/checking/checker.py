@@ -30,7 +30,9 @@ real of either sign; ``s`` stays complex. Declared assumptions are kept:
 parameters in [0.25, 5], t in (0, 6], real symbols on both sides of 0, ζ and
 r alternately below and above 1 (ζ within the damping case's range when there
 is one; with m, c, k and no ζ, c is drawn as 2 ζ sqrt(k m) the same way), and
-skip points where the reference is undefined or not real.
+skip points where the reference is undefined. Where it is complex (the roots for
+ζ < 1) both parts are compared; where a reference real elsewhere turns complex,
+either square root of the negative number is taken (its conjugate counts).
 ``domain={"r": (0, 1)}`` narrows a symbol to an interval. Textbook symbols are
 written in the other side's parameters when only one side uses them:
 ωn = sqrt(k/m), ζ = c/(2 sqrt(k m)), ωd = ωn sqrt(1 - ζ²), r = ω/ωn,
@@ -80,13 +82,13 @@ import math
 import os
 import re
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from fractions import Fraction
 from numbers import Real
 
 import sympy as sp
 
-from . import sandbox
+from . import sandbox, sigfigs
 from .candidate import (
     as_basic, match_names, names_of, place_decimals, read_candidate, read_text,
     with_assumptions,
@@ -406,7 +408,7 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
           assumptions: Mapping | None = None, domain: Mapping | None = None,
           definitions: Mapping | None = None, ode=None, tolerance: float | None = None,
           timeout: float | None = None, pool: sandbox.Pool | None = None,
-          unit: str | None = None) -> Verdict:
+          unit: str | None = None, significant_figures: int | None = None) -> Verdict:
     r"""Check a candidate result against a reference and say how it differs.
 
     Parameters
@@ -442,6 +444,11 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
     timeout : float
         Seconds the check may take (default :func:`default_timeout`: 5 s, or
         ``SYMVIB_CHECK_TIMEOUT``).
+    significant_figures : int, optional
+        Require one number written with this many significant figures whose
+        value is the reference's rounded to them (STACK's ``NumSigFigs``; see
+        :mod:`symvib.checking.sigfigs`): a right value with other figures gets
+        "right value, but give 3 significant figures".
     pool : symvib.checking.sandbox.Pool, optional
         The worker processes that run the comparison (the shared pool of
         ``os.cpu_count()`` workers by default); :func:`symvib.grade` passes its own.
@@ -501,10 +508,28 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
     symbols, coordinates = names_of(reference_value)
     expr, decimals, latex = read_candidate(candidate, symbols, coordinates, assumed)
     expr = with_assumptions(expr, assumed)
-    return _decide(expr, reference_value, decimals, latex, ref, timeout=timeout,
-                   tolerance=tolerance, domain=_domain(domain),
-                   case=ref.case or _case(case), definitions=ref.definitions +
-                   _definitions(definitions), ode=_ode(ode, ref), pool=pool)
+    figures = sigfigs.figures_option(significant_figures)
+    verdict = None if figures is None else _figures_verdict(candidate, reference_value,
+                                                             figures, timeout, pool)
+    if verdict is not None:
+        return replace(verdict, candidate=expr, reference=reference_value)
+    decided = _decide(expr, reference_value, decimals, latex, ref, timeout=timeout,
+                      tolerance=tolerance, domain=_domain(domain),
+                      case=ref.case or _case(case), definitions=ref.definitions +
+                      _definitions(definitions), ode=_ode(ode, ref), pool=pool)
+    return decided if figures is None else sigfigs.wrong_value(decided, figures)
+
+
+def _figures_verdict(candidate, reference, figures: int, timeout: float, pool):
+    """The significant-figures verdict; None when the value is wrong (the check says how)."""
+    typed = sigfigs.read_number(candidate)
+    if typed is None:
+        return sigfigs.not_a_number(figures)
+    value = sandbox.run(sigfigs.numeric_value, reference, timeout=timeout, pool=pool)
+    if value is None:
+        raise SymvibTypeError("significant_figures= needs a reference that is a number (a "
+                              f"model's values substituted), got {sp.sstr(reference)}")
+    return sigfigs.judge(typed, value, figures)
 
 
 def _ode(value, ref: _Reference):

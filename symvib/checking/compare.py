@@ -34,9 +34,9 @@ import sympy as sp
 from .diagnose import diagnose, explain
 from .domain import (
     DIGITS, DISPLAY, UNDEFINED, Context, Job, Outcome, Sides, Tolerance,
-    align_definitions, as_sympy, definitions_text, differs, domain_text, draw_sample, evaluate,
-    exact_at, exact_bound, is_monomial, join, nested_context, numbers_text, physical, point_pairs,
-    point_text, show, to_mpf, working_digits,
+    align_definitions, as_sympy, definitions_text, differs, domain_text,
+    draw_sample, evaluate, exact_at, exact_bound, is_monomial, is_real, join, nested_context,
+    numbers_text, physical, point_pairs, point_text, show, to_mpf, working_digits,
 )
 from .budget import OutOfTime, budget
 from .._verify import is_identically_zero
@@ -129,14 +129,26 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
             full = {**point, **ctx.decimal_values}
             va = evaluate(sides.a_frozen, full, digits)
             allowed = tolerance.allowed(point, va if va is not None else vb, vb, sample.scale)
-            if _differ_at(sides, point, full, tolerance, va, vb, allowed, sample.scale, digits):
+            if _differ_at(sides, point, full, tolerance, va, vb, allowed, sample.scale, digits) \
+                    and not (_conjugate_allowed(sample, index) and va is not None
+                             and not differs(va, mpmath.conj(vb), allowed)):
                 differing.append(index)
             values.append((va, allowed))
         if not differing and tolerance.approximate:
-            worst = tolerance.fits(sample.points, sample.reference, sample.scale)
+            targets = [mpmath.conj(vb) if _conjugate_allowed(sample, i) and va is not None
+                       and abs(va - mpmath.conj(vb)) < abs(va - vb) else vb
+                       for i, ((va, _), vb) in enumerate(zip(values, sample.reference))]
+            worst = tolerance.fits(sample.points, targets, sample.scale)
             differing = [] if worst is None else [worst]
     if decided is False:
-        return _offset_outcome(offset, sample, values, differing, context, digits)
+        outcome = _offset_outcome(offset, sample, values, differing, context, digits)
+        if not sides.b_frozen.free_symbols and differing and ctx.remaining() > 0.1:
+            with mpmath.workdps(digits + 10):        # a number: its factor says more
+                findings = diagnose(sides, sample, values, differing, ctx, time_response)
+            if findings and findings[0].tag != "offset":
+                return replace(outcome, explanation=join(context, findings[0].message),
+                               diagnosis=findings[0].tag)
+        return outcome
     if not differing:
         how = "numeric sampling"
         if tolerance.approximate:
@@ -162,6 +174,17 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
     return Outcome(False, "exact" if decided is False else "numeric sampling", explanation,
                    findings[0].tag if findings else None, point_pairs(point),
                    as_sympy(va, digits), as_sympy(sample.reference[first], digits))
+
+
+def _conjugate_allowed(sample, index: int) -> bool:
+    """Whether the conjugate of the reference's value at point ``index`` counts as equal.
+
+    Where a reference that is real elsewhere turns complex (ωd = ωn sqrt(1 - ζ²)
+    for ζ > 1), which square root of a negative number is meant is a convention:
+    ``1/sqrt(1 - ζ²)`` and ``sqrt(1/(1 - ζ²))`` are both right. A reference that
+    is complex everywhere (a phasor) keeps its sign of i.
+    """
+    return not is_real(sample.reference[index]) and any(is_real(v) for v in sample.reference)
 
 
 def _differ_at(sides, point, full, tolerance, va, vb, allowed, scale, digits) -> bool:

@@ -126,6 +126,8 @@ def show(expr, *, limit: int = 120) -> str:
     >>> import sympy as sp
     >>> show(sp.Symbol("x_0") * sp.exp(-sp.Symbol("zeta") * sp.Symbol("omega_n")))
     'x0 exp(-ωn ζ)'
+    >>> show(sp.sqrt(sp.Abs(sp.Symbol("zeta")**2 - 1)))
+    '√(|ζ^2 - 1|)'
     """
 
     if isinstance(expr, sp.core.relational.Relational) and expr.rel_op in ("==", "<", "<=",
@@ -140,8 +142,24 @@ def show(expr, *, limit: int = 120) -> str:
     text = _NAME.sub(lambda m: _SHOWN_NAMES.get(m.group(), m.group().replace("_", "")
                                                if re.fullmatch(r"[A-Za-z]_\d", m.group())
                                                else m.group()), text)
-    text = text.replace("sqrt", "√")
+    text = _bars(text.replace("sqrt", "√"))
     return text if len(text) <= limit else text[:limit - 1] + "…"
+
+
+def _bars(text: str) -> str:
+    """``Abs(ζ^2 - 1)`` written ``|ζ^2 - 1|``."""
+    start = text.find("Abs(")
+    while start >= 0:
+        depth, end = 0, start + 3
+        for end in range(start + 3, len(text)):
+            depth += {"(": 1, ")": -1}.get(text[end], 0)
+            if depth == 0:
+                break
+        if depth:
+            return text
+        text = f"{text[:start]}|{text[start + 4:end]}|{text[end + 1:]}"
+        start = text.find("Abs(")
+    return text
 
 
 def _in_candidate_symbols(expr: sp.Basic, used) -> sp.Basic:
@@ -559,7 +577,10 @@ def is_real(value) -> bool:
 
 @dataclass
 class Points:
-    """The sample: points where the reference is defined, its values there, their digits."""
+    """The sample: points where the reference is defined, its values there, their digits.
+
+    ``real`` says whether the reference is real at every point.
+    """
 
     points: list
     reference: list
@@ -569,35 +590,36 @@ class Points:
 
 
 def draw_sample(b: sp.Expr, ctx: Context, extra_symbols=(), *, digits: int = DIGITS) -> Points:
+    """Points where the reference is defined, real or complex there (compared in both parts:
+    ``sqrt(abs(ζ² - 1))`` is told from ``sqrt(ζ² - 1)``, complex for ζ < 1), in the order drawn.
+    """
     symbols = (b.free_symbols | set(extra_symbols)) - set(ctx.decimal_values)
     sampler = Sampler(symbols, ctx)
-    real, complex_ = [], []
+    found = []
     constants = dict(ctx.decimal_values)
     if not symbols:
         value = evaluate(b, constants, digits)
-        found = [({}, value)] if value is not None else []
-        return _finish(found, [], digits)
+        return _finish([({}, value)] if value is not None else [], digits)
     for _ in range(_DRAWS):
-        if ctx.remaining() < 0.4 * ctx.job.timeout and (real or complex_):
+        if ctx.remaining() < 0.4 * ctx.job.timeout and found:
             break
         point = sampler.draw()
         value = evaluate(b, {**point, **constants}, digits)
         if value is None:
             continue
-        (real if is_real(value) else complex_).append((point, value))
-        if len(real) >= _POINTS:
+        found.append((point, value))
+        if len(found) >= _POINTS:
             break
-    return _finish(real, complex_, digits)
+    return _finish(found, digits)
 
 
-def _finish(real, complex_, digits) -> Points:
-    use_complex = len(real) < _POINTS // 2 and len(complex_) > len(real)
-    chosen = (real + complex_)[:_POINTS] if use_complex else real
-    values = [v for _, v in chosen]
+def _finish(found, digits) -> Points:
+    values = [v for _, v in found]
     with mpmath.workdps(digits + 10):
         sizes = sorted(abs(v) for v in values if v != 0)
         scale = sizes[len(sizes) // 2] if sizes else mpmath.mpf(1)
-    return Points([p for p, _ in chosen], values, scale, not use_complex, digits)
+    return Points([p for p, _ in found], values, scale, all(is_real(v) for v in values),
+                  digits)
 
 
 class Tolerance:
