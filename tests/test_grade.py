@@ -173,6 +173,7 @@ def test_a_bad_reference_in_the_key_is_an_error_at_once():
 
 @pytest.mark.parametrize("options, message", [
     ({"workers": 0}, "workers must be a positive whole number, got 0"),
+    ({"workers": 10**9}, "workers must be at most 64 .*got 1000000000; use a dask scheduler"),
     ({"timeout": -1}, "timeout must be a positive number"),
     ({"scheduler": 3}, "scheduler must be a dask scheduler address"),
 ])

@@ -413,11 +413,18 @@ def _grade_one(student: str, question: str, answer: str, reference, options: dic
     return GradedAnswer(student, question, answer, verdict)
 
 
+#: The most worker processes grade starts on one machine (each holds a Python and SymPy).
+MAX_WORKERS = 64
+
+
 def _workers(value) -> int:
     if value is None:
         return os.cpu_count() or 1
     if isinstance(value, bool) or not isinstance(value, int) or value < 1:
         raise SymvibTypeError(f"workers must be a positive whole number, got {value!r}")
+    if value > MAX_WORKERS:
+        raise SymvibTypeError(f"workers must be at most {MAX_WORKERS} (one worker process "
+                              f"each), got {value}; use a dask scheduler beyond one machine")
     return value
 
 
