@@ -36,7 +36,7 @@ import sympy as sp
 from sympy.simplify.fu import TR8
 
 from ._validate import constant, initial_conditions
-from ._verify import is_identically_zero
+from ._verify import is_identically_zero, solves, starts_at
 from .curves import magnification_factor, phase_angle
 from .damping import DampingCase, cases_to_build
 from .errors import (
@@ -385,6 +385,18 @@ def _vanishes_as_trig_polynomial(expr: sp.Expr, *, half: bool = False) -> bool:
     return numerator == 0
 
 
+def _require_solution(model, expr: sp.Expr, force: sp.Expr, frequency=None, *, what: str):
+    """Raise VerificationError unless m x'' + c x' + k x = F (c + β k/ω if hysteretic).
+
+    Proved on the coefficients of ``expr`` (:func:`symvib._verify.solves`) where it
+    can be, else on the substituted residual.
+    """
+    beta = _loss_factor(model)
+    damping = model.damping if beta.is_zero else model.damping + beta * model.stiffness / frequency
+    if not solves(expr, (model.stiffness, damping, model.mass), force):
+        _require_zero(_residual(model, expr, force, frequency), what=what)
+
+
 def _residual(model, expr: sp.Expr, force: sp.Expr, frequency=None) -> sp.Expr:
     """m x'' + c x' + k x − F; hysteretic at ``frequency`` ω: c + β k/ω for c."""
     m, c, k = model.mass, model.damping, model.stiffness
@@ -482,8 +494,8 @@ def _steady_state(model) -> SteadyState:
             cond = sp.Ne(h.frequency, model.natural_frequency)
             conditions.append(cond if undamped else sp.Or(sp.Ne(model.damping, 0), cond))
         part = _response_to(h, model)
-        _require_zero(_residual(model, part.expression, h.force(), h.frequency),
-                      what=f"the steady state {part.expression} in the equation of motion")
+        _require_solution(model, part.expression, h.force(), h.frequency,
+                          what=f"the steady state {part.expression} in the equation of motion")
         if hysteretic:
             _check_complex_amplitude(model, part)
         parts.append(part)
@@ -663,11 +675,12 @@ def _case_branches(model, x0, v0, case: DampingCase,
         what = f"{case.value} forced response"
         # m h'' + c h' + k h = 0 for every a, b (checked in free.py), so the total
         # satisfies the equation of motion exactly when its particular part does.
-        _require_zero(_residual(exact, particular, force),
-                      what=f"{what}: the particular solution in the equation of motion")
-        at_zero, slope = _initial(total)
-        _require_zero(at_zero - x0, what=f"{what} at x(0)")
-        _require_zero(slope - v0, what=f"{what} at x'(0)")
+        _require_solution(exact, particular, force,
+                          what=f"{what}: the particular solution in the equation of motion")
+        if not starts_at(total, x0, v0):
+            at_zero, slope = _initial(total)
+            _require_zero(at_zero - x0, what=f"{what} at x(0)")
+            _require_zero(slope - v0, what=f"{what} at x'(0)")
         branches.append((total, condition))
     return branches
 
@@ -722,7 +735,7 @@ def _response(model, x0=None, v0=None, *, case=None) -> sp.Equality:
     >>> _response(SDOF(1, 0, 4, 3 * sp.sin(t)), 0, 0)
     Eq(x(t), sin(t) - sin(2*t)/2)
     """
-    return sp.Eq(model.coordinate, _total(model, x0, v0, case, stable=None))
+    return sp.Eq(model.coordinate, _total(model, x0, v0, case, stable=None), evaluate=False)
 
 
 def stable_response(model, x0=None, v0=None) -> sp.Expr:

@@ -18,7 +18,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ._validate import initial_conditions
-from ._verify import is_identically_zero, require_zero
+from ._verify import is_identically_zero, require_solution
 from .damping import DampingCase, cases_to_build
 from .errors import SymvibTypeError, VerificationError
 from .special import damped_cos, damped_sinc
@@ -119,12 +119,8 @@ def _dsolve(model, x0, v0, case: DampingCase) -> sp.Expr:
 
 def _verify(model, expr: sp.Expr, x0, v0, case: DampingCase, route: str) -> None:
     exact = case_model(model, case)
-    x = model.coordinate
-    residual = exact.homogeneous_lhs().subs(x, expr).doit()
-    what = f"{case.value} free response ({route})"
-    require_zero(residual, what=f"{what} in the equation of motion")
-    require_zero(expr.subs(t, 0) - x0, what=f"{what} at x(0)")
-    require_zero(sp.diff(expr, t).subs(t, 0) - v0, what=f"{what} at x'(0)")
+    require_solution(expr, (exact.stiffness, exact.damping, exact.mass), x0=x0, v0=v0,
+                     what=f"{case.value} free response ({route})")
 
 
 def _stable(model, x0, v0, case: DampingCase) -> sp.Expr:
@@ -252,8 +248,9 @@ def _free_response(model, x0=None, v0=None, *, case=None, method: str = "charact
         )
     x0, v0 = initial_conditions(x0, v0)
     stable = method == "characteristic" and form == "standard"
-    return sp.Eq(model.coordinate,
-                 _built(model, x0, v0, case, method, form, stable_one=False, stable_all=stable))
+    return sp.Eq(model.coordinate,       # not evaluated: deciding x(t) = ... costs 50 ms
+                 _built(model, x0, v0, case, method, form, stable_one=False, stable_all=stable),
+                 evaluate=False)
 
 
 def stable_free_response(model, x0=None, v0=None, *, case=None) -> sp.Expr:
