@@ -108,8 +108,8 @@ def _case_conditions(model) -> dict:
 def _sign(expr: sp.Expr):
     """-1, 0, 1 or None (unknown) for a real expression, trying harder once."""
     for candidate in (expr, None):
-        if candidate is None:
-            candidate = sp.factor(sp.simplify(expr))
+        if candidate is None:                 # a polynomial needs no simplify to be factored
+            candidate = sp.factor(expr if expr.is_polynomial() else sp.simplify(expr))
         if candidate.is_zero:
             return 0
         if candidate.is_positive:
