@@ -4,8 +4,12 @@ The names below follow the data flow: symbols and forces, the free body, the
 linear model and its damping case, the free and forced responses, numbers,
 derivations, parsing and checking. ``symvib.plots`` (matplotlib) and
 ``symvib.identify`` (scipy) load on first use, so ``import symvib`` imports
-neither matplotlib nor scipy.
+neither matplotlib nor scipy; so do the derivations, the readers of text and
+model files (TOML) and the checker (:data:`_LAZY`): ``import symvib`` costs
+little more than ``import sympy, numpy``.
 """
+
+import importlib
 
 from .errors import (
     CheckTimeout,
@@ -77,12 +81,6 @@ from .design import IndeterminateSolutionError, NoSolutionError, solve_design
 from .support import (
     AccelerationRecord, RecordResponse, ResponseSpectrum, response_spectrum, support_motion,
 )
-from .derivation import Derivation, Step, derive
-from .parsing import parse
-from .srepr import from_srepr
-from .modelfile import load_model
-from .checking import (Counterexample, GradeReport, StepsVerdict, Verdict, check, check_steps,
-                       grade)
 
 __all__ = [
     # symbols and forces
@@ -126,10 +124,25 @@ __all__ = [
 ]
 
 
-def __getattr__(name: str):
-    """Load ``symvib.plots`` and ``symvib.identify`` on first use (matplotlib, scipy)."""
-    if name in ("plots", "identify"):
-        import importlib
+#: The public names loaded on first use, and their modules.
+_LAZY = {
+    **dict.fromkeys(["Derivation", "Step", "derive"], "derivation"),
+    "parse": "parsing", "from_srepr": "srepr", "load_model": "modelfile",
+    **dict.fromkeys(["Counterexample", "GradeReport", "StepsVerdict", "Verdict", "check",
+                     "check_steps", "grade"], "checking"),
+}
 
+
+def __getattr__(name: str):
+    """Load ``symvib.plots``, ``symvib.identify`` and the names of :data:`_LAZY` on first use."""
+    if name in ("plots", "identify"):
         return importlib.import_module(f".{name}", __name__)
+    if name in _LAZY:
+        value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+        globals()[name] = value
+        return value
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

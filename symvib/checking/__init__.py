@@ -10,12 +10,30 @@ The pipeline, one module a stage: :mod:`.candidate` reads the student's answer
 :mod:`.grading` checks a whole class in parallel, :func:`grade`.
 """
 
-from .checker import (
-    DEFAULT_TIMEOUT, QUANTITIES, check, check_steps, read_steps, reference_quantity,
-)
-from .grading import GradeReport, GradedAnswer, QuestionSummary, grade
-from .verdict import Counterexample, StepsVerdict, Verdict
+
+import importlib
+
+#: Where each public name lives: loaded on first use, so that importing one stage
+#: (say :mod:`.budget`, for the design solver) does not load the checker.
+_HOMES = {
+    **dict.fromkeys(["DEFAULT_TIMEOUT", "QUANTITIES", "check", "check_steps", "read_steps",
+                     "reference_quantity"], "checker"),
+    **dict.fromkeys(["GradeReport", "GradedAnswer", "QuestionSummary", "grade"], "grading"),
+    **dict.fromkeys(["Counterexample", "StepsVerdict", "Verdict"], "verdict"),
+}
 
 __all__ = ["check", "check_steps", "read_steps", "reference_quantity", "Verdict", "StepsVerdict",
            "Counterexample", "QUANTITIES", "DEFAULT_TIMEOUT", "grade", "GradeReport",
            "GradedAnswer", "QuestionSummary"]
+
+
+def __getattr__(name: str):
+    if name in _HOMES:
+        value = getattr(importlib.import_module(f".{_HOMES[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))
