@@ -306,7 +306,8 @@ class _Algebra:
                 self.radicals[power] = root**power.exp.p
             if e.has(sp.I):
                 self.radicals[sp.I] = roots.setdefault(sp.Integer(-1), sp.Dummy())
-        symbols = set().union(*(self._plain(e).free_symbols for e in exprs), roots.values())
+        symbols = set().union(*(self._plain(e).free_symbols for e in exprs), roots.values(),
+                              *(base.free_symbols for base in roots))
         gens = sorted(symbols, key=sp.default_sort_key) or [sp.Dummy()]
         self.ring = PolyRing(gens, QQ)
         self.index = {g: i for i, g in enumerate(gens)}
