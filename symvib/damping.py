@@ -338,6 +338,20 @@ def cases_to_build(model, case=None) -> list[tuple[DampingCase, sp.Basic]]:
     >>> cases_to_build(SDOF(1, sp.Symbol("c", positive=True), 0))
     [(<DampingCase.OVERDAMPED: 'overdamped'>, True)]
     """
+    # decided once per (m, c, k, case): a derivation asks about one model a dozen times
+    key = (model.mass, model.damping, model.stiffness, None if case is None else as_case(case))
+    if key not in _DECIDED:
+        if len(_DECIDED) >= 512:
+            _DECIDED.clear()
+        _DECIDED[key] = tuple(_cases_to_build(model, case))
+    return list(_DECIDED[key])
+
+
+#: The answers of :func:`cases_to_build`, by the model's m, c, k and the case asked for.
+_DECIDED: dict = {}
+
+
+def _cases_to_build(model, case):
     if _is_unstable(model):
         form = root_case(model)
         if case is not None and as_case(case) is not form:

@@ -15,6 +15,8 @@ computes every branch everywhere) is exact to rounding and raises no warning.
 
 from __future__ import annotations
 
+import functools
+
 import sympy as sp
 
 from ._validate import initial_conditions
@@ -91,30 +93,45 @@ def _characteristic(model, x0, v0, case: DampingCase, form: str) -> sp.Expr:
 def _dsolve(model, x0, v0, case: DampingCase) -> sp.Expr:
     """The response through ``sympy.dsolve``.
 
-    Solved in the case's own positive parameters (decay rate σ, frequency ω),
-    so that dsolve sees the root structure of the case, then mapped back to
-    the model's m, c, k, symbols or numbers. (Given the numbers themselves,
-    dsolve ran over 15 s on exact coefficients such as c = 10**-400 or
-    5.678e300; in σ and ω it takes about a second whatever their size.)
+    Solved in the case's own positive parameters (decay rate σ, frequency ω)
+    and initial values, so that dsolve sees the root structure of the case,
+    then mapped back to the model's m, c, k and x0, v0, symbols or numbers.
+    (Given the numbers themselves, dsolve ran over 15 s on exact coefficients
+    such as c = 10**-400 or 5.678e300; in σ and ω it takes about a second
+    whatever their size.) The solution in σ, ω is the same for every model of
+    the case, so dsolve runs once per case in a process (:func:`_solved_case`).
     """
-    x = model.coordinate
-    ics = {x.subs(t, 0): x0, x.diff(t).subs(t, 0): v0}
-    sig, w = sp.Dummy("sigma", positive=True), sp.Dummy("omega", positive=True)
     m, c, k = model.mass, model.damping, model.stiffness
+    if case is DampingCase.UNDAMPED and model.natural_frequency.is_zero:
+        x = model.coordinate
+        return sp.dsolve(x.diff(t, 2), x, ics={x.subs(t, 0): x0, x.diff(t).subs(t, 0): v0}).rhs
     if case is DampingCase.UNDAMPED:
-        if model.natural_frequency.is_zero:
-            return sp.dsolve(x.diff(t, 2), x, ics=ics).rhs
-        ode, back = x.diff(t, 2) + w**2 * x, {w: model.natural_frequency}
+        values = {"omega": model.natural_frequency}
     elif case is DampingCase.UNDERDAMPED:
-        ode = x.diff(t, 2) + 2 * sig * x.diff(t) + (sig**2 + w**2) * x
-        back = {sig: c / (2 * m), w: sp.sqrt(sp.factor_terms(4 * k * m - c**2)) / (2 * m)}
+        values = {"sigma": c / (2 * m), "omega": sp.sqrt(sp.factor_terms(4 * k * m - c**2)) / (2 * m)}
     elif case is DampingCase.CRITICALLY_DAMPED:
-        sign = -1 if c.is_negative else 1                 # c = -c_c: the double root is +ωn
-        ode, back = x.diff(t, 2) + sign * 2 * w * x.diff(t) + w**2 * x, {w: model.natural_frequency}
+        values = {"omega": model.natural_frequency}
     else:
-        ode = x.diff(t, 2) + 2 * sig * x.diff(t) + (sig**2 - w**2) * x
-        back = {sig: c / (2 * m), w: sp.sqrt(sp.factor_terms(c**2 - 4 * k * m)) / (2 * m)}
-    return sp.dsolve(ode, x, ics=ics).rhs.xreplace(back)
+        values = {"sigma": c / (2 * m), "omega": sp.sqrt(sp.factor_terms(c**2 - 4 * k * m)) / (2 * m)}
+    sign = -1 if case is DampingCase.CRITICALLY_DAMPED and c.is_negative else 1
+    solution, names = _solved_case(case, sign)                  # c = -c_c: the double root is +ωn
+    values.update(x0=x0, v0=v0)
+    return solution.xreplace({names[n]: v for n, v in values.items()})
+
+
+@functools.cache
+def _solved_case(case: DampingCase, sign: int) -> tuple[sp.Expr, dict]:
+    """dsolve's solution of the case's equation in positive σ, ω and real x0, v0 (Dummies)."""
+    x = sp.Function("x")(t)
+    names = {"sigma": sp.Dummy("sigma", positive=True), "omega": sp.Dummy("omega", positive=True),
+             "x0": sp.Dummy("x0", real=True), "v0": sp.Dummy("v0", real=True)}
+    sig, w = names["sigma"], names["omega"]
+    lhs = {DampingCase.UNDAMPED: x.diff(t, 2) + w**2 * x,
+           DampingCase.UNDERDAMPED: x.diff(t, 2) + 2 * sig * x.diff(t) + (sig**2 + w**2) * x,
+           DampingCase.CRITICALLY_DAMPED: x.diff(t, 2) + sign * 2 * w * x.diff(t) + w**2 * x,
+           DampingCase.OVERDAMPED: x.diff(t, 2) + 2 * sig * x.diff(t) + (sig**2 - w**2) * x}[case]
+    ics = {x.subs(t, 0): names["x0"], x.diff(t).subs(t, 0): names["v0"]}
+    return sp.dsolve(lhs, x, ics=ics).rhs, names
 
 
 def _verify(model, expr: sp.Expr, x0, v0, case: DampingCase, route: str) -> None:
