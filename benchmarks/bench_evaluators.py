@@ -1,15 +1,19 @@
-"""Benchmark symvib's numeric evaluators against the alternatives (issue 4).
+"""Benchmark symvib's numeric evaluators and its symbolic side against the alternatives.
 
 Run from the repository root:
 
     python benchmarks/bench_evaluators.py            # full run, a few minutes
     python benchmarks/bench_evaluators.py --quick    # fewer repeats, smaller N
+    python benchmarks/bench_evaluators.py --symbolic # only the symbolic rows (issue 17)
 
 Everything is measured side by side in one run and reported as ratios of
 medians (these machines are noisy): each row times the two contenders in
 alternation, several rounds, and takes the median of each. Accuracy is
 measured against mpmath at 50 digits. Optional backends (numexpr, numba) are
-timed where installed.
+timed where installed. Every row prints its target beside it. The symbolic
+rows start each call from cold caches (SymPy's and symvib's own) unless they
+say "warm"; imports and the command are timed in fresh interpreters with their
+bytecode compiled (as an installed package has it).
 """
 
 from __future__ import annotations
@@ -195,17 +199,38 @@ def bench_scaling(sizes, rounds: int, all_case):
     return lines, list(backends)
 
 
+#: Fresh interpreters that may write bytecode: an installed package has its .pyc files.
+_FRESH = {key: value for key, value in os.environ.items() if key != "PYTHONDONTWRITEBYTECODE"}
+
+
 def subprocess_medians(codes: list[str], rounds: int) -> list[float]:
-    """Median in-process time of each ``code`` in fresh interpreters, run in alternation."""
+    """Median in-process time of each ``code`` in fresh interpreters, run in alternation.
+
+    One untimed run of each first, so that every module's bytecode is compiled.
+    """
     samples = [[] for _ in codes]
-    for _ in range(rounds):
+    for round_ in range(rounds + 1):
         for i, code in enumerate(codes):
             program = (f"import time; start = time.perf_counter(); {code}; "
                        "print(time.perf_counter() - start)")
             out = subprocess.run([sys.executable, "-c", program], capture_output=True, text=True,
-                                 check=True).stdout
-            samples[i].append(float(out))
+                                 check=True, env=_FRESH).stdout
+            if round_:
+                samples[i].append(float(out))
     return [statistics.median(s) for s in samples]
+
+
+def cold() -> None:
+    """Forget every cache a symbolic derivation may use: SymPy's, and symvib's own."""
+    from symvib import damping, free
+
+    clear_cache()
+    free._solved_case.cache_clear()
+    damping._DECIDED.clear()
+
+
+def seconds(value: float) -> str:
+    return f"{value:.3g} s"
 
 
 def bench_symbolic(rounds: int):
@@ -213,11 +238,11 @@ def bench_symbolic(rounds: int):
     x = symvib.coordinate("x")
 
     def characteristic():
-        clear_cache()
+        cold()
         return SDOF(m, c, k).free_response(x0, v0, case="underdamped")
 
     def dsolve_route():
-        clear_cache()
+        cold()
         return SDOF(m, c, k).free_response(x0, v0, case="underdamped", method="dsolve")
 
     ours, theirs = median_times([characteristic, dsolve_route], max(3, rounds // 3))
@@ -228,7 +253,7 @@ def bench_symbolic(rounds: int):
 
     def derive_only(route):
         def run():
-            clear_cache()
+            cold()
             model = SDOF(m, c, k)
             if route == "characteristic":
                 return free._characteristic(model, x0, v0, DampingCase.UNDERDAMPED, "standard")
@@ -243,11 +268,11 @@ def bench_symbolic(rounds: int):
     forced = SDOF(m, c, k, F0 * sp.sin(w * t))
 
     def total():
-        clear_cache()
+        cold()
         return forced.response(x0, v0, case="underdamped")
 
     def dsolve_total():
-        clear_cache()
+        cold()
         ode = m * x.diff(t, 2) + c * x.diff(t) + k * x - F0 * sp.sin(w * t)
         return sp.dsolve(ode, x, ics={x.subs(t, 0): x0, x.diff(t).subs(t, 0): v0})
 
@@ -256,13 +281,63 @@ def bench_symbolic(rounds: int):
         ms(ours), ms(theirs), theirs / ours, "≥ 10× faster", theirs / ours >= 10)
 
     ours, theirs = subprocess_medians(["import symvib", "import sympy, numpy"], rounds)
-    row("import symvib vs import sympy, numpy (no scipy, matplotlib, latexify)",
+    row("import symvib vs import sympy, numpy (the checker, TOML, scipy, matplotlib on first use)",
         ms(ours), ms(theirs), ours / theirs, "≤ 1.3×", ours / theirs <= 1.3)
+
+
+def bench_derive(rounds: int):
+    """derive() of each shipped model, warm (after one call), and the command, cold."""
+    from symvib.models import MODELS
+
+    worst = 0.0
+    for name, model in MODELS.items():
+        symvib.derive(model.build())
+        (took,) = median_times([lambda: symvib.derive(model.build())], max(3, rounds // 3))
+        worst = max(worst, took)
+        row(f"  derive(models.{name}()), warm", ms(took), "", took / 0.3, "< 0.3 s",
+            took < 0.3)
+    row("derive of every shipped model, warm: the slowest", ms(worst), "", worst / 0.3,
+        "< 0.3 s", worst < 0.3)
+    command = ["symvib.cli", "derive", "damped", "--x0", "1/100", "--v0", "0"]
+    for _ in range(2):                                  # compile the bytecode first
+        subprocess.run([sys.executable, "-m", *command], capture_output=True, env=_FRESH)
+    samples = []
+    for _ in range(max(3, rounds // 3)):
+        start = time.perf_counter()
+        subprocess.run([sys.executable, "-m", *command], capture_output=True, check=True,
+                       env=_FRESH)
+        samples.append(time.perf_counter() - start)
+    took = statistics.median(samples)
+    row("symvib derive damped --x0 1/100 --v0 0 (a fresh process, cold caches)", seconds(took),
+        "", took / 1.0, "< 1 s", took < 1.0)
+
+
+def bench_checker():
+    """The checker on the project's own table of textbook answers (tests/test_check.py)."""
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
+    from test_check import ANSWERS
+
+    start = time.perf_counter()
+    symvib.check("x", "x")                               # the worker's start, once a session
+    first = time.perf_counter() - start
+    times = []
+    for _, candidate, reference, options, _, _ in ANSWERS:
+        start = time.perf_counter()
+        symvib.check(candidate, reference, **options)
+        times.append(time.perf_counter() - start)
+    times.sort()
+    p50, p90 = statistics.median(times), times[int(0.9 * (len(times) - 1))]
+    row(f"check(), {len(times)} textbook answers (tests/test_check.py): median", ms(p50), "",
+        p50 / 0.1, "≈ 0.1 s", p50 <= 0.1)
+    row("  the same: 90th percentile", ms(p90), "", p90 / 0.3, "< 0.3 s", p90 < 0.3)
+    row("  the first check of a session (the worker's start included)", ms(first), "",
+        first / 0.3, "", None)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repeats, N up to 1e6")
+    parser.add_argument("--symbolic", action="store_true", help="only the symbolic rows")
     options = parser.parse_args()
     rounds = 5 if options.quick else 15
     sizes = [1e3, 1e4, 1e5, 1e6] if options.quick else [1e3, 1e4, 1e5, 1e6, 1e7]
@@ -272,11 +347,15 @@ def main() -> None:
     all_case = model.free_response(x0, v0).rhs
     underdamped = model.free_response(x0, v0, case="underdamped").rhs
 
-    bench_free(10**6, rounds, all_case, underdamped)
-    bench_solve_ivp(rounds, all_case)
-    bench_grid(rounds)
-    scaling, backends = bench_scaling(sizes, rounds, all_case)
+    scaling, backends = [], []
+    if not options.symbolic:
+        bench_free(10**6, rounds, all_case, underdamped)
+        bench_solve_ivp(rounds, all_case)
+        bench_grid(rounds)
+        scaling, backends = bench_scaling(sizes, rounds, all_case)
     bench_symbolic(rounds)
+    bench_derive(rounds)
+    bench_checker()
 
     print(f"symvib evaluator benchmark — Python {sys.version.split()[0]}, SymPy {sp.__version__}, "
           f"NumPy {np.__version__}, {os.cpu_count()} cores")
@@ -289,6 +368,8 @@ def main() -> None:
     print("| " + " | ".join("-" * wd for wd in widths) + " |")
     for line in ROWS:
         print("| " + " | ".join(str(x).ljust(wd) for x, wd in zip(line, widths)) + " |")
+    if not scaling:
+        return
     print()
     print("Scaling of the all-case evaluator with N (time per point; peak memory of the numpy "
           "evaluator in arrays of N floats, tracemalloc):")
