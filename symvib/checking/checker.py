@@ -384,7 +384,40 @@ def _expression(value, what: str) -> sp.Expr:
     return sympify_strict(value, what=what)
 
 
+#: References already read or derived (a class checks one reference many times): text and
+#: SymPy objects by their text or srepr, models by identity (they are immutable; the dict
+#: holds them, so an id is not reused).
+_TEXT_REFERENCES: dict = {}
+_MODEL_REFERENCES: dict = {}
+_CACHED = 128
+
+
 def _reference(reference, quantity, x0, v0, case) -> _Reference:
+    """The reference read or derived, from the cache when it was before."""
+    try:
+        options = tuple(sp.srepr(v) if isinstance(v, sp.Basic) else v
+                        for v in (quantity, x0, v0, case))
+        hash(options)
+    except TypeError:
+        return _new_reference(reference, quantity, x0, v0, case)
+    if _is_model(reference):
+        _, cache = _MODEL_REFERENCES.setdefault(id(reference), (reference, {}))
+        key = options
+    elif isinstance(reference, (str, sp.Basic)):
+        cache = _TEXT_REFERENCES
+        key = (type(reference), sp.srepr(reference) if isinstance(reference, sp.Basic)
+               else reference, options)
+    else:
+        return _new_reference(reference, quantity, x0, v0, case)
+    if key not in cache:
+        for full in (_TEXT_REFERENCES, _MODEL_REFERENCES):
+            if len(full) >= _CACHED:
+                full.clear()
+        cache[key] = _new_reference(reference, quantity, x0, v0, case)
+    return cache[key]
+
+
+def _new_reference(reference, quantity, x0, v0, case) -> _Reference:
     if _is_model(reference):
         if quantity is None:
             raise SymvibTypeError("a model as the reference needs quantity=..., one of "
@@ -732,3 +765,8 @@ def _root_step(step, previous, index: int, options: dict) -> Verdict | None:
                        step, previous)
     return Verdict(True, method, f"these are the {len(values)} roots of step {index}.", None,
                    None, step, previous)
+
+
+# The first check should not wait for a worker to import SymPy: one starts now, in the
+# background (the caller goes on; a check finds it ready or waits only for the rest).
+sandbox.warm_up()

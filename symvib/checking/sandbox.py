@@ -555,6 +555,18 @@ def start() -> None:
     _default_pool().start()
 
 
+def warm_up() -> None:
+    """Start one worker of the shared pool in the background, unless one runs; return at once.
+
+    Called when the checker is imported, so that the first check does not wait
+    the half second a worker takes to import SymPy.
+    """
+    pool = _default_pool()
+    with pool._cond:
+        if pool._count() == 0:
+            pool._spawn()
+
+
 def shutdown() -> None:
     """Stop the shared pool's workers, if any run (new ones start on the next job)."""
     with _default_lock:
