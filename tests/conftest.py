@@ -1,8 +1,10 @@
 """Shared fixtures, and the ``slow`` marker for the tests a contributor skips while iterating.
 
 ``pytest -m "not slow"`` leaves out the notebooks (a Jupyter kernel each), the
-command run as a subprocess, the property-based tests and the PDF compiles;
-CI runs everything.
+command run as a subprocess, the property-based tests (every ``hypothesis``
+test), the PDF compiles and the tests listed in :data:`SLOW_TESTS` (measured
+with ``--durations``: several seconds each on a 2-core machine); CI runs
+everything.
 """
 
 import os
@@ -16,11 +18,22 @@ SLOW_FILES = {"test_notebooks.py", "test_cli.py"}
 SLOW_SUFFIX = "_properties.py"
 
 
+#: Tests (``file::name``, every parametrization) that take several seconds each, from
+#: ``python -m pytest -n 2 --durations=0`` of the whole suite.
+SLOW_TESTS: set[str] = set()
+
+
+def _is_slow(item) -> bool:
+    name = Path(str(item.fspath)).name
+    return (name in SLOW_FILES or name.endswith(SLOW_SUFFIX)
+            or "pdflatex" in getattr(item, "fixturenames", ())
+            or getattr(getattr(item, "obj", None), "is_hypothesis_test", False)
+            or f"{name}::{getattr(item, 'originalname', item.name)}" in SLOW_TESTS)
+
+
 def pytest_collection_modifyitems(config, items):
     for item in items:
-        name = Path(str(item.fspath)).name
-        if name in SLOW_FILES or name.endswith(SLOW_SUFFIX) or "pdflatex" in getattr(
-                item, "fixturenames", ()):
+        if _is_slow(item):
             item.add_marker(pytest.mark.slow)
 
 
