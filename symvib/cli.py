@@ -33,7 +33,7 @@ if sys.version_info >= (3, 11):
 else:                                   # pragma: no cover
     import tomli as tomllib
 
-from .checking import QUANTITIES, check, check_steps, grade
+from .checking import QUANTITIES, check, check_steps, grade, sandbox
 from .checking.candidate import read_text
 from .errors import SymvibError, SymvibTypeError
 from .latex import inline_text, parameter_latex, unit_text
@@ -579,6 +579,8 @@ def _one_line(message: object) -> str:
 def main(argv: list[str] | None = None) -> int:
     """Run the command; return the exit status: 0, 2 for bad input, 1 for a defect."""
     args = _parser().parse_args(argv)
+    if args.run not in (_check, _grade):      # the worker the checker started is not needed
+        sandbox.shutdown()
     try:
         return args.run(args)
     except (SymvibError, _Failure) as exc:
