@@ -320,15 +320,18 @@ def bench_checker():
     start = time.perf_counter()
     symvib.check("x", "x")                               # the worker's start, once a session
     first = time.perf_counter() - start
-    times = []
+    times, stopped = [], 0
     for _, candidate, reference, options, _, _ in ANSWERS:
         start = time.perf_counter()
-        symvib.check(candidate, reference, **options)
+        try:                        # the default limit: a larger one lets simplify run longer
+            symvib.check(candidate, reference, **options)
+        except symvib.CheckTimeout:
+            stopped += 1
         times.append(time.perf_counter() - start)
     times.sort()
     p50, p90 = statistics.median(times), times[int(0.9 * (len(times) - 1))]
-    row(f"check(), {len(times)} textbook answers (tests/test_check.py): median", ms(p50), "",
-        p50 / 0.1, "≈ 0.1 s", p50 <= 0.1)
+    row(f"check(), {len(times)} textbook answers (tests/test_check.py; {stopped} stopped at "
+        "the time limit): median", ms(p50), "", p50 / 0.1, "≈ 0.1 s", p50 <= 0.1)
     row("  the same: 90th percentile", ms(p90), "", p90 / 0.3, "< 0.3 s", p90 < 0.3)
     row("  the first check of a session (the worker's start included)", ms(first), "",
         first / 0.3, "", None)
