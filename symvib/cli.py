@@ -37,7 +37,7 @@ else:                                   # pragma: no cover
 import sympy as sp
 
 from . import exercises
-from .checking import QUANTITIES, check, check_steps, grade, read_steps
+from .checking import QUANTITIES, check, check_steps, grade, read_steps, sandbox
 from .checking.grading import written_parameters
 from .decimals import DEFAULT_DIGITS, quantity_unit
 from .errors import ModelError, SymvibError, SymvibTypeError
@@ -727,6 +727,8 @@ def _one_line(message: object) -> str:
 def main(argv: list[str] | None = None) -> int:
     """Run the command; return the exit status: 0, 2 for bad input, 1 for a defect."""
     args = _parser().parse_args(argv)
+    if args.run not in (_check, _grade):      # the worker the checker started is not needed
+        sandbox.shutdown()
     try:
         return args.run(args)
     except (SymvibError, _Failure) as exc:

@@ -108,8 +108,8 @@ def _case_conditions(model) -> dict:
 def _sign(expr: sp.Expr):
     """-1, 0, 1 or None (unknown) for a real expression, trying harder once."""
     for candidate in (expr, None):
-        if candidate is None:
-            candidate = sp.factor(sp.simplify(expr))
+        if candidate is None:                 # a polynomial needs no simplify to be factored
+            candidate = sp.factor(expr if expr.is_polynomial() else sp.simplify(expr))
         if candidate.is_zero:
             return 0
         if candidate.is_positive:
@@ -338,6 +338,20 @@ def cases_to_build(model, case=None) -> list[tuple[DampingCase, sp.Basic]]:
     >>> cases_to_build(SDOF(1, sp.Symbol("c", positive=True), 0))
     [(<DampingCase.OVERDAMPED: 'overdamped'>, True)]
     """
+    # decided once per (m, c, k, case): a derivation asks about one model a dozen times
+    key = (model.mass, model.damping, model.stiffness, None if case is None else as_case(case))
+    if key not in _DECIDED:
+        if len(_DECIDED) >= 512:
+            _DECIDED.clear()
+        _DECIDED[key] = tuple(_cases_to_build(model, case))
+    return list(_DECIDED[key])
+
+
+#: The answers of :func:`cases_to_build`, by the model's m, c, k and the case asked for.
+_DECIDED: dict = {}
+
+
+def _cases_to_build(model, case):
     if _is_unstable(model):
         form = root_case(model)
         if case is not None and as_case(case) is not form:
