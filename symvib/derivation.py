@@ -561,9 +561,16 @@ def _forced_steps(model, words: _Words | None = None, *, initial=None) -> list[t
                       ratio, " and the damping ratio ", zeta, ".") if unbalance else
                 Prose("The amplitude over the static deflection ", scale, ", in the frequency "
                       "ratio ", ratio, " and the damping ratio ", zeta, "."))
+        amplitude_ratio = X / scale
+        if not unbalance and scale.is_number:      # X/δ_st, not 200X/17 (numbers half-substituted)
+            delta = sp.Symbol("delta_st")
+            amplitude_ratio = X / delta
+            lead = Prose("The amplitude over the static deflection ",
+                         sp.Eq(delta, scale, evaluate=False), ", in the frequency ratio ", ratio,
+                         " and the damping ratio ", zeta, ".")
         rows += [
             row("Unbalance ratio" if unbalance else "Magnification factor",
-                sp.Eq(X / scale, curve, evaluate=False), lead, cite[2]),
+                sp.Eq(amplitude_ratio, curve, evaluate=False), lead, cite[2]),
             row("Phase lag, nondimensional", sp.Eq(phi, phase, evaluate=False),
                 Prose("The phase lag in ", r_symbol, " and ", zeta, ", since ",
                       sp.Eq(c * omega / k, 2 * zeta * r_symbol, evaluate=False), "."), cite[3]),

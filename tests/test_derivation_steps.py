@@ -224,3 +224,13 @@ def test_the_hysteretic_derivation_takes_one_harmonic():
     model = SDOF(1, 0, 400, sp.sin(20 * t) + sp.sin(30 * t), loss_factor=sp.Rational(1, 20))
     with pytest.raises(UnsupportedForcingError, match="one harmonic force"):
         derive(model)
+
+
+def test_a_numeric_magnification_step_reads_x_over_the_static_deflection():
+    """Eq. 35 for numbers: X/δ_st = 1/√(...) with δ_st = F0/k stated, not 200 X/17 = ..."""
+    d = {step.title: step for step in load_model(example_path("harmonic")).derive().steps}
+    relation = d["Magnification factor"].relation
+    delta, X = sp.Symbol("delta_st"), sp.Symbol("X")
+    assert relation.lhs == X / delta
+    assert {s.name for s in relation.rhs.free_symbols} == {"r", "zeta"}
+    assert "δₛₜ = 17/200" in d["Magnification factor"].justification
