@@ -247,8 +247,15 @@ def relation_text(expr: sp.Basic, *, width: int | None = None) -> str:
     F - k⋅x = 0
     """
     columns = width or shutil.get_terminal_size((80, 24)).columns
-    printer = _Pretty({"use_unicode": True, "wrap_line": True, "num_columns": columns})
-    return "\n".join(line.rstrip() for line in printer.doprint(display(expr)).splitlines())
+    shown, limit = display(expr), columns
+    for _ in range(3):      # SymPy's wrap may leave a row of a matrix past the limit ("⎤ ↪")
+        printer = _Pretty({"use_unicode": True, "wrap_line": True, "num_columns": limit})
+        lines = [line.rstrip() for line in printer.doprint(shown).splitlines()]
+        over = max(map(len, lines), default=0) - columns
+        if over <= 0 or limit - over < 20:
+            break
+        limit -= over
+    return "\n".join(lines)
 
 
 def inline_text(expr: sp.Basic) -> str:

@@ -8,6 +8,7 @@ import sympy as sp
 from symvib import SDOF, DampingCase, models, omega_n, spring, t, zeta
 from symvib.derivation import Derivation, Step, derive
 from symvib.errors import SymvibTypeError
+from symvib.modelfile import example_path, load_model
 from symvib.srepr import from_srepr
 
 m, c, k, g, Delta = models.m, models.c, models.k, models.g, models.Delta
@@ -124,3 +125,12 @@ def test_each_step_is_verified_before_it_is_recorded(monkeypatch):
         self.coordinate.diff(t, 2) + self.stiffness * self.coordinate, 0))
     with pytest.raises(VerificationError, match="Standard form"):
         derive(SDOF(m, c, k))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", models.MODELS)
+def test_every_shipped_model_fits_80_columns(name):
+    """The text of every shipped model at 80 columns, matrices of several coordinates included
+    (SymPy's own line wrap leaves a matrix row two columns past its limit)."""
+    text = load_model(example_path(name)).derive().to_text(width=80)
+    assert max(len(line) for line in text.splitlines()) <= 80
