@@ -28,7 +28,7 @@ SymPy equation. Nothing of the text is ever executed: SymPy's ``sympify`` and
    a ``SIGALRM`` budget works only on the main thread, interrupts only between
    bytecodes, and may be swallowed by SymPy's own ``except Exception``; and
    :mod:`symvib.checking`, which holds the budget, imports this module. Building
-   is also bounded by ``Limits.seconds``, checked between nodes. Whatever Python
+   is also bounded by ``Limits.seconds`` of the thread's CPU time, checked between nodes. Whatever Python
    or SymPy still raises on hostile input (``RecursionError``, ``OverflowError``,
    ...) is reported as a :class:`~symvib.errors.ParseError`.
 
@@ -53,7 +53,7 @@ import math
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from time import monotonic
+from time import thread_time
 from typing import NamedTuple
 
 import mpmath
@@ -106,7 +106,8 @@ class Limits:
     #: and of the imaginary part of one of sin, cos, tan, cot, sec, csc: ``exp(-10^5)``
     #: and ``sin(10^5 i)`` are refused.
     function_argument: int = 10_000
-    #: Seconds that building the SymPy objects may take, checked between nodes.
+    #: CPU seconds of the calling thread that building the SymPy objects may take, checked
+    #: between nodes (CPU, not wall time: a busy machine does not turn a short formula away).
     seconds: float = 3.0
 
 
@@ -1198,7 +1199,7 @@ class _Builder:
         self.imaginary_unit = imaginary_unit
         self.limits = limits
         self.magnitudes = _Magnitudes(limits)
-        self.deadline = monotonic() + limits.seconds
+        self.deadline = thread_time() + limits.seconds
 
     # coordinates the text implies
     def infer_coordinates(self, tree: ast.Expression) -> None:
@@ -1252,9 +1253,9 @@ class _Builder:
 
     def expr(self, node: ast.AST) -> sp.Expr:
         """Build an expression (not a relation or a tuple)."""
-        if monotonic() > self.deadline:
-            raise ParseError(f"building the formula took more than {self.limits.seconds} s; "
-                             "it is too large")
+        if thread_time() > self.deadline:
+            raise ParseError(f"building the formula took more than {self.limits.seconds} s "
+                             "of CPU time; it is too large")
         if isinstance(node, (ast.Compare, ast.Tuple)) or (
                 isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
                 and node.func.id == "Eq"):

@@ -118,7 +118,7 @@ def test_the_bounds_hold_off_the_main_thread():
 
 
 def test_building_is_bounded_in_time():
-    with pytest.raises(ParseError, match=r"building the formula took more than -1.0 s"):
+    with pytest.raises(ParseError, match=r"building the formula took more than -1.0 s of CPU time"):
         parse("a + b", limits=Limits(seconds=-1.0))
 
 
