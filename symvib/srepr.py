@@ -16,8 +16,9 @@ import sympy as sp
 from sympy.core.assumptions import _assume_defined
 from sympy.functions.elementary.piecewise import ExprCondPair
 
+from .bounds import Limits, _boundary, _check_growth, _check_power, _Magnitudes
 from .errors import ParseError, SymvibTypeError
-from .parsing import NAME, Limits, _boundary, _check_growth, _check_power, _Magnitudes
+from .parsing import NAME
 
 __all__ = ["from_srepr"]
 
