@@ -18,7 +18,7 @@ from sympy.functions.elementary.piecewise import ExprCondPair
 
 from .bounds import Limits, _boundary, _check_growth, _check_power, _Magnitudes
 from .errors import ParseError, SymvibTypeError
-from .parsing import NAME
+from .parsing_tree import NAME
 
 __all__ = ["from_srepr"]
 
