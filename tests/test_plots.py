@@ -68,13 +68,13 @@ def test_missing_matplotlib_raises_clear_error(monkeypatch):
 def test_numbers_come_from_symvib_evaluators(monkeypatch):
     """Every curve is computed by symvib's own evaluator, accurate and silent for every zeta."""
     calls = []
-    real = plots.evaluator
+    real = symvib.plots_common.evaluator
 
     def spy(expr, args):
         calls.append((expr, tuple(args)))
         return real(expr, args)
 
-    monkeypatch.setattr(plots, "evaluator", spy)
+    monkeypatch.setattr(symvib.plots_common, "evaluator", spy)
     x, y = labelled(plots.magnification(zetas=[0.1], num=11).axes[0])[r"$\zeta = 0.1$"]
     assert calls and calls[0] == (symvib.magnification_factor(symvib.r, symvib.zeta),
                                   (symvib.r, symvib.zeta))
