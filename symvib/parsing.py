@@ -7,23 +7,24 @@ SymPy equation. Nothing of the text is ever executed: SymPy's ``sympify`` and
 
 1. *bounds*: length, number of tokens, bracket nesting, literal sizes -- checked
    by a linear scan before anything is parsed, so hostile sizes are refused at
-   once;
+   once (the bounds are :class:`~symvib.bounds.Limits`);
 2. *front end*: plain text is tokenized (implicit multiplication made explicit,
    ``^`` read as power, primes as derivatives) and parsed by Python's
    :func:`ast.parse` in ``eval`` mode; LaTeX is read by a small recursive-descent
-   parser of the notation textbooks and SymPy's printer use. Both produce a
+   parser of the notation textbooks and SymPy's printer use
+   (:mod:`symvib.parsing_text`, :mod:`symvib.parsing_latex`). Both produce a
    Python :mod:`ast` tree;
 3. *whitelist*: every node of that tree must be a number, a name, an arithmetic
    operator, a relation or a call of a known function; anything else (attribute
    access, subscripts, lambdas, comprehensions, keyword arguments, ...) is refused
-   with a message naming it;
+   with a message naming it (:mod:`symvib.parsing_tree`);
 4. *builder*: SymPy objects are built directly from the tree, with each power
    and each number checked before SymPy computes it, and the result checked so
    that nothing in it can hang later in an obvious way (huge powers, products
    that expand to millions of terms). SymPy evaluates as it builds, and decides
    the sign of ``Abs(sin(exp(10**7)))`` by computing millions of digits; so each
    power and function is first applied to low-precision estimates of its
-   constant arguments (:class:`_Magnitudes`) and refused past the size bounds
+   constant arguments (:class:`~symvib.bounds._Magnitudes`) and refused past the size bounds
    of :class:`Limits`. These bounds hold in any thread and need no signal:
    a ``SIGALRM`` budget works only on the main thread, interrupts only between
    bytecodes, and may be swallowed by SymPy's own ``except Exception``; and

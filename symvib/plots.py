@@ -19,6 +19,12 @@ figure is drawn, so ``import symvib`` and ``import symvib.plots`` never load it.
 says what it draws (:func:`free_title`), and a legend sits under the axes,
 off the curves. The figures of one's own model file, in the words of its
 coordinate, are in :mod:`symvib.model_plots`.
+
+Here are Fig. 1, :data:`FIGURES` and :func:`save_figure`; the free-vibration
+figures are in :mod:`symvib.plots_free`, the forced ones (Fig. 9, unbalance,
+shock spectrum) in :mod:`symvib.plots_forced`, and what they share (the
+evaluator, the options, the axes) in :mod:`symvib.plots_common`. Every name is
+importable from here.
 """
 
 from __future__ import annotations

@@ -26,7 +26,8 @@ meets x(0) = x0, x'(0+) = v0 + I₀/m (an impulse at t = 0 counts whole).
 
 Also: the first peak, overshoot and settling time of a response (exact where
 the response allows, else refined with mpmath), and the shock spectrum of a
-pulse.
+pulse. The route itself is in :mod:`symvib.laplace`; its :func:`response` is
+importable from here.
 """
 
 from __future__ import annotations

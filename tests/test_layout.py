@@ -9,7 +9,8 @@ import symvib
 
 PACKAGE = Path(symvib.__file__).parent
 #: symvib's modules that need an optional dependency: imported where they are used.
-NEEDS_OPTIONAL = {"symvib.plots", "symvib.model_plots"}
+NEEDS_OPTIONAL = {"symvib.plots", "symvib.plots_common", "symvib.plots_free",
+                  "symvib.plots_forced", "symvib.model_plots"}
 
 
 def _module_name(path: Path) -> str:
