@@ -116,7 +116,7 @@ __all__ = [
     # numbers, derivations, text, checking
     "evaluator", "Evaluator", "derive", "Derivation", "Step", "parse", "from_srepr",
     "load_model", "check", "check_steps", "grade", "GradeReport", "Verdict", "StepsVerdict",
-    "Counterexample",
+    "Counterexample", "time_limit",
     # errors
     "SymvibError", "SymvibTypeError", "ModelError", "NonlinearModelError",
     "TimeVaryingModelError", "NoEquilibriumError", "IndeterminateCaseError",
@@ -131,6 +131,7 @@ __all__ = [
 _LAZY = {
     **dict.fromkeys(["Derivation", "Step", "derive"], "derivation"),
     "parse": "parsing", "from_srepr": "srepr", "load_model": "modelfile",
+    "time_limit": "_budget",
     **dict.fromkeys(["Counterexample", "GradeReport", "StepsVerdict", "Verdict", "check",
                      "check_steps", "grade"], "checking"),
 }

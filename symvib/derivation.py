@@ -605,9 +605,12 @@ def _secular_rows(model, words: _Words) -> list[tuple]:
                   "equation of motion.")
     return [("Response at resonance (secular)", sp.Eq(x_p, particular, evaluate=False),
              prose.text, None, prose.latex)]
-#: CPU seconds a derivation may take (the slowest shipped example takes about 3, a model
-#: of two springs, dampers and unbalances more than 10);
-#: past it :func:`derive` raises a ModelError, the backstop behind the size bound.
+#: CPU seconds a derivation may take when called from Python: the shipped models take at
+#: most 1.4 cold (0.6 warm), a body of two springs, dampers and unbalances 2.0, a pulse
+#: 3.2, but a numeric five-storey shear building 7.4 (cold), so the bound stays above 5 s;
+#: a model file's derivation (ModelFile.derive, the command) gets 5 s
+#: (symvib._budget.UNTRUSTED_SECONDS), and ``with symvib.time_limit(seconds):`` sets
+#: either. Past it :func:`derive` raises a ModelError, the backstop behind the size bound.
 DERIVE_SECONDS = 30
 _PARTS = ("mass", "damping", "stiffness", "forcing")
 

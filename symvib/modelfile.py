@@ -123,6 +123,7 @@ else:  # pragma: no cover - Python 3.10 reads TOML with the tomli backport
 
 import sympy as sp
 
+from ._budget import untrusted
 from ._sympify import sympify_strict
 from .body import FreeBody
 from .decimals import DEFAULT_DIGITS, check_digits, with_decimals
@@ -347,7 +348,10 @@ class ModelFile:
         ------
         NonlinearModelError
             If a force is not linear in the coordinate and its velocity (the term
-            is named); and the other errors of :func:`symvib.derive`.
+            is named); if the derivation takes more than
+            :data:`symvib._budget.UNTRUSTED_SECONDS` (5 s) of CPU time, as the file
+            comes from outside the program (``with symvib.time_limit(60):`` gives
+            60 s); and the other errors of :func:`symvib.derive`.
 
         Examples
         --------
@@ -362,11 +366,12 @@ class ModelFile:
                        ("v0", initial[1] if v0 is None else v0)) if value is not None}
         body = self.free_body(substitute=substitute)
         check_digits(digits)
-        if self.loss_factor is not None:
-            beta = self.loss_factor.xreplace(self.substituted(substitute=substitute))
-            derivation = derive(body.sdof().replace(loss_factor=beta), **conditions)
-        else:
-            derivation = derive(body, **conditions)
+        with untrusted():          # a file's model: 5 s of derivation unless a time_limit says
+            if self.loss_factor is not None:
+                beta = self.loss_factor.xreplace(self.substituted(substitute=substitute))
+                derivation = derive(body.sdof().replace(loss_factor=beta), **conditions)
+            else:
+                derivation = derive(body, **conditions)
         if not substitute or not self.values or is_several(body):
             return derivation       # several coordinates: the MDOF steps carry their decimals
         return with_decimals(derivation, self, digits=digits)

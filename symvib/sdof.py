@@ -34,6 +34,10 @@ from .transient import response as transient_response
 
 __all__ = ["SDOF", "natural_frequency_from_deflection"]
 
+#: CPU seconds :meth:`SDOF.from_equation` may take (an equation near the 100-term bound takes
+#: 0.4; :func:`symvib.time_limit` gives more); past it a ModelError names the bound.
+FROM_EQUATION_SECONDS = 5
+
 
 def natural_frequency_from_deflection(delta, g=g) -> sp.Expr:
     """Return fn = (1/2π) sqrt(g/Δ) from the static deflection Δ (Eq. 13).
@@ -140,7 +144,7 @@ class SDOF:
 
     @classmethod
     @guarded("identifying m, c and k in the equation")
-    @limited(10, "identifying m, c and k in the equation")
+    @limited(FROM_EQUATION_SECONDS, "identifying m, c and k in the equation")
     def from_equation(cls, equation, x) -> "SDOF":
         """Identify m, c, k and F(t) in a linear constant-coefficient equation.
 
