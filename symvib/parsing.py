@@ -1418,6 +1418,8 @@ class _Builder:
                 raise ParseError(f"the root index must be a nonzero integer, got {index}")
             return self.power(args[0], self.power(index, sp.Integer(-1)))
         self.magnitudes.apply(function, args)
+        if function is sp.Abs:
+            _check_real_part(args[0])
         return self.checked(function(*args))
 
     def derivative(self, node: ast.Call) -> sp.Expr:
@@ -1849,6 +1851,26 @@ def _expanded_power_terms(base_terms: float, power: int) -> float:
     n = base_terms
     log_terms = math.lgamma(power + n) - math.lgamma(power + 1) - math.lgamma(n)
     return math.exp(min(log_terms, 700.0))
+
+
+#: Degree of the powers of symbols not known to be real in the argument of an exp under Abs.
+_REAL_PART_DEGREE = 100
+
+
+def _check_real_part(arg: sp.Basic) -> None:
+    """Refuse ``Abs`` of an ``exp`` of a high power of a symbol not known to be real.
+
+    SymPy writes ``Abs(exp(z))`` as ``exp(re(z))`` and expands the real part of
+    ``c**n`` binomially: ``Abs(exp(c**200))`` takes 2 s, ``c**852`` minutes (found by
+    the long fuzz run).
+    """
+    for power in arg.atoms(sp.exp):
+        degree = sum(abs(p.exp.p) for p in power.args[0].atoms(sp.Pow)
+                     if p.exp.is_Integer and p.base.is_extended_real is not True)
+        if degree > _REAL_PART_DEGREE:
+            raise ParseError(f"the absolute value of {str(power)[:60]} is refused: its real part "
+                             f"would expand powers of degree {degree} of a symbol not known to "
+                             f"be real; at most {_REAL_PART_DEGREE} (the bound on a real part)")
 
 
 def _check_power(base: sp.Basic, exponent: sp.Basic, limits: Limits) -> None:

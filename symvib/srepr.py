@@ -17,7 +17,8 @@ from sympy.core.assumptions import _assume_defined
 from sympy.functions.elementary.piecewise import ExprCondPair
 
 from .errors import ParseError, SymvibTypeError
-from .parsing import NAME, Limits, _boundary, _check_growth, _check_power, _Magnitudes
+from .parsing import (NAME, Limits, _boundary, _check_growth, _check_power, _check_real_part,
+                      _Magnitudes)
 
 __all__ = ["from_srepr"]
 
@@ -233,6 +234,8 @@ class _SreprReader:
                 raise ParseError(f"a derivative of order {order} is beyond the "
                                  f"{self.limits.derivative_order} accepted")
         self.magnitudes.apply(_SREPR_CLASSES[name], args)
+        if name == "Abs" and args:
+            _check_real_part(args[0])
         try:
             return _SREPR_CLASSES[name](*args)
         except (TypeError, ValueError) as error:

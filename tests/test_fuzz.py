@@ -41,6 +41,31 @@ LONG = settings(max_examples=max(LONG_EXAMPLES, 1), deadline=None, database=None
                 suppress_health_check=list(HealthCheck))
 long_run = [pytest.mark.fuzz, pytest.mark.slow,
             pytest.mark.skipif(LONG_EXAMPLES <= 0, reason="set SYMVIB_FUZZ_EXAMPLES=100000")]
+#: A file the long run appends its progress to (inputs so far, CPU and wall seconds), when
+#: ``SYMVIB_FUZZ_PROGRESS`` names one: what has run is known even if the run is stopped.
+PROGRESS = os.environ.get("SYMVIB_FUZZ_PROGRESS")
+
+
+class Progress:
+    """Count the inputs of a long run; every ``every`` of them, and at the end, append a line
+    to :data:`PROGRESS`."""
+
+    def __init__(self, name: str, every: int = 1000) -> None:
+        self.name, self.every, self.count = name, every, 0
+        self.cpu, self.wall = time.process_time(), time.monotonic()
+
+    def tick(self) -> None:
+        self.count += 1
+        if self.count % self.every == 0:
+            self.write()
+
+    def write(self, note: str = "") -> None:
+        if not PROGRESS:
+            return
+        cpu, wall = time.process_time() - self.cpu, time.monotonic() - self.wall
+        with open(PROGRESS, "a", encoding="utf-8") as log:
+            log.write(f"{self.name}: {self.count} inputs, {cpu:.0f} s CPU, {wall:.0f} s wall, "
+                      f"{self.count / max(cpu, 1e-9):.1f} inputs/s of CPU {note}\n")
 
 # --------------------------------------------------------------------------- grammar
 
@@ -240,9 +265,15 @@ def test_long_fuzz(source, marks):
     strategy = PARSE_INPUTS if source == "parse" else mutated_srepr()
     call = parse if source == "parse" else from_srepr
 
+    progress = Progress(source)
+
     @LONG
     @given(strategy)
     def run(text):
+        progress.tick()
         _bounded(call, text)
 
-    run()
+    try:
+        run()
+    finally:
+        progress.write("(end)")

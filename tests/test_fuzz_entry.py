@@ -31,7 +31,7 @@ import pytest
 import sympy as sp
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
-from test_fuzz import LATEX, LONG_EXAMPLES, NOISE, TEXT, WALL_TIME, mutated
+from test_fuzz import LATEX, LONG_EXAMPLES, NOISE, TEXT, WALL_TIME, Progress, mutated
 
 import symvib
 from symvib import SDOF, check, check_steps, derive, grade, load_model
@@ -387,15 +387,24 @@ _LONG = {
 }
 
 
+#: The entry points answering in milliseconds; the others take up to seconds an input.
+_CHEAP = {"load_model", "from_equation", "from_equation_text"}
+
+
 @pytest.mark.parametrize("entry", list(_LONG))
 @pytest.mark.parametrize("marks", [pytest.param(None, marks=long_run, id="long")])
 def test_long_fuzz_of_the_entry_points(entry, marks):
     """SYMVIB_FUZZ_EXAMPLES inputs to one entry point (``-k`` picks it)."""
     strategy, call = _LONG[entry]
+    progress = Progress(entry, every=1000 if entry in _CHEAP else 20)
 
     @LONG
     @given(strategy)
     def run(value):
+        progress.tick()
         call(value)
 
-    run()
+    try:
+        run()
+    finally:
+        progress.write("(end)")

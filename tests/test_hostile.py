@@ -21,6 +21,7 @@ from symvib._budget import OutOfTime, budget, limited
 from symvib.cli import _number, main
 from symvib.errors import ModelError, ModelFileError, ParseError
 import symvib
+from symvib.symbols import omega_n, t, zeta
 from symvib.parsing import (
     MODEL_TERMS, Limits, _Builder, estimate_terms, guarded, parse, require_bounded, require_terms,
 )
@@ -38,6 +39,9 @@ def _refused(call, text, match):
     assert time.monotonic() - started < SECONDS
 
 
+REAL_PART = (r"the absolute value of exp\(c\*\*852\) is refused: its real part would expand "
+             r"powers of degree 852 of a symbol not known to be real; at most 100 \(the bound "
+             r"on a real part\)")
 EXP_OF_1E300 = r"the argument of exp\(1000000000000.*real part of about 1\.0e\+300; at most 10000"
 
 
@@ -68,9 +72,24 @@ EXP_OF_1E300 = r"the argument of exp\(1000000000000.*real part of about 1\.0e\+3
     ("99999e300", r"the number 99999e300 is above 1e300 in size; numbers from 1e-300 to 1e300"),
     ("0.001e-299", r"the number 0.001e-299 is below 1e-300 in size"),
     ("1e-301", r"decimal exponent beyond ±300"),
+    # found by the long fuzz run (1e5 inputs to parse): hung for minutes, as SymPy wrote
+    # Abs(exp(z)) as exp(re(z)) and expanded the real part of c**852 binomially
+    (r"\left|\left|e^{{c}^{852}}\right|\right|", REAL_PART),
+    ("Abs(exp(c**852))", REAL_PART),
+    ("Abs(exp(c)*exp(d^101))", r"exp\(d\*\*101\) is refused: .* degree 101 .* at most 100"),
 ])
 def test_hostile_formulas_are_refused_in_the_calling_process(text, match):
     _refused(parse, text, match)
+
+
+def test_an_absolute_value_of_exp_of_a_power_of_a_real_symbol_or_below_the_bound_is_read():
+    c = sp.Symbol("c")
+    assert parse("Abs(exp(c**100))") == sp.Abs(sp.exp(c**100))
+    assert parse("Abs(exp(-zeta*omega_n*t))") == sp.exp(-zeta * omega_n * t)
+
+
+def test_from_srepr_refuses_the_absolute_value_of_exp_of_a_high_power():
+    _refused(from_srepr, "Abs(exp(Pow(Symbol('c'), Integer(852))))", REAL_PART)
 
 
 @pytest.mark.parametrize(("text", "expected"), [
