@@ -18,7 +18,7 @@ from time import thread_time
 
 import sympy as sp
 
-from .bounds import Limits, _check_power, _Magnitudes
+from .bounds import Limits, _check_power, _check_real_part, _Magnitudes
 from .errors import ParseError
 from .symbols import omega, omega_d, omega_n, r, s, zeta
 
@@ -392,6 +392,8 @@ class _Builder:
                 raise ParseError(f"the root index must be a nonzero integer, got {index}")
             return self.power(args[0], self.power(index, sp.Integer(-1)))
         self.magnitudes.apply(function, args)
+        if function is sp.Abs:
+            _check_real_part(args[0])
         return self.checked(function(*args))
 
     def derivative(self, node: ast.Call) -> sp.Expr:

@@ -16,7 +16,8 @@ import sympy as sp
 from sympy.core.assumptions import _assume_defined
 from sympy.functions.elementary.piecewise import ExprCondPair
 
-from .bounds import Limits, _boundary, _check_growth, _check_power, _Magnitudes
+from .bounds import (Limits, _boundary, _check_growth, _check_power, _check_real_part,
+                     _Magnitudes)
 from .errors import ParseError, SymvibTypeError
 from .parsing_tree import NAME
 
@@ -234,6 +235,8 @@ class _SreprReader:
                 raise ParseError(f"a derivative of order {order} is beyond the "
                                  f"{self.limits.derivative_order} accepted")
         self.magnitudes.apply(_SREPR_CLASSES[name], args)
+        if name == "Abs" and args:
+            _check_real_part(args[0])
         try:
             return _SREPR_CLASSES[name](*args)
         except (TypeError, ValueError) as error:
