@@ -36,9 +36,9 @@ else:                                   # pragma: no cover
 
 import sympy as sp
 
-from . import exercises
-from .checking import QUANTITIES, check, check_steps, grade, read_steps, sandbox
-from .checking.grading import written_parameters
+# the package symvib.checking loads the checker on first use of one of its names (and the
+# checker starts its worker process): symvib derive, models and plot never load it
+from . import checking, exercises
 from .decimals import DEFAULT_DIGITS, quantity_unit
 from .errors import ModelError, SymvibError, SymvibTypeError
 from .latex import inline_text, parameter_latex, unit_text
@@ -130,6 +130,11 @@ def _add_derive(commands) -> None:
     d.add_argument("--digits", type=int, default=DEFAULT_DIGITS, metavar="N",
                    help="significant figures of the decimals (with units) that a numeric "
                         f"model's results also get (1 to 30; default {DEFAULT_DIGITS})")
+    d.add_argument("--cross-check", action="store_true",
+                   help="also solve each free response with sympy.dsolve and require the "
+                        "same result (about a second per damping case); without it each "
+                        "response is checked in the equation of motion and the initial "
+                        "conditions")
     output = d.add_mutually_exclusive_group()
     output.add_argument("--format", choices=_FORMATS, default="text",
                         help="text (default, wrapped to the terminal), latex (the whole "
@@ -163,7 +168,8 @@ def _derive(args) -> int:
     pdflatex = _pdflatex() if args.pdf else None
     model = _model(args.model)
     try:
-        derivation = model.derive(x0=args.x0, v0=args.v0, digits=args.digits)
+        derivation = model.derive(x0=args.x0, v0=args.v0, digits=args.digits,
+                                  cross_check=args.cross_check)
     except SymvibError as exc:
         raise _Failure(f"{args.model}: {exc}") from exc
     if args.pdf:
@@ -310,8 +316,8 @@ def _add_check(commands) -> None:
                    help="the right result, as text or LaTeX (or use --model and --quantity)")
     c.add_argument("--model", metavar="MODEL.toml | NAME",
                    help="a model file or shipped example whose quantity is the reference")
-    c.add_argument("--quantity", choices=list(QUANTITIES), metavar="QUANTITY",
-                   help=f"with --model: one of {', '.join(QUANTITIES)}")
+    c.add_argument("--quantity", choices=_Quantities(), metavar="QUANTITY",
+                   help="with --model: one of %(choices)s")
     c.add_argument("--steps", metavar="FILE",
                    help="a derivation, one step per line: report the first that does not follow")
     c.add_argument("--x0", help="initial displacement of a response quantity")
@@ -326,6 +332,17 @@ def _add_check(commands) -> None:
                    help="require one number with N significant figures (STACK's NumSigFigs)")
     c.add_argument("--format", choices=("text", "json"), default="text")
     c.set_defaults(run=_check)
+
+
+class _Quantities:
+    """The choices of ``check --quantity``, :data:`symvib.checking.QUANTITIES`, read when
+    the option is given or the help printed: building the parser does not load the checker."""
+
+    def __contains__(self, name) -> bool:
+        return name in checking.QUANTITIES
+
+    def __iter__(self):
+        return iter(checking.QUANTITIES)
 
 
 def _check(args) -> int:
@@ -401,7 +418,7 @@ def _run_check_command(candidate: str | None, reference: str | None, *, model_pa
         if reference is not None or model_path is not None:
             raise SymvibTypeError("a steps file is checked on its own: drop the reference "
                                   "and --model")
-        result = check_steps(_read_steps(steps_path), timeout=timeout)
+        result = checking.check_steps(_read_steps(steps_path), timeout=timeout)
         output = result.to_text() if fmt == "text" else json.dumps(result.to_dict(), indent=2)
         return output, 0 if result.follows else 1
     if candidate is None:
@@ -410,7 +427,8 @@ def _run_check_command(candidate: str | None, reference: str | None, *, model_pa
         if reference is not None:
             raise SymvibTypeError("give either a reference or --model with --quantity, not both")
         if quantity is None:
-            raise SymvibTypeError(f"--model needs --quantity, one of {', '.join(QUANTITIES)}")
+            raise SymvibTypeError("--model needs --quantity, one of "
+                                  f"{', '.join(checking.QUANTITIES)}")
         model = _model(str(model_path))
         if isinstance(model.body, System):        # several coordinates: symvib.modelfile_mdof
             raise ModelError(f"check --model takes a model of one coordinate; {model_path} has "
@@ -422,16 +440,16 @@ def _run_check_command(candidate: str | None, reference: str | None, *, model_pa
         initial = model.initial_conditions(keep=keep)
         x0 = x0 if x0 is not None else initial[0]
         v0 = v0 if v0 is not None else initial[1]
-        verdict = check(candidate, model.free_body(keep=keep), quantity=quantity, x0=x0,
-                        v0=v0, case=case, timeout=timeout, unit=unit,
-                        significant_figures=significant_figures)
+        verdict = checking.check(candidate, model.free_body(keep=keep), quantity=quantity,
+                                 x0=x0, v0=v0, case=case, timeout=timeout, unit=unit,
+                                 significant_figures=significant_figures)
     else:
         if reference is None:
             raise SymvibTypeError("give a reference, or --model with --quantity")
         if quantity is not None or x0 is not None or v0 is not None:
             raise SymvibTypeError("--quantity, --x0 and --v0 go with --model")
-        verdict = check(candidate, reference, case=case, timeout=timeout, unit=unit,
-                        significant_figures=significant_figures)
+        verdict = checking.check(candidate, reference, case=case, timeout=timeout, unit=unit,
+                                 significant_figures=significant_figures)
     output = verdict.to_text() if fmt == "text" else json.dumps(verdict.to_dict(), indent=2)
     return output, 0 if verdict.equivalent else 1
 
@@ -446,12 +464,13 @@ def _read_steps(path) -> dict:
                               f"{error.strerror or error}") from None
     if len(text) > 256 * 1024:
         raise SymvibTypeError(f"the steps file {str(path)!r} is larger than 256 KiB")
-    return read_steps(text)
+    return checking.read_steps(text)
 
 
 def _written(candidate: str, model: ModelFile) -> set[str]:
-    """The parameters with numeric values that the candidate writes as symbols."""
-    return written_parameters(candidate, model)
+    """The parameters with numeric values that the candidate writes as symbols
+    (``written_parameters`` of the module of :func:`symvib.grade`, loaded with it)."""
+    return sys.modules[checking.grade.__module__].written_parameters(candidate, model)
 
 
 # --------------------------------------------------------------------------- grade
@@ -571,8 +590,8 @@ def _grade(args) -> int:
     if args.workers is not None and args.workers < 1:
         raise SymvibTypeError(f"--workers must be at least 1, got {args.workers}")
     key = _read_key(args.key)
-    report = grade(_read_submissions(args.submissions), key, workers=args.workers,
-                   timeout=args.timeout, previous=args.resume)
+    report = checking.grade(_read_submissions(args.submissions), key, workers=args.workers,
+                            timeout=args.timeout, previous=args.resume)
     text = {"text": report.summary, "csv": report.to_csv, "json": report.to_json}[
         args.format]()
     _write(text.rstrip("\n"), args.output)
@@ -727,8 +746,6 @@ def _one_line(message: object) -> str:
 def main(argv: list[str] | None = None) -> int:
     """Run the command; return the exit status: 0, 2 for bad input, 1 for a defect."""
     args = _parser().parse_args(argv)
-    if args.run not in (_check, _grade):      # the worker the checker started is not needed
-        sandbox.shutdown()
     try:
         return args.run(args)
     except (SymvibError, _Failure) as exc:

@@ -403,8 +403,23 @@ def _eom_prose(model: SDOF, words: _Words, inertia) -> Prose:
     return Prose(*parts, f" and the {words.stiffness} ", *_quantity(k), ".")
 
 
+def _checked(cross_check: bool) -> str:
+    """How a free response was verified, as its step says it."""
+    return ("checked in the equation of motion and the initial conditions"
+            + (", and against dsolve" if cross_check else ""))
+
+
+def _against_dsolve(model: SDOF, response: sp.Equality, x0, v0, case=None) -> None:
+    """Require dsolve's response (:func:`symvib.free.compare_routes`' second route) to be
+    ``response``: the cross-check of ``derive(..., cross_check=True)``."""
+    check = model.free_response(x0, v0, case=case, method="dsolve")
+    if not is_identically_zero(response.rhs - check.rhs):
+        what = "unstable model" if case is None else case.value
+        raise VerificationError(f"{what}: the characteristic and dsolve routes differ")
+
+
 def _model_steps(model: SDOF, x0, v0, *, rotational: bool | None = None,
-                 inertia=None) -> list[Step]:
+                 inertia=None, cross_check: bool = False) -> list[Step]:
     x = model.coordinate
     words = _Words(is_angular(x) if rotational is None else rotational)
     eom = model.equation_of_motion()
@@ -450,26 +465,23 @@ def _model_steps(model: SDOF, x0, v0, *, rotational: bool | None = None,
                   growing, " (a negative stiffness or damping), so the free vibration grows "
                   "instead of dying out; it has no damping case."), None))
         response = model.free_response(x0, v0)
-        check = model.free_response(x0, v0, method="dsolve")
-        if not is_identically_zero(response.rhs - check.rhs):
-            raise VerificationError("unstable model: the characteristic and dsolve routes differ")
+        if cross_check:
+            _against_dsolve(model, response, x0, v0)
         steps.append(Step.said(
             "Free response, growing", response,
             Prose("With ", start, ", the roots' form of ", equations[cases[0]],
-                  ", checked in the equation of motion and against dsolve."),
-            equations[cases[0]]))
+                  f", {_checked(cross_check)}."), equations[cases[0]]))
         return steps
     steps += _case_steps(model, cases)
     for case in cases:
         response = model.free_response(x0, v0, case=case)
-        check = model.free_response(x0, v0, case=case, method="dsolve")
-        if not is_identically_zero(response.rhs - check.rhs):
-            raise VerificationError(f"{case.value}: the characteristic and dsolve routes differ")
+        if cross_check:
+            _against_dsolve(model, response, x0, v0, case)
         condition = "" if len(cases) == 1 else f" ({_ZETA_TEXT[case]})"
         steps.append(Step.said(
             f"Free response, {case.value}{condition}", response,
-            Prose(f"With ", start, f", {_SHAPE[case]}; checked in the equation of motion and "
-                  "against dsolve."), equations[case]))
+            Prose(f"With ", start, f", {_SHAPE[case]}; {_checked(cross_check)}."),
+            equations[case]))
     if not c.is_zero and DampingCase.UNDERDAMPED in cases:
         steps += _decay_steps(model)
     if model.forcing != 0:
@@ -622,12 +634,18 @@ def _is_unstable(model) -> bool:
 
 @guarded("the derivation")
 @limited(DERIVE_SECONDS, "the derivation")
-def derive(model, **initial_conditions) -> Derivation:
+def derive(model, *, cross_check: bool = False, **initial_conditions) -> Derivation:
     """Derive, step by step, what the lecture note derives by hand for ``model``.
 
     Parameters
     ----------
     model : FreeBody or SDOF; System, MDOF or EnergyModel for several coordinates
+    cross_check : bool
+        Also solve each damping case's free response with ``sympy.dsolve`` and
+        require it to be the derived one (about a second per case, once per
+        process). Without it each response is proved as it is built: it
+        satisfies the equation of motion identically and meets the initial
+        conditions (:func:`symvib._verify.require_solution`), which its step says.
     x0, v0 : expression, optional
         Initial displacement and velocity (symbols x_0, v_0 if omitted); a
         list of one per coordinate for several.
@@ -641,6 +659,8 @@ def derive(model, **initial_conditions) -> Derivation:
         cycles; a hysteretic model its steady state; pulses and impulses the
         Laplace route.
     """
+    if not isinstance(cross_check, bool):
+        raise SymvibTypeError(f"cross_check must be True or False, got {cross_check!r}")
     unknown = set(initial_conditions) - {"x0", "v0"}
     if unknown:
         raise SymvibTypeError(f"derive takes the initial conditions x0 and v0, got {sorted(unknown)}")
@@ -650,7 +670,7 @@ def derive(model, **initial_conditions) -> Derivation:
     for name in ("x0", "v0"):
         require_bounded(initial_conditions.get(name), f"the initial condition {name}")
     x0, v0 = initial_values(initial_conditions.get("x0"), initial_conditions.get("v0"))
-    special = _special_route(model, x0, v0)
+    special = _special_route(model, x0, v0, cross_check)
     if special is not None:
         return special
     if isinstance(model, FreeBody):
@@ -667,13 +687,14 @@ def derive(model, **initial_conditions) -> Derivation:
         raise SymvibTypeError(f"derive needs a FreeBody or an SDOF, got {type(model).__name__}")
     if isinstance(model, FreeBody):
         inertia = model.total_mass
-        steps += _model_steps(sdof, x0, v0, rotational=_rotational(model), inertia=inertia)
+        steps += _model_steps(sdof, x0, v0, rotational=_rotational(model), inertia=inertia,
+                              cross_check=cross_check)
     else:
-        steps += _model_steps(sdof, x0, v0)
+        steps += _model_steps(sdof, x0, v0, cross_check=cross_check)
     return Derivation(title, tuple(steps), model)
 
 
-def _special_route(model, x0, v0) -> Derivation | None:
+def _special_route(model, x0, v0, cross_check: bool = False) -> Derivation | None:
     """The derivations that leave the lecture note's route: linearized, dry friction,
     hysteretic; None for the others."""
     if isinstance(model, FreeBody) and model.linearized_from is not None:
@@ -688,7 +709,7 @@ def _special_route(model, x0, v0) -> Derivation | None:
                                      " measured from the equilibrium.")))
         steps += linear[newton + 1:]
         steps += _model_steps(model.sdof(), x0, v0, rotational=_rotational(model),
-                              inertia=model.total_mass)
+                              inertia=model.total_mass, cross_check=cross_check)
         return Derivation("Derivation for the free body, linearized", tuple(steps), model)
     if isinstance(model, FreeBody) and any(isinstance(f, Friction) for f in model.forces):
         steps = _forces_steps(model, newton_only=True)

@@ -230,8 +230,37 @@ def _factor_roots(factor: sp.Expr, u: sp.Symbol, domain: sp.Set, shown: str, per
     )
 
 
+#: The roots (or the NoEquilibriumError message) of the balances solved in this process, by
+#: the balance in a standard Dummy of the coordinate's name: a periodic balance costs
+#: periodicity() and solveset() half a second (a pendulum with a spring), and a derivation
+#: asks for the same one each time it is run.
+_SOLVED: dict = {}
+_SOLVED_SIZE = 256
+
+
 def _real_roots(balance: sp.Expr, u: sp.Symbol, shown: str) -> list:
-    """All real roots of ``balance`` in ``u``, exactly; one period's worth when it is periodic."""
+    """All real roots of ``balance`` in ``u``, exactly; one period's worth when it is periodic.
+
+    Solved once per process for each balance (:data:`_SOLVED`): ``u`` is replaced by a
+    Dummy of the same name and assumptions, so that the messages read the same.
+    """
+    standard = sp.Dummy(u.name, dummy_index=-1, **u.assumptions0)   # equal to all others
+    key = (balance.xreplace({u: standard}), shown, tuple(sorted(u.assumptions0.items())))
+    if key not in _SOLVED:
+        if len(_SOLVED) >= _SOLVED_SIZE:
+            _SOLVED.clear()
+        try:
+            _SOLVED[key] = tuple(_solved_roots(balance, u, shown))
+        except NoEquilibriumError as exc:
+            _SOLVED[key] = str(exc)
+    found = _SOLVED[key]
+    if isinstance(found, str):
+        raise NoEquilibriumError(found)
+    return list(found)
+
+
+def _solved_roots(balance: sp.Expr, u: sp.Symbol, shown: str) -> list:
+    """:func:`_real_roots`, computed."""
     if sp.count_ops(balance) > _SOLVE_BOUND:
         raise NoEquilibriumError(
             f"the equilibrium condition {shown} = 0 is too large to solve exactly "

@@ -329,7 +329,7 @@ class ModelFile:
         return tuple(None if v is None else v.xreplace(values) for v in (self.x0, self.v0))
 
     def derive(self, *, substitute: bool | None = None, x0=None, v0=None,
-               digits: int = DEFAULT_DIGITS) -> Derivation:
+               digits: int = DEFAULT_DIGITS, cross_check: bool = False) -> Derivation:
         """Return :func:`symvib.derive` of the model, step by step.
 
         Parameters
@@ -342,6 +342,9 @@ class ModelFile:
         digits : int
             Significant figures of the decimals a numeric model's results also
             get, with their units (:func:`symvib.decimals.with_decimals`).
+        cross_check : bool
+            Also compare each free response with ``sympy.dsolve``'s, as
+            :func:`symvib.derive` does with ``cross_check=True``.
 
         Raises
         ------
@@ -364,9 +367,10 @@ class ModelFile:
         check_digits(digits)
         if self.loss_factor is not None:
             beta = self.loss_factor.xreplace(self.substituted(substitute=substitute))
-            derivation = derive(body.sdof().replace(loss_factor=beta), **conditions)
+            derivation = derive(body.sdof().replace(loss_factor=beta), cross_check=cross_check,
+                                **conditions)
         else:
-            derivation = derive(body, **conditions)
+            derivation = derive(body, cross_check=cross_check, **conditions)
         if not substitute or not self.values or is_several(body):
             return derivation       # several coordinates: the MDOF steps carry their decimals
         return with_decimals(derivation, self, digits=digits)

@@ -20,7 +20,8 @@ from decimal import ROUND_HALF_EVEN, Decimal
 
 import sympy as sp
 
-from ..checking import Verdict, check
+from .. import checking          # the checker loads on the first check, not with the templates
+from ..checking import Verdict
 from ..errors import SymvibTypeError, VerificationError
 from ..latex import inline_text, text_latex, unit_latex, unit_text
 
@@ -452,4 +453,4 @@ class Template:
             return Verdict(False, "unanswered", f"No answer yet: type {asked.text().split(',')[0]}"
                                                 f"{unit}, as a number or an exact expression.")
         reference = self.answers(student_id, seed=seed)[part]
-        return check(answer, reference, tolerance=self.tolerance, timeout=timeout)
+        return checking.check(answer, reference, tolerance=self.tolerance, timeout=timeout)
