@@ -11,6 +11,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
 
 import sympy as sp
+from sympy.core.assumptions import check_assumptions
 
 from ._sympify import sympify_strict
 from ._validate import constant, real
@@ -24,6 +25,39 @@ from .sdof import SDOF, _scaled_to_mass
 from .symbols import is_coordinate, t
 
 __all__ = ["FreeBody"]
+
+
+def _first_degree_solutions(balance: sp.Expr, unknown: sp.Symbol) -> list | None:
+    """``sp.solve(balance, unknown, dict=True)`` for a balance a·unknown + b of the first
+    degree (a nonzero, both free of the unknown), without solve: ``[{unknown: -b/a}]``, or
+    ``[]`` when -b/a contradicts the unknown's assumptions (as solve drops it). None for
+    any other balance. The static balance k Δ = m g is one; solve took 0.1-0.3 s for it.
+
+    Examples
+    --------
+    >>> m, g, k, d = sp.symbols("m g k Delta", positive=True)
+    >>> _first_degree_solutions(k * d - m * g, d)
+    [{Delta: g*m/k}]
+    >>> _first_degree_solutions(k * d + m * g, d), _first_degree_solutions(k * d**2 - m * g, d)
+    ([], None)
+    """
+    if not balance.is_polynomial(unknown):
+        return None
+    polynomial = sp.Poly(balance, unknown)
+    if polynomial.degree() != 1:
+        return None
+    a, b = polynomial.all_coeffs()
+    if a.is_zero is not False:
+        return None
+    root = -b / a
+    return [] if check_assumptions(root, **unknown.assumptions0) is False else [{unknown: root}]
+
+
+def _is_monomial(value: sp.Expr) -> bool:
+    """A rational number times powers of symbols (g m/k): what ``simplify`` leaves alone."""
+    return all(f.is_Rational or f.is_Symbol or (f.is_Pow and f.base.is_Symbol
+                                                 and f.exp.is_Integer)
+               for f in sp.Mul.make_args(value))
 
 
 def _rest_state(expr: sp.Expr, x: sp.Expr, position: sp.Expr) -> sp.Expr:
@@ -227,8 +261,10 @@ class FreeBody:
                 f"the static balance {shown} = 0 does not involve {solve_for}, so it does not "
                 f"fix {solve_for}"
             )
+        solutions = _first_degree_solutions(balance, unknown)
         try:
-            solutions = sp.solve(balance, unknown, dict=True)
+            if solutions is None:
+                solutions = sp.solve(balance, unknown, dict=True)
         except NotImplementedError:
             raise NoEquilibriumError(
                 f"cannot solve the static balance {shown} = 0 for {solve_for}"
@@ -243,7 +279,8 @@ class FreeBody:
                 f"the static balance {shown} = 0 has no unique solution for {solve_for} "
                 f"(found {found})"
             )
-        return {solve_for: sp.simplify(solutions[0][unknown])}
+        value = solutions[0][unknown]
+        return {solve_for: value if _is_monomial(value) else sp.simplify(value)}
 
     def about_equilibrium(self) -> "FreeBody":
         """Return the body with ``x`` measured from its static equilibrium (Eq. 6).

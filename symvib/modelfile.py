@@ -140,7 +140,8 @@ from .modelfile_mdof import read_system
 from .parsing import _FUNCTIONS, _SPECIAL, NAME, Limits, parse, require_terms
 from .symbols import coordinate as make_coordinate
 from .symbols import is_angular, t
-from .units import as_written, coherent_unit, conversion_factor, parse_unit, split_quantity, system_for
+from .unit_names import check_unit, system_of
+from .units import as_written, coherent_unit, conversion_factor, split_quantity
 
 __all__ = ["ModelFile", "Parameter", "load_model", "read_model", "examples", "example_path",
            "ASSUMPTIONS", "KINDS", "STIFFNESSES"]
@@ -789,10 +790,11 @@ class _Reader:
             self.fail(where, str(exc))
 
     def unit(self, raw, where: str) -> str:
-        """A unit, read by :func:`symvib.units.parse_unit`: ``"N/m"``, ``"lbf/in"``, ``"kg m^2"``."""
+        """A unit, read by :func:`symvib.units.parse_unit`: ``"N/m"``, ``"lbf/in"``, ``"kg m^2"``
+        (the common SI ones without loading pint, :func:`symvib.unit_names.check_unit`)."""
         text = self.text(raw, where, limit=40)
         try:
-            parse_unit(text)
+            check_unit(text)
         except UnitError as exc:
             self.fail(where, str(exc))
         return text
@@ -1105,7 +1107,7 @@ def _parameter(p: Parameter) -> str:
 def _in_system(parameters: tuple) -> tuple:
     """The parameters with ``system_value`` set: each value with a unit in the model's
     coherent unit system (SI unless the file is written in US customary units)."""
-    system = system_for(p.unit for p in parameters if p.unit)
+    system = system_of(p.unit for p in parameters if p.unit)
     converted = []
     for p in parameters:
         if p.value is not None and p.unit:
