@@ -26,7 +26,6 @@ import textwrap
 from collections.abc import Callable
 from decimal import Decimal, InvalidOperation
 from fractions import Fraction
-from importlib import metadata
 from pathlib import Path
 
 if sys.version_info >= (3, 11):
@@ -108,7 +107,20 @@ def _number(text: str) -> Fraction:
     return value
 
 
+class _Version(argparse.Action):
+    """``--version``: the installed version, looked up (importlib.metadata) only when asked."""
+
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, **_):
+        super().__init__(option_strings, dest, nargs=0, default=argparse.SUPPRESS,
+                         help="show the version and exit")
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        parser.exit(message=f"symvib {_version()}\n")
+
+
 def _version() -> str:
+    from importlib import metadata      # standard library; 20 ms that only --version needs
+
     try:
         return metadata.version("symvib")
     except metadata.PackageNotFoundError:   # pragma: no cover - run from a source tree
@@ -732,7 +744,7 @@ COMMANDS: list[Callable] = [_add_derive, _add_models, _add_check, _add_plot, _ad
 
 def _parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="symvib", description="Symbolic derivations for mechanical vibration.")
-    parser.add_argument("--version", action="version", version=f"symvib {_version()}")
+    parser.add_argument("--version", action=_Version)
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for add in COMMANDS:
         add(commands)

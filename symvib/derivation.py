@@ -275,7 +275,8 @@ def _forces_steps(body: FreeBody, *, newton_only: bool = False) -> list[Step]:
         shifted = body.about_equilibrium().equation_of_motion()
         # the shifted law is Newton's with the balance put in (x -> x + x_e, or Δ -> its value)
         shift = {body.x: body.x + value} if unknown == body.x else {unknown: value}
-        _require_same(shifted, eom.subs(shift).doit(), "Measured from static equilibrium")
+        _require_same(shifted, _unevaluated(_difference(eom).subs(shift).doit()),
+                      "Measured from static equilibrium")
         steps.append(Step.said(
             "Measured from static equilibrium", shifted,
             Prose("Measure ", x, f" from the static equilibrium: the constant {words.load}s and "
@@ -285,6 +286,12 @@ def _forces_steps(body: FreeBody, *, newton_only: bool = False) -> list[Step]:
 
 def _difference(relation: sp.Equality) -> sp.Expr:
     return relation.lhs - relation.rhs
+
+
+def _unevaluated(difference: sp.Expr) -> sp.Equality:
+    """``Eq(difference, 0)`` as written: an evaluated Eq asks SymPy's assumptions whether the
+    two sides are equal, a tenth of a second per derivation, and the check is made anyway."""
+    return sp.Eq(difference, 0, evaluate=False)
 
 
 def _require_same(relation: sp.Equality, previous: sp.Equality, title: str, *,
@@ -307,7 +314,8 @@ def _standard_steps(model: SDOF, words: _Words, eom, unstable: bool) -> list[Ste
                           Prose(f"Divide by the {words.inertia} ", *_quantity(m), "."),
                           "Eq. 8")]
     symbolic = model.standard_form(symbolic=True)
-    _require_same(symbolic.subs({zeta: model.damping_ratio, omega_n: model.natural_frequency}),
+    _require_same(_unevaluated(_difference(symbolic).subs({zeta: model.damping_ratio,
+                                                           omega_n: model.natural_frequency})),
                   eom, "Standard form", factor=m)
     parts = [f"Divide by the {words.inertia} ", *_quantity(m), " and write "]
     if not c.is_zero:
@@ -425,7 +433,7 @@ def _model_steps(model: SDOF, x0, v0, *, rotational: bool | None = None,
     eom = model.equation_of_motion()
     trial = sp.exp(s * t)
     characteristic = model.characteristic_equation()
-    _require_same(characteristic, sp.Eq(model.homogeneous_lhs().subs(x, trial).doit() / trial, 0),
+    _require_same(characteristic, _unevaluated(model.homogeneous_lhs().subs(x, trial).doit() / trial),
                   "Characteristic equation")
     s1, s2 = model.characteristic_roots()
     for root in (s1, s2):

@@ -209,8 +209,20 @@ def display(expr: sp.Basic) -> sp.Basic:
         name = f.func.__name__
         mapping[f.diff(t, 2)] = _Dotted(name, 2)
         mapping[f.diff(t)] = _Dotted(name, 1)
-    shown = expr.xreplace(mapping)
-    return shown.xreplace({f: _Coordinate(f.func.__name__) for f in functions})
+    mapping2 = {f: _Coordinate(f.func.__name__) for f in functions}
+    return _replaced(_replaced(expr, mapping), mapping2)
+
+
+def _replaced(expr: sp.Basic, mapping: dict) -> sp.Basic:
+    """``expr.xreplace(mapping)``, its relations (in tuples too) rebuilt as written: an
+    evaluated Eq asks SymPy's assumptions whether its sides are equal, which costs most of
+    the time of printing a derivation."""
+    if isinstance(expr, sp.core.relational.Relational):
+        return expr.func(_replaced(expr.lhs, mapping), _replaced(expr.rhs, mapping),
+                         evaluate=False)
+    if isinstance(expr, sp.Tuple):
+        return sp.Tuple(*(_replaced(a, mapping) for a in expr.args))
+    return expr.xreplace(mapping)
 
 
 class _Coordinate(sp.Symbol):

@@ -1,6 +1,6 @@
 """What makes ``derive`` fast without proving less (issue 17): the dsolve cross-check on
-request, the equilibria solved once per process, a ``symvib derive`` that does not load
-the checker."""
+request, the equilibria solved once per process, the static balance of the first degree
+solved without sympy.solve, a ``symvib derive`` that loads neither the checker nor pint."""
 
 import subprocess
 import sys
@@ -8,10 +8,12 @@ import sys
 import pytest
 import sympy as sp
 
-from symvib import SDOF, DampingCase, FreeBody, coordinate, derive, free, models, t
-from symvib import energy
+from symvib import SDOF, DampingCase, Force, FreeBody, coordinate, derive, free, models, t
+from symvib import energy, spring, weight
 from symvib.cli import main
-from symvib.errors import NoEquilibriumError, SymvibTypeError, VerificationError
+from symvib.errors import NoEquilibriumError, SymvibTypeError, UnitError, VerificationError
+from symvib.unit_names import check_unit, system_of
+from symvib.units import parse_unit
 
 m, c, k = models.m, models.c, models.k
 x = models.x
@@ -91,11 +93,11 @@ def test_the_command_cross_checks_on_request(capsys):
 def test_the_derive_command_does_not_load_the_checker():
     """symvib derive never imports the checker, so it starts no worker process."""
     program = ("import sys; from symvib import cli; cli.main(['derive', 'damped', '-o', "
-               "'/dev/null']); print(sorted(m for m in sys.modules if m.startswith("
-               "'symvib.checking.') and m.rsplit('.', 1)[1] in ('checker', 'sandbox')))")
+               "'/dev/null']); print(sorted(m for m in sys.modules if m in ("
+               "'symvib.checking.checker', 'symvib.checking.sandbox', 'pint')))")
     done = subprocess.run([sys.executable, "-c", program], capture_output=True, text=True,
                           check=True, timeout=300)
-    assert done.stdout.strip() == "[]"
+    assert done.stdout.strip() == "[]"          # nor pint: damped.toml's units are SI
 
 
 def test_check_quantities_are_read_when_the_option_is_given(capsys):
@@ -150,3 +152,43 @@ def test_pendulum_spring_derives_the_same_the_second_time():
     assert [s.relation for s in first] == [s.relation for s in second]
     equilibria = next(s for s in first if s.title == "Equilibria")
     assert equilibria.relation == sp.Eq(sp.Symbol("theta_e"), 0)
+
+
+# --- the static balance of the first degree ---------------------------------------------
+
+
+def test_a_static_balance_of_the_first_degree_is_solved_as_solve_would():
+    """k Δ = m g + F: Δ = (m g + F)/k; with the root against Δ's sign, no solution (solve
+    drops a root that contradicts the unknown's assumptions)."""
+    m_, g, k_, F, d = sp.symbols("m g k F Delta", positive=True)
+    q = coordinate("x")
+    body = FreeBody(m_, q, [weight(m_, g), Force("load", F), spring(k_, q, offset=d)])
+    ((unknown, value),) = body.static_equilibrium().items()
+    assert unknown == d and sp.simplify(value - (m_ * g + F) / k_) == 0
+    lifted = FreeBody(m_, q, [Force("lift", -m_ * g), spring(k_, q, offset=d)])
+    with pytest.raises(NoEquilibriumError, match="has no real solution for Delta"):
+        lifted.static_equilibrium()
+
+
+# --- units without pint -----------------------------------------------------------------
+
+
+@pytest.mark.parametrize("unit", ["kg", "N/m", "N·s/m", "m/s²", "rad/s", "kg·m²", "kN/m", "t",
+                                  "m⁴", "Pa", "Hz", "kg m^2", "m s^-2", "N*s/m", "GPa", "J/s",
+                                  "lbf/in", "slug", "kg/N/m/s/m/m"])
+def test_a_unit_recognized_without_pint_is_one_pint_reads(unit):
+    assert check_unit(unit) == unit
+    parse_unit(unit)                                  # pint agrees: no UnitError
+
+
+@pytest.mark.parametrize("unit", ["lbz/in", "kgs", "", "m" * 61, "sm/s", "kg m^^2"])
+def test_a_unit_pint_refuses_is_refused(unit):
+    with pytest.raises(UnitError):
+        parse_unit(unit)
+    with pytest.raises(UnitError):
+        check_unit(unit)
+
+
+def test_the_unit_system_of_si_units_and_of_us_ones():
+    assert system_of(["kg", "N·s/m", "m/s²"]).name == "SI"
+    assert system_of(["kg", "lbf/in"]).name == "inch-pound-second"
