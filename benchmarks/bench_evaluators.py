@@ -5,6 +5,7 @@ Run from the repository root:
     python benchmarks/bench_evaluators.py            # full run, a few minutes
     python benchmarks/bench_evaluators.py --quick    # fewer repeats, smaller N
     python benchmarks/bench_evaluators.py --symbolic # only the symbolic rows (issue 17)
+    python benchmarks/bench_evaluators.py --derive   # only derive() and the command
 
 Everything is measured side by side in one run and reported as ratios of
 medians (these machines are noisy): each row times the two contenders in
@@ -222,11 +223,12 @@ def subprocess_medians(codes: list[str], rounds: int) -> list[float]:
 
 def cold() -> None:
     """Forget every cache a symbolic derivation may use: SymPy's, and symvib's own."""
-    from symvib import damping, free
+    from symvib import damping, energy, free
 
     clear_cache()
     free._solved_case.cache_clear()
     damping._DECIDED.clear()
+    energy._SOLVED.clear()
 
 
 def seconds(value: float) -> str:
@@ -341,6 +343,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repeats, N up to 1e6")
     parser.add_argument("--symbolic", action="store_true", help="only the symbolic rows")
+    parser.add_argument("--derive", action="store_true",
+                        help="only the rows of derive() and the symvib derive command")
     options = parser.parse_args()
     rounds = 5 if options.quick else 15
     sizes = [1e3, 1e4, 1e5, 1e6] if options.quick else [1e3, 1e4, 1e5, 1e6, 1e7]
@@ -351,14 +355,16 @@ def main() -> None:
     underdamped = model.free_response(x0, v0, case="underdamped").rhs
 
     scaling, backends = [], []
-    if not options.symbolic:
+    if not (options.symbolic or options.derive):
         bench_free(10**6, rounds, all_case, underdamped)
         bench_solve_ivp(rounds, all_case)
         bench_grid(rounds)
         scaling, backends = bench_scaling(sizes, rounds, all_case)
-    bench_symbolic(rounds)
+    if not options.derive:
+        bench_symbolic(rounds)
     bench_derive(rounds)
-    bench_checker()
+    if not options.derive:
+        bench_checker()
 
     print(f"symvib evaluator benchmark — Python {sys.version.split()[0]}, SymPy {sp.__version__}, "
           f"NumPy {np.__version__}, {os.cpu_count()} cores")

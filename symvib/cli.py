@@ -115,7 +115,8 @@ class _Version(argparse.Action):
                          help="show the version and exit")
 
     def __call__(self, parser, namespace, values, option_string=None):
-        parser.exit(message=f"symvib {_version()}\n")
+        print(f"symvib {_version()}")                 # on stdout, as argparse's version
+        parser.exit()
 
 
 def _version() -> str:

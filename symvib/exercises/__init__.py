@@ -20,17 +20,33 @@ Examples
 True
 """
 
-from .core import (
-    DEFAULT_SEED, FORMATS, MAX_ATTEMPTS, Parameter, Part, Template, number_text, symbol_latex,
-)
-from .catalog import GRAVITY, TEMPLATES, template, template_names
-from .documents import (
-    answer_key_latex, approximate, grading_key, grading_key_toml, question_ids, read_roster,
-    roster_ids, sheet_latex, sheet_text,
-)
+import importlib
+
+#: Where each public name lives: loaded on first use, so that a program that imports the
+#: package without using it (the ``symvib`` command, for ``derive``) does not load them.
+_HOMES = {
+    **dict.fromkeys(["DEFAULT_SEED", "FORMATS", "MAX_ATTEMPTS", "Parameter", "Part", "Template",
+                     "number_text", "symbol_latex"], "core"),
+    **dict.fromkeys(["GRAVITY", "TEMPLATES", "template", "template_names"], "catalog"),
+    **dict.fromkeys(["answer_key_latex", "approximate", "grading_key", "grading_key_toml",
+                     "question_ids", "read_roster", "roster_ids", "sheet_latex", "sheet_text"],
+                    "documents"),
+}
 
 __all__ = ["template", "template_names", "TEMPLATES", "Template", "Parameter", "Part",
            "DEFAULT_SEED", "MAX_ATTEMPTS", "GRAVITY", "number_text",
            "symbol_latex", "FORMATS",
            "sheet_latex", "sheet_text", "answer_key_latex", "grading_key", "grading_key_toml",
            "read_roster", "roster_ids", "question_ids", "approximate"]
+
+
+def __getattr__(name: str):
+    if name in _HOMES:
+        value = getattr(importlib.import_module(f".{_HOMES[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))
