@@ -11,6 +11,7 @@ import sympy as sp
 from symvib import SDOF, DampingCase, Force, FreeBody, coordinate, derive, free, models, t
 from symvib import energy, spring, weight
 from symvib.cli import main
+from symvib.latex import relation_latex, relation_text
 from symvib.errors import NoEquilibriumError, SymvibTypeError, UnitError, VerificationError
 from symvib.unit_names import check_unit, system_of
 from symvib.units import parse_unit
@@ -192,3 +193,15 @@ def test_a_unit_pint_refuses_is_refused(unit):
 def test_the_unit_system_of_si_units_and_of_us_ones():
     assert system_of(["kg", "N·s/m", "m/s²"]).name == "SI"
     assert system_of(["kg", "lbf/in"]).name == "inch-pound-second"
+
+
+# --- printing relations as written ------------------------------------------------------
+
+
+def test_a_relation_is_printed_as_written_not_decided():
+    """display() keeps a relation unevaluated: x = x stays a relation (it printed "True"),
+    and a tuple of them too."""
+    same = sp.Eq(x, x, evaluate=False)
+    assert relation_text(same) == "x = x"
+    assert relation_latex(sp.Tuple(same, sp.Eq(x.diff(t), 0, evaluate=False))) == \
+        r"\left( x = x, \  \dot{x} = 0\right)"
