@@ -224,8 +224,11 @@ def subprocess_medians(codes: list[str], rounds: int) -> list[float]:
 def cold() -> None:
     """Forget every cache a symbolic derivation may use: SymPy's, and symvib's own."""
     from symvib import damping, energy, free
+    from symvib.mdof import MDOF
 
     clear_cache()
+    for method in (MDOF.modal, MDOF.steady_state, MDOF.frf):
+        method.cache_clear()
     free._solved_case.cache_clear()
     damping._DECIDED.clear()
     energy._SOLVED.clear()

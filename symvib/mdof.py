@@ -20,6 +20,7 @@ ascend; a coordinate's phase φ is its lag behind the force, x = X sin(ω t - φ
 
 from __future__ import annotations
 
+import functools
 import random
 from dataclasses import dataclass
 
@@ -188,6 +189,13 @@ def _vanishes(expr, *, points: int = 6, digits: int = 40) -> bool:
 def _require_zero(expr, *, what: str) -> None:
     if not _vanishes(expr):
         raise VerificationError(f"{what}: the residual {expr} is not zero")
+
+
+def _remembered(method):
+    """``method`` of a model (immutable, hashable), computed once per process for each of the
+    last 32 models: a derivation asks again for what it derived (the quarter car's modal
+    analysis and receptance took 0.3 s every time); the results are immutable too."""
+    return functools.lru_cache(maxsize=32)(method)
 
 
 def _tidy(expr: sp.Expr) -> sp.Expr:
@@ -515,6 +523,7 @@ class MDOF:
         gap = self.C * Minv * self.K - self.K * Minv * self.C
         return all(_vanishes(g) for g in gap)
 
+    @_remembered
     def modal(self) -> ModalAnalysis:
         """The modal matrices Φᵀ M Φ = I, Φᵀ K Φ = diag(ωᵢ²), Φᵀ C Φ, and the modal coordinates."""
         frequencies = self.natural_frequencies()
@@ -606,6 +615,7 @@ class MDOF:
             raise ModelError(f"the forcing frequency must be positive, got {frequency}")
         return sp.Matrix(amplitudes), frequency
 
+    @_remembered
     def steady_state(self) -> MDOFSteadyState:
         """The steady state under F(t) = F0 sin(ω t): X = (K - ω² M + i ω C)⁻¹ F0.
 
@@ -640,6 +650,7 @@ class MDOF:
         return MDOFSteadyState(w, sp.ImmutableMatrix(F0), X, amplitudes, phases,
                                tuple(sp.Eq(xi, x[i]) for i, xi in enumerate(self.coordinates)))
 
+    @_remembered
     def frf(self) -> sp.ImmutableMatrix:
         """The receptance H(ω) = (K - ω² M + i ω C)⁻¹, in ``symvib.omega``.
 

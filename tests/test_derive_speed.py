@@ -1,6 +1,7 @@
 """What makes ``derive`` fast without proving less (issue 17): the dsolve cross-check on
-request, the equilibria solved once per process, the static balance of the first degree
-solved without sympy.solve, a ``symvib derive`` that loads neither the checker nor pint."""
+request, the equilibria and an MDOF model's modal analysis computed once per process, the
+static balance of the first degree solved without sympy.solve, relations printed without
+being evaluated, a ``symvib derive`` that loads neither the checker nor pint."""
 
 import subprocess
 import sys
@@ -8,11 +9,11 @@ import sys
 import pytest
 import sympy as sp
 
-from symvib import SDOF, DampingCase, Force, FreeBody, coordinate, derive, free, models, t
-from symvib import energy, spring, weight
+from symvib import MDOF, SDOF, DampingCase, Force, FreeBody, coordinate, derive, free, models, t
+from symvib import energy, omega, spring, weight
 from symvib.cli import main
-from symvib.latex import relation_latex, relation_text
 from symvib.errors import NoEquilibriumError, SymvibTypeError, UnitError, VerificationError
+from symvib.latex import relation_latex, relation_text
 from symvib.unit_names import check_unit, system_of
 from symvib.units import parse_unit
 
@@ -205,3 +206,23 @@ def test_a_relation_is_printed_as_written_not_decided():
     assert relation_text(same) == "x = x"
     assert relation_latex(sp.Tuple(same, sp.Eq(x.diff(t), 0, evaluate=False))) == \
         r"\left( x = x, \  \dot{x} = 0\right)"
+
+
+# --- the modal analysis, the steady state and the receptance, once per model ------------
+
+
+def test_an_mdof_model_is_analysed_once_and_answers_alike():
+    """An equal model (built again) gets the stored modal analysis, steady state and
+    receptance; another model its own."""
+    first, again = models.quarter_car().mdof(), models.quarter_car().mdof()
+    assert first == again and first is not again
+    for name in ("modal", "steady_state", "frf"):
+        assert getattr(first, name)() is getattr(again, name)()
+    other = MDOF([[1, 0], [0, 1]], None, [[2, -1], [-1, 1]], forcing=[sp.sin(3 * t), 0])
+    H = other.frf()
+    assert H is not first.frf()
+    Z = sp.Matrix([[2 - omega**2, -1], [-1, 1 - omega**2]])
+    assert sp.simplify(H - Z.inv()) == sp.zeros(2, 2)               # worked here by hand
+    steady = other.steady_state()
+    assert [sp.nsimplify(a) for a in steady.amplitudes] == [sp.Rational(8, 55),
+                                                              sp.Rational(1, 55)]
