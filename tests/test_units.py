@@ -89,6 +89,8 @@ def test_parse_quantity_refuses(text, message):
     ("kg; import os", "unknown unit"),
     ("lbz/in", "'lbz' is not a unit .pounds force are lbf"),
     ("furlongz", "unknown unit 'furlongz'"),
+    ("N/", r"unknown unit 'N/'$"),          # pint's syntax error carries no arguments
+    ("lbf/in/", r"unknown unit 'lbf/in/'$"),
 ])
 def test_parse_unit_refuses(unit, message):
     with pytest.raises(UnitError, match=message):
