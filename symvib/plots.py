@@ -5,7 +5,8 @@ Every function draws one textbook figure and returns the matplotlib
 ``Figure``; nothing is shown, so the figures work headless (Agg) and in
 notebooks alike. The numbers are symvib's own: each curve is a symvib
 expression (a verified free response, Eqs. 35, 36, 40, Eq. 1) turned into a
-numpy function by :func:`_numeric`, never a formula typed again here.
+numpy function by :func:`~symvib.plots_common._numeric`, never a formula typed
+again here.
 
 Time is nondimensional, ωn t with ωn = 1, and the free responses start from
 x(0) = 1 at rest unless told otherwise. Options are keyword-only; ``ax=`` (or
