@@ -340,8 +340,8 @@ def _frequency_steps(model: SDOF, words: _Words, cases) -> list[Step]:
                         sp.Eq(f_n, omega_n / (2 * sp.pi), evaluate=False), "."), "Eq. 12"),
         Step.said("Critical damping", sp.Eq(c_c, model.critical_damping, evaluate=False),
                   Prose("The damping at which the radical of Eq. 19 vanishes, ",
-                        sp.Eq(c_c, sp.Mul(2, m, omega_n, evaluate=not m.is_number),
-                              evaluate=False), "."), "Eq. 22"),     # 2·4·ωn, not 8ωn
+                        sp.Eq(c_c, sp.Mul(2, m, omega_n, evaluate=not m.is_number or m == 1),
+                              evaluate=False), "."), "Eq. 22"),     # 2·4·ωn, not 8ωn; 2ωn
         Step.said("Damping ratio", sp.Eq(zeta, model.damping_ratio, evaluate=False),
                   Prose("The damping coefficient over the critical damping, ",
                         sp.Eq(zeta, c / c_c, evaluate=False), "."), "Eq. 23"),

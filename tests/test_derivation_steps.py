@@ -234,3 +234,12 @@ def test_a_numeric_magnification_step_reads_x_over_the_static_deflection():
     assert relation.lhs == X / delta
     assert {s.name for s in relation.rhs.free_symbols} == {"r", "zeta"}
     assert "δₛₜ = 17/200" in d["Magnification factor"].justification
+
+
+@pytest.mark.parametrize("mass, said", [(4, "c_c = 2·4ωₙ."), (1, "c_c = 2ωₙ."),
+                                        (sp.Symbol("m", positive=True), "c_c = 2mωₙ.")])
+def test_critical_damping_is_said_as_2_m_omega_n_with_the_models_mass(mass, said):
+    """Eq. 22 with the mass written: 2·4·ωn for m = 4 (not the folded 8ωn), 2ωn for m = 1."""
+    step = next(s for s in derive(SDOF(mass, 1, 4)).steps if s.title == "Critical damping")
+    assert step.justification.endswith(said)
+    assert step.relation.rhs == 2 * sp.sqrt(4 * mass)
