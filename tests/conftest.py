@@ -1,7 +1,7 @@
 """Shared fixtures, and the ``slow`` marker for the tests a contributor skips while iterating.
 
 ``pytest -m "not slow"`` leaves out the notebooks (a Jupyter kernel each), the
-command run as a subprocess, the property-based tests (every ``hypothesis``
+command run as a subprocess (tests/test_cli.py marks its few), the property-based tests (every ``hypothesis``
 test), the PDF compiles and the tests listed in :data:`SLOW_TESTS` (measured
 with ``--durations``: several seconds each on a 2-core machine); CI runs
 everything.
@@ -13,8 +13,8 @@ from pathlib import Path
 
 import pytest
 
-#: Test files whose every test is slow: a subprocess, a kernel or many generated examples each.
-SLOW_FILES = {"test_notebooks.py", "test_cli.py"}
+#: Test files whose every test is slow: a kernel or many generated examples each.
+SLOW_FILES = {"test_notebooks.py"}
 SLOW_SUFFIX = "_properties.py"
 
 
@@ -24,6 +24,7 @@ SLOW_SUFFIX = "_properties.py"
 #: derivations, the numeric cross-checks.
 SLOW_TESTS: set[str] = {
     "test_body.py::test_eq5_static_balance_without_a_unique_solution",
+    "test_cli.py::test_every_listed_model_works_in_every_subcommand",
     "test_check.py::test_atan_against_atan2_in_the_right_quadrant",
     "test_check.py::test_diagnoses_of_the_undamped_response",
     "test_check.py::test_diagnosis_omega_n_where_omega_d_belongs",

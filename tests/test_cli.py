@@ -1,14 +1,25 @@
-"""The ``symvib`` command, run as a user would: as a subprocess."""
+"""The ``symvib`` command: its arguments, output, files and exit status.
+
+Each command runs in this process through :func:`symvib.cli.main`, with standard output
+and error captured and the exit status (``SystemExit`` included: argparse's usage errors,
+``--help``, ``--version``) returned as a shell would see it; a fresh Python per command
+(a SymPy import and a checker worker each) cost a sixth of the suite. The few things only
+a real process shows -- ``python -m symvib.cli`` as the entry point, the status the shell
+gets, a cold start with nothing imported, and that its output is the in-process output --
+are the subprocess tests at the end (slow).
+"""
 
 import json
 import os
 import subprocess
 import sys
+from dataclasses import dataclass
 
 import pytest
 import sympy as sp
 
 from symvib import Stability, models
+from symvib.checking import sandbox
 from symvib.cli import main
 from symvib.derivation import derive
 from symvib.modelfile import example_path, load_model
@@ -33,9 +44,51 @@ x0 = 0.01
 """
 
 
-def run(*args, cwd=None, env=None):
-    return subprocess.run([sys.executable, "-m", "symvib.cli", *args], cwd=cwd, env=env,
-                          capture_output=True, text=True, timeout=300)
+@dataclass(frozen=True)
+class Done:
+    """What a shell sees of one command: exit status, standard output and error."""
+
+    returncode: int
+    stdout: str
+    stderr: str
+
+
+def _not_a_terminal(*_args):
+    raise OSError("not a terminal")     # what os.get_terminal_size says of a pipe
+
+
+@pytest.fixture
+def run(capsys, monkeypatch):
+    """``run(*args, cwd=None, env=None)``: ``symvib ARGS`` in this process, as :class:`Done`.
+
+    Standard output is not a terminal (as in a pipe), ``COLUMNS`` is unset unless ``env``
+    sets it, and ``cwd`` and ``env`` hold for the one command. ``main`` stops the checker's
+    worker before any command but check and grade (a process that will not check needs
+    none); in the test process that would only make the next check start a worker again,
+    so the stop is recorded here instead, and :func:`test_only_check_and_grade_keep_the_worker`
+    tests it.
+    """
+    stops = []
+    monkeypatch.setattr(sandbox, "shutdown", lambda: stops.append(True))
+    monkeypatch.setattr(os, "get_terminal_size", _not_a_terminal)
+    monkeypatch.delenv("COLUMNS", raising=False)
+
+    def command(*args, cwd=None, env=None):
+        with monkeypatch.context() as scope:
+            if cwd is not None:
+                scope.chdir(cwd)
+            for name, value in (env or {}).items():
+                scope.setenv(name, value)
+            capsys.readouterr()
+            try:
+                status = main(list(args))
+            except SystemExit as exc:           # argparse: usage errors, --help, --version
+                status = 0 if exc.code is None else exc.code
+            out, err = capsys.readouterr()
+        return Done(status, out, err)
+
+    command.stops = stops
+    return command
 
 
 def write(tmp_path, text, name="model.toml"):
@@ -46,7 +99,7 @@ def write(tmp_path, text, name="model.toml"):
 
 # --------------------------------------------------------------------------- derive
 
-def test_derive_default_prints_the_fig3_derivation():
+def test_derive_default_prints_the_fig3_derivation(run):
     """`symvib derive` with no model prints the damped system (Fig. 3) in full."""
     done = run("derive")
     assert done.returncode == 0, done.stderr
@@ -62,7 +115,7 @@ def test_derive_default_prints_the_fig3_derivation():
     assert done.stderr == ""
 
 
-def test_derive_with_numbers_decides_the_case():
+def test_derive_with_numbers_decides_the_case(run):
     done = run("derive", "damped", "--x0", "1/100", "--v0", "0")
     assert done.returncode == 0, done.stderr
     assert "Damping case, critically damped" in done.stdout
@@ -80,7 +133,7 @@ def undamped():
     ("markdown", "# Undamped spring-mass system with weight (Fig. 2)\n"),
     ("json", '"steps"'),
 ])
-def test_derive_formats(fmt, marker, undamped):
+def test_derive_formats(fmt, marker, undamped, run):
     """Every format carries the title and figure; latex is the whole document."""
     done = run("derive", "undamped", "--format", fmt)
     assert done.returncode == 0, done.stderr
@@ -107,27 +160,27 @@ def test_derive_formats(fmt, marker, undamped):
             assert from_srepr(saved["srepr"]) == step.relation, step.title
 
 
-def test_latex_fragment_is_the_align_block(undamped):
+def test_latex_fragment_is_the_align_block(undamped, run):
     done = run("derive", "undamped", "--format", "latex", "--fragment")
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == undamped.to_latex()
 
 
-def test_fragment_needs_the_latex_format():
+def test_fragment_needs_the_latex_format(run):
     done = run("derive", "undamped", "--fragment")
     assert done.returncode == 2
     assert done.stderr == "symvib: error: --fragment goes with --format latex\n"
 
 
-def test_text_fits_the_terminal():
+def test_text_fits_the_terminal(run):
     """Not a terminal: 80 columns; COLUMNS sets the width, long results broken."""
     for columns, env in ((80, {}), (60, {"COLUMNS": "60"})):
-        done = run("derive", "unbalance", env={**os.environ, **env})
+        done = run("derive", "unbalance", env=env)
         assert done.returncode == 0, done.stderr
         assert max(len(line) for line in done.stdout.splitlines()) <= columns
 
 
-def test_derive_a_model_file_with_numbers(tmp_path):
+def test_derive_a_model_file_with_numbers(tmp_path, run):
     """ωn = sqrt(50/2) = 5 (Eq. 7); x(0) = 0.01 from [initial] is exact, 1/100."""
     done = run("derive", write(tmp_path, SPRING_MASS))
     assert done.returncode == 0, done.stderr
@@ -136,13 +189,13 @@ def test_derive_a_model_file_with_numbers(tmp_path):
     assert "x(0) = 1/100" in done.stdout and "ωₙ = 5" in done.stdout
 
 
-def test_derive_the_shipped_harmonic_example():
+def test_derive_the_shipped_harmonic_example(run):
     done = run("derive", "harmonic", "--format", "markdown")
     assert done.returncode == 0, done.stderr
     assert "Steady-state amplitude" in done.stdout and "X = \\frac{1}{10}" in done.stdout
 
 
-def test_derive_writes_to_a_file(tmp_path):
+def test_derive_writes_to_a_file(tmp_path, run):
     target = tmp_path / "out.md"
     done = run("derive", "undamped", "--format", "markdown", "-o", str(target))
     assert done.returncode == 0, done.stderr
@@ -150,7 +203,7 @@ def test_derive_writes_to_a_file(tmp_path):
     assert "Newton's second law" in target.read_text()
 
 
-def test_pdf_is_compiled_with_pdflatex(pdflatex, tmp_path):
+def test_pdf_is_compiled_with_pdflatex(pdflatex, tmp_path, run):
     """`--pdf -o notes` writes notes.pdf, from the to_document() LaTeX."""
     done = run("derive", write(tmp_path, SPRING_MASS, "spring.toml"), "--pdf", "-o", "notes",
                cwd=tmp_path)
@@ -161,7 +214,7 @@ def test_pdf_is_compiled_with_pdflatex(pdflatex, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.pdf", "spring.toml"]
 
 
-def test_pdf_with_a_tex_output_keeps_both(pdflatex, tmp_path):
+def test_pdf_with_a_tex_output_keeps_both(pdflatex, tmp_path, run):
     """`-o bar.tex --pdf` writes bar.tex (the document) and bar.pdf, not bar.tex.pdf."""
     done = run("derive", "undamped", "--pdf", "-o", "bar.tex", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
@@ -171,14 +224,14 @@ def test_pdf_with_a_tex_output_keeps_both(pdflatex, tmp_path):
     assert (tmp_path / "bar.pdf").read_bytes().startswith(b"%PDF")
 
 
-def test_pdf_is_named_after_the_model_by_default(pdflatex, tmp_path):
+def test_pdf_is_named_after_the_model_by_default(pdflatex, tmp_path, run):
     done = run("derive", "harmonic", "--pdf", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     assert (tmp_path / "harmonic.pdf").read_bytes().startswith(b"%PDF")
 
 
-def test_pdf_without_pdflatex_says_so_in_one_line(tmp_path):
-    env = {**os.environ, "PATH": str(tmp_path)}          # an empty directory: no pdflatex
+def test_pdf_without_pdflatex_says_so_in_one_line(tmp_path, run):
+    env = {"PATH": str(tmp_path)}          # an empty directory: no pdflatex
     done = run("derive", "--pdf", cwd=tmp_path, env=env)
     assert done.returncode == 2
     assert done.stderr == ("symvib: error: --pdf needs pdflatex, which is not installed "
@@ -188,7 +241,7 @@ def test_pdf_without_pdflatex_says_so_in_one_line(tmp_path):
 
 # --------------------------------------------------------------------------- models, help
 
-def test_models_lists_the_shipped_examples():
+def test_models_lists_the_shipped_examples(run):
     done = run("models")
     assert done.returncode == 0, done.stderr
     rows = [line.split() for line in done.stdout.splitlines()]
@@ -202,38 +255,37 @@ def test_models_lists_the_shipped_examples():
     assert [row[-1] for row in rows] == [str(example_path(row[0])) for row in rows]
 
 
-def _in_process(capsys, *args):
-    """``symvib ARGS`` through :func:`symvib.cli.main`: (status, stdout, stderr)."""
-    status = main(list(args))
-    out, err = capsys.readouterr()
-    return status, out, err
+def _in_process(run, *args):
+    """``symvib ARGS``: (status, stdout, stderr)."""
+    done = run(*args)
+    return done.returncode, done.stdout, done.stderr
 
 
-def test_every_listed_model_works_in_every_subcommand(capsys):
+def test_every_listed_model_works_in_every_subcommand(run):
     """Each name `symvib models` lists is a name `symvib derive` and `symvib check --model`
     take (once, `harmonic` was listed but refused by check): one registry."""
-    status, out, err = _in_process(capsys, "models")
+    status, out, err = _in_process(run, "models")
     names = [line.split()[0] for line in out.splitlines()]
     assert status == 0 and err == "" and names == list(models.MODELS)
     for name in names:
         entry = models.get_model(name)
-        status, out, err = _in_process(capsys, "derive", name)
+        status, out, err = _in_process(run, "derive", name)
         assert (status, err) == (0, ""), name
         assert out.startswith(f"{entry.model_file.heading()}\n\n")
         if isinstance(entry.build(), System):     # several coordinates: derived, not checked
-            status, out, err = _in_process(capsys, "check", "1", "--model", name,
+            status, out, err = _in_process(run, "check", "1", "--model", name,
                                            "--quantity", "natural_frequency")
             assert status == 2 and "check --model takes a model of one coordinate" in err
             continue
         linear = entry.build().sdof()
         omega_n = sp.sstr(linear.natural_frequency)                         # Eq. 7
         if linear.stability() is Stability.UNSTABLE:    # the inverted pendulum: no ωn to check
-            status, out, err = _in_process(capsys, "check", omega_n, "--model", name,
+            status, out, err = _in_process(run, "check", omega_n, "--model", name,
                                            "--quantity", "natural_frequency")
             assert status == 2 and "the model is unstable" in err, (name, err)
             continue
         for candidate, verdict in ((omega_n, 0), (f"2*({omega_n})", 1)):
-            status, out, err = _in_process(capsys, "check", candidate, "--model", name,
+            status, out, err = _in_process(run, "check", candidate, "--model", name,
                                            "--quantity", "natural_frequency")
             assert (status, err) == (verdict, ""), (name, candidate, out, err)
 
@@ -273,12 +325,12 @@ v0 = 0
     ("1/100*cos(sqrt(k_t/J)*t) + sin(t)", "free_response", 1),
 ])
 def test_check_with_a_numeric_model_file_takes_symbolic_answers(candidate, quantity, status,
-                                                              tmp_path, capsys):
+                                                              tmp_path, run):
     """Issue 14: with a file whose symbols have values, an answer written in the declared
     symbols is compared with the reference in those symbols (the file's values for the
     rest), not refused because "the reference does not contain J, k_t"."""
     path = write(tmp_path, TORSION)
-    got, out, err = _in_process(capsys, "check", candidate, "--model", path,
+    got, out, err = _in_process(run, "check", candidate, "--model", path,
                                 "--quantity", quantity)
     assert (got, err) == (status, ""), out
     assert "which the reference does not" not in out
@@ -292,9 +344,9 @@ def test_check_with_a_numeric_model_file_takes_symbolic_answers(candidate, quant
     ("F_0/sqrt((k - m*omega^2)^2)", 1),
     ("0.2", 1),
 ])
-def test_check_the_harmonic_example_symbolically_and_with_numbers(candidate, status, capsys):
+def test_check_the_harmonic_example_symbolically_and_with_numbers(candidate, status, run):
     """Eq. 31 for the shipped harmonic example (X = 1/10 m): the formula or the number."""
-    got, out, err = _in_process(capsys, "check", candidate, "--model", "harmonic",
+    got, out, err = _in_process(run, "check", candidate, "--model", "harmonic",
                                 "--quantity", "steady_state_amplitude")
     assert (got, err) == (status, ""), out
 
@@ -313,8 +365,8 @@ def test_check_the_harmonic_example_symbolically_and_with_numbers(candidate, sta
     (("check", "1", "--model", "no/such.toml", "--quantity", "period"),
      "symvib: error: cannot read the model file 'no/such.toml': No such file or directory\n"),
 ])
-def test_an_unknown_model_name_is_one_line_exit_2(args, message, capsys):
-    assert _in_process(capsys, *args) == (2, "", message)
+def test_an_unknown_model_name_is_one_line_exit_2(args, message, run):
+    assert _in_process(run, *args) == (2, "", message)
 
 
 @pytest.mark.parametrize("args, expected", [
@@ -322,14 +374,14 @@ def test_an_unknown_model_name_is_one_line_exit_2(args, message, capsys):
     (("derive",), ["MODEL.toml | NAME", "--format", "--pdf", "--x0", "--v0", "-o FILE"]),
     (("models",), ["List the shipped example model files"]),
 ])
-def test_help(args, expected):
+def test_help(args, expected, run):
     done = run(*args, "--help")
     assert done.returncode == 0 and done.stderr == ""
     for text in expected:
         assert text in done.stdout
 
 
-def test_version():
+def test_version(run):
     done = run("--version")
     assert done.returncode == 0
     assert done.stdout.startswith("symvib ") and done.stdout.count("\n") == 1
@@ -377,26 +429,15 @@ ERRORS = [
 ]
 
 
-@pytest.fixture(scope="module")
-def error_runs(tmp_path_factory):
-    """Run every row of ERRORS at once, each in its own directory (they are independent)."""
-    started = []
-    for text, args, _ in ERRORS:
-        where = tmp_path_factory.mktemp("error")
-        file = write(where, text) if text is not None else ""
-        command = [sys.executable, "-m", "symvib.cli", *(a.format(file=file) for a in args)]
-        started.append((where, file, subprocess.Popen(command, cwd=where, text=True,
-                                                      stdout=subprocess.PIPE,
-                                                      stderr=subprocess.PIPE)))
-    return [(where, file, *process.communicate(timeout=300), process.returncode)
-            for where, file, process in started]
-
-
 @pytest.mark.parametrize("index", range(len(ERRORS)),
                          ids=[f"error-{i}" for i in range(len(ERRORS))])
-def test_errors_are_one_line_on_stderr_and_exit_2(index, error_runs):
-    where, file, stdout, stderr, status = error_runs[index]
-    message = ERRORS[index][2]
+def test_errors_are_one_line_on_stderr_and_exit_2(index, run, tmp_path):
+    """Each in its own directory: the planted expression would write ``pwned`` there."""
+    text, args, message = ERRORS[index]
+    where = tmp_path
+    file = write(where, text) if text is not None else ""
+    done = run(*(a.format(file=file) for a in args), cwd=where)
+    stdout, stderr, status = done.stdout, done.stderr, done.returncode
     assert status == 2, stderr
     assert message.format(file=file) in stderr
     assert len(stderr.splitlines()) == 1 and stderr.endswith("\n")
@@ -409,7 +450,7 @@ def test_errors_are_one_line_on_stderr_and_exit_2(index, error_runs):
     ("free", ".svg", b"<?xml"),
     ("unbalance", ".pdf", b"%PDF"),
 ])
-def test_plot_writes_the_figure(name, suffix, magic, tmp_path):
+def test_plot_writes_the_figure(name, suffix, magic, tmp_path, run):
     """`symvib plot NAME -o FILE` writes the seed figure in the format of the suffix."""
     target = tmp_path / f"figure{suffix}"
     done = run("plot", name, "-o", str(target), "--zeta", "0.1", "--zeta", "0.3")
@@ -418,7 +459,7 @@ def test_plot_writes_the_figure(name, suffix, magic, tmp_path):
     assert target.read_bytes().startswith(magic)
 
 
-def test_plot_defaults_to_name_png(tmp_path):
+def test_plot_defaults_to_name_png(tmp_path, run):
     done = run("plot", "harmonic", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     assert (tmp_path / "harmonic.png").stat().st_size > 1000
@@ -432,7 +473,7 @@ def test_plot_defaults_to_name_png(tmp_path):
     (("plot", "harmonic", "--zeta", "0.1"), "harmonic"),
     (("plot", "free", "--zeta", "abc"), "expected a number"),
 ])
-def test_plot_errors_are_one_line_exit_2(args, message, tmp_path):
+def test_plot_errors_are_one_line_exit_2(args, message, tmp_path, run):
     done = run(*args, cwd=tmp_path)
     assert done.returncode == 2
     assert message in done.stderr
@@ -447,21 +488,21 @@ def test_plot_errors_are_one_line_exit_2(args, message, tmp_path):
      "not equivalent (numeric sampling)"),
     (("check", "\\frac{c}{2\\sqrt{k m}}", "c/(2*sqrt(k*m))"), 0, "equivalent (exact)"),
 ])
-def test_check_exit_status_says_the_verdict(args, status, first_line):
+def test_check_exit_status_says_the_verdict(args, status, first_line, run):
     """`symvib check`: 0 equivalent, 1 not equivalent (Eqs. 7, 10, 23)."""
     done = run(*args)
     assert done.returncode == status, done.stderr
     assert done.stdout.splitlines()[0] == first_line
 
 
-def test_check_json_names_the_quadrant_mistake():
+def test_check_json_names_the_quadrant_mistake(run):
     done = run("check", "atan(2*zeta*r/(1-r^2))", "atan2(2*zeta*r, 1-r^2)", "--format", "json")
     assert done.returncode == 1
     verdict = json.loads(done.stdout)
     assert verdict["equivalent"] is False and verdict["diagnosis"] == "quadrant"
 
 
-def test_check_steps_reports_the_first_wrong_step(tmp_path):
+def test_check_steps_reports_the_first_wrong_step(tmp_path, run):
     steps = tmp_path / "steps.txt"
     steps.write_text("m*s^2 + c*s + k = 0\ns^2 + c/m*s + k/m = 0\ns^2 + c/m*s - k/m = 0\n")
     done = run("check", "--steps", str(steps))
@@ -474,8 +515,54 @@ def test_check_steps_reports_the_first_wrong_step(tmp_path):
     (("check", "__import__('os')", "x"), "the name '__import__' is not allowed"),
     (("check", "x", "--model", "damped", "--quantity", "nope"), "invalid choice: 'nope'"),
 ])
-def test_check_errors_are_one_line_exit_2(args, message):
+def test_check_errors_are_one_line_exit_2(args, message, run):
     done = run(*args)
     assert done.returncode == 2
     assert message in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1 and "Traceback" not in done.stderr
+
+
+def test_only_check_and_grade_keep_the_worker(run, tmp_path):
+    """The checker's worker (started when the checker is imported) is stopped before a
+    command that will not check, so ``symvib derive`` does not pay for it; check keeps it."""
+    assert run("models").returncode == 0 and len(run.stops) == 1
+    assert run("check", "sqrt(k/m)", "sqrt(k/m)").returncode == 0 and len(run.stops) == 1
+    assert run("derive", "undamped", "-o", str(tmp_path / "out.txt")).returncode == 0
+    assert len(run.stops) == 2
+
+
+# --------------------------------------------------------------------------- a real process
+
+def _subprocess(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "symvib.cli", *args], cwd=cwd,
+                          capture_output=True, text=True, timeout=300)
+
+
+@pytest.mark.slow
+def test_the_module_entry_point_prints_what_main_prints(run, tmp_path):
+    """``python -m symvib.cli``, cold: exit 0, nothing on stderr, and exactly the output of
+    the in-process run the other tests use; nothing written to the working directory."""
+    args = ("derive", "damped", "--x0", "1/100", "--v0", "0")
+    done = _subprocess(*args, cwd=tmp_path)
+    assert (done.returncode, done.stderr) == (0, "")
+    assert "Damping case, critically damped" in done.stdout
+    assert done.stdout == run(*args).stdout
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.slow
+def test_the_shell_sees_the_exit_status(tmp_path):
+    """0 for --version, 2 for a usage error and for bad input, 1 for "not equivalent" from
+    a fresh process whose checker worker starts cold (Eq. 10)."""
+    done = _subprocess("--version")
+    assert done.returncode == 0 and done.stdout.startswith("symvib ")
+    assert done.stdout.count("\n") == 1
+    done = _subprocess("frobnicate")
+    assert done.returncode == 2 and "invalid choice: 'frobnicate'" in done.stderr
+    done = _subprocess("derive", "nope", cwd=tmp_path)
+    assert done.returncode == 2 and done.stdout == ""
+    assert done.stderr.startswith("symvib: error: no model file or shipped example named 'nope'")
+    done = _subprocess("check", "x0*cos(omega_n*t)",
+                       "x0*cos(omega_n*t) + v0/omega_n*sin(omega_n*t)")
+    assert done.returncode == 1, done.stderr
+    assert done.stdout.splitlines()[0] == "not equivalent (numeric sampling)"
