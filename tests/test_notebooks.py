@@ -12,6 +12,8 @@ out. Rebuild them with ``python notebooks/_build.py``.
 
 from __future__ import annotations
 
+import ast
+import copy
 import importlib.util
 import os
 import sys
@@ -20,6 +22,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
+from IPython.core.inputtransformer2 import TransformerManager
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 LESSONS = [
@@ -82,21 +85,88 @@ def test_kernel_is_this_python_and_headless():
     assert backend == "Agg"
 
 
+def _is_answer(cell) -> bool:
+    return cell.cell_type == "code" and cell.metadata.get("nbgrader", {}).get("solution", False)
+
+
+def _both_versions(name: str):
+    """The teacher's notebook with the student's version of each answer cell run just before
+    the teacher's: one kernel runs every cell of both versions, each answer in its place."""
+    student, teacher = (build.notebook(_source(name), version) for version in VERSIONS)
+    stubs = {cell.id: cell for cell in student.cells if _is_answer(cell)}
+    both = copy.deepcopy(teacher)
+    both.cells = []
+    for cell in teacher.cells:
+        if cell.id in stubs:
+            stub = copy.deepcopy(stubs[cell.id])
+            stub.id = f"{cell.id}-student"
+            both.cells.append(stub)
+        both.cells.append(copy.deepcopy(cell))
+    return student, teacher, both
+
+
+def _names(code: str) -> tuple[set[str], set[str]]:
+    """The names a cell binds and the names it reads (IPython's magics turned into Python)."""
+    tree = ast.parse(TransformerManager().transform_cell(code))
+    bound, read = set(), set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Name):
+            (read if isinstance(node.ctx, ast.Load) else bound).add(node.id)
+        elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            bound.add(node.name)
+        elif isinstance(node, ast.alias):
+            bound.add((node.asname or node.name).split(".")[0])
+    return bound, read
+
+
+def _teacher_only_names(teacher) -> set[str]:
+    """What the teacher's notebook binds that the student's does not run: the solutions
+    (``### BEGIN SOLUTION`` regions) and the cells tagged ``solution``."""
+    names = set()
+    for cell in teacher.cells:
+        if cell.cell_type != "code":
+            continue
+        if "solution" in cell.metadata.get("tags", []):
+            names |= _names(cell.source)[0]
+        elif _is_answer(cell):
+            region = cell.source.split(build.BEGIN, 1)[1].split(build.END, 1)[0]
+            names |= _names(region)[0]
+    return names
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", LESSONS)
-def test_notebook_runs_top_to_bottom(name, version):
+def test_notebook_runs_top_to_bottom(name):
     """Each lesson runs in a fresh kernel without an error, a traceback or stderr output;
-    the student's empty answers show "No answer yet.", the teacher's are graded correct."""
+    the student's empty answers show "No answer yet.", the teacher's are graded correct.
+
+    Both versions share one kernel (half the kernels and lesson runs): the teacher's cells
+    in order, each answer cell preceded by the student's. That runs every cell of the
+    student's notebook, with the same state before it as in the student's own run, because
+    no cell of the student's reads a name that only the teacher's cells bind (checked
+    here), and an empty answer is graded without changing the exercise.
+    """
+    student, teacher, both = _both_versions(name)
+    run_by_student = [cell.source for cell in both.cells
+                      if cell.cell_type == "code" and "solution" not in cell.metadata.get(
+                          "tags", []) and not (_is_answer(cell) and build.BEGIN in cell.source)]
+    assert run_by_student == [cell.source for cell in student.cells if cell.cell_type == "code"]
+    teacher_only = _teacher_only_names(teacher)
+    for cell in student.cells:
+        if cell.cell_type == "code" and not _is_answer(cell):
+            read = _names(cell.source)[1] & teacher_only
+            assert not read, f"{name}: a student's cell reads {read}, set only by solutions"
     start = time.perf_counter()
-    nb = build.execute(build.notebook(_source(name), version))   # raises on any cell's error
+    both = build.execute(both)                                     # raises on any cell's error
     seconds = time.perf_counter() - start
-    assert build.problems(nb) == []
+    assert build.problems(both) == []
     assert seconds < NOTEBOOK_SECONDS, f"{name} took {seconds:.0f} s"
-    answers = _answers(nb)
+    answers = _answers(both)
     assert answers, f"{name} has no answer cell"
-    expected = "No answer yet." if version == "student" else "Correct: equivalent"
-    assert all(answer.startswith(expected) for answer in answers), answers
+    assert len(answers) == 2 * len([cell for cell in student.cells if _is_answer(cell)])
+    for index, answer in enumerate(answers):
+        expected = "No answer yet." if index % 2 == 0 else "Correct: equivalent"
+        assert answer.startswith(expected), answers
 
 
 @pytest.mark.parametrize("version", VERSIONS)
