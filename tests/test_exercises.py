@@ -620,14 +620,19 @@ def test_exercises_errors_are_one_line(capsys):
 
 
 @pytest.mark.slow
-def test_the_command_writes_a_pdf_and_grades_the_class(pdflatex, tmp_path):
-    """As a teacher would: roster -> sheets.pdf, key.toml -> symvib grade."""
+def test_the_command_writes_a_pdf_and_grades_the_class(pdflatex, tmp_path, capsys,
+                                                       monkeypatch):
+    """As a teacher would, in the class's folder: roster -> sheets.pdf, key.toml -> symvib
+    grade (the commands through main(), in this process; tests/test_cli.py runs a real one)."""
     roster = tmp_path / "roster.csv"
     roster.write_text("student\ns1\ns2\n", encoding="utf-8")
+    monkeypatch.chdir(tmp_path)
 
     def run(*args):
-        return subprocess.run([sys.executable, "-m", "symvib.cli", *args], cwd=tmp_path,
-                              capture_output=True, text=True, timeout=600)
+        capsys.readouterr()
+        status = main(list(args))
+        out, err = capsys.readouterr()
+        return subprocess.CompletedProcess(args, status, out, err)
 
     done = run("exercises", "sheet", "--roster", "roster.csv", "-o", "sheets.pdf")
     assert done.returncode == 0, done.stderr

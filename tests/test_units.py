@@ -6,7 +6,7 @@ import pytest
 import sympy as sp
 
 from symvib import check
-from symvib.cli import _run_check_command
+from symvib.cli import _run_check_command, main
 from symvib.errors import SymvibTypeError, UnitError
 from symvib.symbols import t
 from symvib.units import (SYSTEMS, Quantity, approximation, as_written, coherent_unit,
@@ -274,17 +274,15 @@ def test_command_check_takes_the_unit_of_a_model_quantity():
                               quantity="natural_frequency")[1] == 0      # no unit: as before
 
 
-@pytest.mark.slow
-def test_command_line_check_unit_option():
-    import subprocess
-    import sys
-    done = subprocess.run([sys.executable, "-m", "symvib.cli", "check", "24.76 Hz", "sqrt(613)",
-                           "--unit", "rad/s", "--format", "json"], capture_output=True, text=True)
-    assert done.returncode == 1
-    assert '"diagnosis": "Hz for rad/s"' in done.stdout
-    bad = subprocess.run([sys.executable, "-m", "symvib.cli", "check", "3 Hz", "2",
-                          "--unit", "furlongz"], capture_output=True, text=True)
-    assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "furlongz" in bad.stderr
+def test_command_line_check_unit_option(capsys):
+    """``symvib check --unit``, through main() (tests/test_cli.py runs the real process)."""
+    status = main(["check", "24.76 Hz", "sqrt(613)", "--unit", "rad/s", "--format", "json"])
+    out, err = capsys.readouterr()
+    assert status == 1, err
+    assert '"diagnosis": "Hz for rad/s"' in out
+    status = main(["check", "3 Hz", "2", "--unit", "furlongz"])
+    out, err = capsys.readouterr()
+    assert status == 2 and err.count("\n") == 1 and "furlongz" in err and out == ""
 
 
 def test_a_text_reference_is_a_quantity_only_beside_an_answer_with_a_unit():
