@@ -126,13 +126,40 @@ def _is_slow(item) -> bool:
     return (name in SLOW_FILES or name.endswith(SLOW_SUFFIX)
             or "pdflatex" in getattr(item, "fixturenames", ())
             or getattr(getattr(item, "obj", None), "is_hypothesis_test", False)
-            or f"{name}::{getattr(item, 'originalname', item.name)}" in SLOW_TESTS)
+            or _key(item) in SLOW_TESTS)
+
+
+#: The longest tests of the suite (``file::name``, every parametrization), from
+#: ``--durations`` of the whole suite: under xdist they are collected first, so that no
+#: worker starts one when the others have run out of tests (``--dist worksteal`` in
+#: pyproject.toml lets an idle worker take the tests still queued on a busy one).
+LONGEST = (
+    "test_check_corpus.py::test_no_wrong_answer_is_accepted",
+    "test_voila.py::test_a_student_moves_a_slider_and_gets_a_verdict_in_voila",
+    "test_forced_properties.py::test_total_response_meets_ode_and_initial_conditions",
+    "test_mdof.py::test_exact_chain_modes_agree_with_scipy_eigh",
+    "test_mdof_derivation.py::test_the_pdf_of_each_model_of_several_coordinates",
+    "test_support.py::test_symbolic_response_solves_the_relative_equation",
+    "test_modelfile.py::test_latex_round_trip_holds_for_every_step_of_every_shipped_model",
+    "test_readme.py::test_every_python_example_in_the_readme_runs",
+    "test_mdof.py::test_modal_model_decouples_proportional_damping",
+    "test_forced.py::test_periodic_steady_state_is_the_sum_of_the_harmonics_steady_states",
+    "test_mdof.py::test_two_dof_free_response_agrees_with_solve_ivp",
+    "test_check_corpus.py::test_the_oracle_agrees_with_the_labels",
+)
+
+
+def _key(item) -> str:
+    return f"{Path(str(item.fspath)).name}::{getattr(item, 'originalname', item.name)}"
 
 
 def pytest_collection_modifyitems(config, items):
     for item in items:
         if _is_slow(item):
             item.add_marker(pytest.mark.slow)
+    if hasattr(config, "workerinput"):      # an xdist worker: every worker sorts alike
+        rank = {key: index for index, key in enumerate(LONGEST)}
+        items.sort(key=lambda item: rank.get(_key(item), len(rank)))   # stable: the rest keep
 
 
 @pytest.fixture

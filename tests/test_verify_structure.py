@@ -117,11 +117,13 @@ def test_sdof_responses_use_the_cheap_stage(monkeypatch):
     total = SDOF(m, c, k, F0 * sp.sin(w * t)).response(x0, v0, case="underdamped").rhs
     monkeypatch.undo()
     assert _checkodesol(free)
-    # the total in full at exact numbers (checkodesol of the symbolic one takes minutes)
+    # the total in full at exact numbers (checkodesol of the symbolic one takes minutes, and
+    # of this one a minute): substituted into 2 x'' + 3/5 x' + 7 x = 3 sin(5t/3) and the
+    # residual expanded (sin(5t/3 - atan(9/13)) into sin, cos of 5t/3) to exactly 0
     values = {m: 2, c: sp.Rational(3, 5), k: 7, F0: 3, w: sp.Rational(5, 3)}
-    ode = sp.Eq(2 * x(t).diff(t, 2) + sp.Rational(3, 5) * x(t).diff(t) + 7 * x(t),
-                3 * sp.sin(sp.Rational(5, 3) * t))
     number = total.subs(values)
-    assert sp.checkodesol(ode, sp.Eq(x(t), number), solve_for_func=False)[0]
+    residual = (2 * number.diff(t, 2) + sp.Rational(3, 5) * number.diff(t) + 7 * number
+                - 3 * sp.sin(sp.Rational(5, 3) * t))
+    assert sp.expand(sp.expand_trig(residual)) == 0 or sp.simplify(residual) == 0
     assert sp.simplify(number.subs(t, 0) - x0) == 0
     assert sp.simplify(number.diff(t).subs(t, 0) - v0) == 0
