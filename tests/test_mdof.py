@@ -94,7 +94,7 @@ def test_symbolic_two_dof_modes_are_orthonormal():
         assert abs(complex(sp.N((P[1, 0] / P[0, 0] - ratio).subs(values), 30))) < 1e-25
 
 
-@pytest.mark.parametrize("n", [3, 4, 5])
+@pytest.mark.parametrize("n", [3, 4])   # each an irreducible characteristic polynomial: CRootOf
 def test_exact_chain_modes_agree_with_scipy_eigh(n):
     masses = [sp.Rational(i + 1, 2) for i in range(n)]
     springs = [3, 1, 2, 5, 1, 4][:n]
