@@ -24,7 +24,9 @@ SLOW_SUFFIX = "_properties.py"
 #: derivations, the numeric cross-checks.
 SLOW_TESTS: set[str] = {
     "test_body.py::test_eq5_static_balance_without_a_unique_solution",
+    "test_cli.py::test_derive_default_prints_the_fig3_derivation",
     "test_cli.py::test_every_listed_model_works_in_every_subcommand",
+    "test_cli.py::test_text_fits_the_terminal",
     "test_check.py::test_atan_against_atan2_in_the_right_quadrant",
     "test_check.py::test_diagnoses_of_the_undamped_response",
     "test_check.py::test_diagnosis_omega_n_where_omega_d_belongs",
