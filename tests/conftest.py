@@ -1,10 +1,10 @@
 """Shared fixtures, and the ``slow`` marker for the tests a contributor skips while iterating.
 
 ``pytest -m "not slow"`` leaves out the notebooks (a Jupyter kernel each), the
-command run as a subprocess (tests/test_cli.py marks its few), the property-based tests (every ``hypothesis``
-test), the PDF compiles and the tests listed in :data:`SLOW_TESTS` (measured
-with ``--durations``: several seconds each on a 2-core machine); CI runs
-everything.
+command run as a subprocess (tests/test_cli.py marks its few; the rest run it
+in-process), the property-based tests (every ``hypothesis`` test), the PDF
+compiles and the tests listed in :data:`SLOW_TESTS` (measured with
+``--durations``: several seconds each on a 2-core machine); CI runs everything.
 """
 
 import os
