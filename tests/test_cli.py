@@ -62,11 +62,9 @@ def run(capsys, monkeypatch):
     """``run(*args, cwd=None, env=None)``: ``symvib ARGS`` in this process, as :class:`Done`.
 
     Standard output is not a terminal (as in a pipe), ``COLUMNS`` is unset unless ``env``
-    sets it, and ``cwd`` and ``env`` hold for the one command. ``main`` stops the checker's
-    worker before any command but check and grade (a process that will not check needs
-    none); in the test process that would only make the next check start a worker again,
-    so the stop is recorded here instead, and :func:`test_only_check_and_grade_keep_the_worker`
-    tests it.
+    sets it, and ``cwd`` and ``env`` hold for the one command. A stop of the checker's
+    worker would only make the next check in this process start one again: it is recorded
+    here instead, and :func:`test_no_command_stops_the_checkers_worker` tests there is none.
     """
     stops = []
     monkeypatch.setattr(sandbox, "shutdown", lambda: stops.append(True))
@@ -522,13 +520,14 @@ def test_check_errors_are_one_line_exit_2(args, message, run):
     assert len(done.stderr.strip().splitlines()) == 1 and "Traceback" not in done.stderr
 
 
-def test_only_check_and_grade_keep_the_worker(run, tmp_path):
-    """The checker's worker (started when the checker is imported) is stopped before a
-    command that will not check, so ``symvib derive`` does not pay for it; check keeps it."""
-    assert run("models").returncode == 0 and len(run.stops) == 1
-    assert run("check", "sqrt(k/m)", "sqrt(k/m)").returncode == 0 and len(run.stops) == 1
+def test_no_command_stops_the_checkers_worker(run, tmp_path):
+    """``symvib derive`` never imports the checker (tests/test_derive_speed.py), so there is
+    no worker to stop; a check in the same process keeps its worker for the next check."""
+    assert run("models").returncode == 0
+    assert run("check", "sqrt(k/m)", "sqrt(k/m)").returncode == 0
     assert run("derive", "undamped", "-o", str(tmp_path / "out.txt")).returncode == 0
-    assert len(run.stops) == 2
+    assert run("check", "sqrt(k/m)", "sqrt(m/k)").returncode == 1
+    assert run.stops == []
 
 
 # --------------------------------------------------------------------------- a real process
