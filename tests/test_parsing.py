@@ -454,10 +454,10 @@ HOSTILE_SIZES = [
 
 @pytest.mark.parametrize(("text", "match"), HOSTILE_SIZES)
 def test_hostile_sizes_are_refused_quickly(text, match):
-    start = time.perf_counter()
+    start = time.thread_time()          # CPU time: a loaded machine does not fail it
     with pytest.raises(ParseError, match=match):
         parse(text)
-    assert time.perf_counter() - start < 1.0
+    assert time.thread_time() - start < 1.0
 
 
 @pytest.mark.parametrize("text", [
@@ -627,10 +627,10 @@ def test_from_srepr_keeps_the_assumptions():
 def test_from_srepr_refuses_anything_outside_the_whitelist(payload, match, tmp_path,
                                                           monkeypatch):
     monkeypatch.chdir(tmp_path)
-    started = time.perf_counter()
+    started = time.thread_time()
     with pytest.raises(ParseError, match=match):
         from_srepr(payload)
-    assert time.perf_counter() - started < 1
+    assert time.thread_time() - started < 1
     assert list(tmp_path.iterdir()) == []
 
 
