@@ -73,11 +73,35 @@ def _shift(expr: sp.Expr, x: sp.Expr, value: sp.Expr) -> sp.Expr:
     return expr.xreplace({**keep, x: x + value})
 
 
+#: The first-order Taylor polynomials (and simplified rest balances) computed in this process,
+#: by their arguments: reading a model file with ``linearize_about`` linearizes it (to check
+#: the position), and a derivation of the same file linearizes it again -- 0.3 s for a
+#: pendulum with a spring each time. Bounded like :data:`symvib.energy._SOLVED`.
+_LINEARIZED: dict = {}
+_LINEARIZED_SIZE = 512
+
+
+def _remembered(key: tuple, compute):
+    """``compute()``, once per process for ``key`` (:data:`_LINEARIZED`); errors not kept."""
+    if key not in _LINEARIZED:
+        if len(_LINEARIZED) >= _LINEARIZED_SIZE:
+            _LINEARIZED.clear()
+        _LINEARIZED[key] = compute()
+    return _LINEARIZED[key]
+
+
 def _first_order(expr: sp.Expr, x: sp.Expr, about: sp.Expr) -> sp.Expr:
     """Taylor polynomial of first order of ``expr`` in (x − x_e, x'), x measured from x_e.
 
-    The coefficients may depend on t (a time-varying load stays as it is).
+    The coefficients may depend on t (a time-varying load stays as it is). Computed once
+    per process for each ``(expr, x, about)``.
     """
+    return _remembered(("first order", expr, x, about),
+                       lambda: _first_order_computed(expr, x, about))
+
+
+def _first_order_computed(expr: sp.Expr, x: sp.Expr, about: sp.Expr) -> sp.Expr:
+    """:func:`_first_order`, computed."""
     u, v = sp.Dummy("u", real=True), sp.Dummy("v", real=True)
     velocity = x.diff(t)
     derivatives = [d for d in expr.atoms(sp.Derivative) if d.expr == x and d != velocity]
@@ -405,7 +429,8 @@ class FreeBody:
         x_e = sympify_strict(about, what="the equilibrium to linearize about")
         if x_e.has(t) or x_e.has(x.func) or x_e.atoms(sp.core.function.AppliedUndef):
             raise ModelError(f"about must be a constant position, got {x_e}")
-        residual = sp.simplify(self._static_balance(x_e))
+        balance = self._static_balance(x_e)
+        residual = _remembered(("rest", balance), lambda: sp.simplify(balance))
         if residual != 0:
             try:
                 known = f"; the equilibria are {self.equilibria()}"
