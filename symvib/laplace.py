@@ -259,8 +259,27 @@ def _real_symbols(*exprs) -> dict:
     return {s_: sp.Dummy(s_.name, real=True) for s_ in found if not s_.is_extended_real}
 
 
+#: The verified solutions of this process, by their arguments: the response of a model is
+#: asked for again by the quantities built on it (a support's absolute acceleration, the
+#: peaks), and solving and verifying it costs seconds. Bounded; a failure is not kept.
+_SOLVED: dict = {}
+_SOLVED_SIZE = 128
+
+
 def _solve(m, c, k, forcing, x0, v0, case: DampingCase, *, generic: bool = False) -> _Solution:
-    """The verified response of one damping case, as shifted pieces."""
+    """The verified response of one damping case, as shifted pieces; solved once per process
+    for each set of arguments (:data:`_SOLVED`)."""
+    key = (m, c, k, forcing, x0, v0, case, generic)
+    if key not in _SOLVED:
+        if len(_SOLVED) >= _SOLVED_SIZE:
+            _SOLVED.clear()
+        _SOLVED[key] = _solve_computed(m, c, k, forcing, x0, v0, case, generic=generic)
+    return _SOLVED[key]
+
+
+def _solve_computed(m, c, k, forcing, x0, v0, case: DampingCase, *,
+                    generic: bool = False) -> _Solution:
+    """:func:`_solve`, computed."""
     real = _real_symbols(m, c, k, forcing, x0, v0)
     m, c, k, forcing, x0, v0 = (e.xreplace(real) for e in (m, c, k, forcing, x0, v0))
     d = decompose(forcing)
