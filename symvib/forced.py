@@ -345,15 +345,32 @@ def _static(load: sp.Expr, model) -> sp.Expr:
     return load / model.stiffness
 
 
+#: The residuals proved zero in this process: a steady state is verified harmonic by
+#: harmonic, and the same harmonic's residual comes again when its steady state is asked
+#: for alone (the general check takes a second for a phase atan(c ω/(k − m ω²)) with
+#: k < m ω²). Only proofs are kept; a residual that is not zero is checked each time.
+_PROVED: dict = {}
+_PROVED_SIZE = 256
+
+
 def _require_zero(expr: sp.Expr, *, what: str) -> None:
     """Raise VerificationError unless ``expr`` vanishes.
 
     Exact first: the sines and cosines expanded into those of single angles and
     the whole brought over one denominator, whose numerator must expand to 0;
     for the beats form (``sinc``) in half angles. Then symvib's general check.
+    Each residual is proved once per process (:data:`_PROVED`).
     """
-    if expr == 0:
+    if expr == 0 or expr in _PROVED:
         return
+    _require_zero_computed(expr, what=what)
+    if len(_PROVED) >= _PROVED_SIZE:
+        _PROVED.clear()
+    _PROVED[expr] = True
+
+
+def _require_zero_computed(expr: sp.Expr, *, what: str) -> None:
+    """:func:`_require_zero`, proved."""
     if expr.has(sp.sinc):
         if _vanishes_as_trig_polynomial(expr.replace(sp.sinc, lambda u: sp.sin(u) / u), half=True):
             return

@@ -3,15 +3,17 @@
 ``symvib.body._LINEARIZED`` keeps the first-order Taylor polynomials of a linearization
 (reading a model file with ``linearize_about`` linearizes it, and deriving it does again);
 ``symvib.laplace._SOLVED`` keeps the verified Laplace solutions (a support's absolute
-acceleration is built on the response just solved).
+acceleration is built on the response just solved); ``symvib.forced._PROVED`` keeps the
+residuals of the steady states proved zero (a periodic steady state's harmonics, alone).
 """
 
 import pytest
 import sympy as sp
 
-from symvib import SDOF, FreeBody, ModelError, NoEquilibriumError, coordinate, t
+from symvib import (SDOF, FreeBody, ModelError, NoEquilibriumError, VerificationError,
+                    coordinate, t)
 from symvib import body as body_module
-from symvib import laplace
+from symvib import forced, laplace
 from symvib.loads import rectangular_pulse
 from symvib.support import support_motion
 
@@ -72,3 +74,20 @@ def test_the_absolute_acceleration_is_built_on_the_remembered_response():
     z = motion.response(0, 0).rhs
     assert motion.absolute_acceleration(0, 0) == sp.expand(-4 * z) == 8 - 8 * sp.cos(2 * t)
     assert len(laplace._SOLVED) == 1
+
+
+def test_a_steady_state_is_proved_once_and_a_wrong_residual_never_kept():
+    """``symvib.forced._PROVED`` keeps proofs only: the same steady state again is equal,
+    and a residual that is not zero raises every time."""
+    forced._PROVED.clear()
+    model = SDOF(1, sp.Rational(1, 10), 4, 4 * sp.sin(sp.pi * t) / sp.pi)
+    first = model.steady_state()
+    assert forced._PROVED
+    assert model.steady_state() == first
+    x = first.expression
+    residual = x.diff(t, 2) + x.diff(t) / 10 + 4 * x - 4 * sp.sin(sp.pi * t) / sp.pi
+    assert residual in forced._PROVED
+    for _ in range(2):
+        with pytest.raises(VerificationError, match=r"^wrong: the residual .* is not zero$"):
+            forced._require_zero(residual + sp.sin(t), what="wrong")
+    assert residual + sp.sin(t) not in forced._PROVED
