@@ -166,12 +166,16 @@ def _vanishes(expr, *, points: int = 6, digits: int = 40) -> bool:
     ``digits + 20`` working digits at ``points`` random points, every symbol
     (t included) a positive rational, and asks |value| < 10^-(digits/2); a
     ``CRootOf`` enters as its 60-digit value. ``simplify`` is skipped: it is
-    slow on the nested radicals and ``CRootOf`` of modal expressions.
+    slow on the nested radicals and ``CRootOf`` of modal expressions. So is the expansion
+    of an expression holding a ``CRootOf``, and it proves little there (``expand`` knows
+    nothing of the root's minimal polynomial: Φᵀ M Φ = I vanished by expansion in no
+    entry of the chains of 3 and 4 masses), so such an expression goes to the numbers
+    at once; an expression that expands to 0 evaluates to 0 there too.
     """
     expr = sp.sympify(expr)
     if expr.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
         return False
-    if expr == 0 or sp.expand(expr) == 0:
+    if expr == 0 or (not expr.has(sp.CRootOf) and sp.expand(expr) == 0):
         return True
     expr = expr.xreplace({r_: r_.evalf(60) for r_ in expr.atoms(sp.CRootOf)})
     symbols = sorted(expr.free_symbols, key=str)
