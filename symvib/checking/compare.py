@@ -105,14 +105,19 @@ def _compare_values(a: sp.Expr, b: sp.Expr, ctx: Context, *, label=None,
 def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) -> Outcome:
     exact_a = a.xreplace(ctx.decimal_values)
     sides = Sides(exact_a, b, ctx.freeze(a), ctx.freeze(b), used, label)
-    decided, offset = _exact(exact_a, b, ctx.share(0.2))
-    if decided is False and (_has_decimals(a, ctx) or ctx.job.tolerance):
-        decided = None                  # a nonzero difference may be the typed rounding
+    accepted = Outcome(True, "exact", join(context, "Your answer simplifies to the "
+                                                   f"reference{with_defs}."))
+    decided, offset = _exact_at_once(exact_a, b)
+    if decided is False and _discounted(a, ctx):
+        decided = None
     if decided is True:
-        return Outcome(True, "exact", join(context, "Your answer simplifies to the "
-                                            f"reference{with_defs}."))
+        return accepted
     digits = working_digits(sides.a_frozen, sides.b_frozen, ctx=ctx)
     sample = draw_sample(sides.b_frozen, ctx, sides.a_frozen.free_symbols, digits=digits)
+    if decided is None and not sample.points:
+        decided, offset = _simplified(exact_a, b, a, ctx)
+        if decided is True:
+            return accepted
     if not sample.points:
         return Outcome(False, "exact" if decided is False else "undecided",
                        "The reference is undefined at every point tried, so the answer could "
@@ -140,6 +145,10 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
                        for i, ((va, _), vb) in enumerate(zip(values, sample.reference))]
             worst = tolerance.fits(sample.points, targets, sample.scale)
             differing = [] if worst is None else [worst]
+    if decided is None and (not differing or _constant_difference(values, sample, digits)):
+        decided, offset = _simplified(exact_a, b, a, ctx)
+        if decided is True:
+            return accepted
     if decided is False:
         outcome = _offset_outcome(offset, sample, values, differing, context, digits)
         if not sides.b_frozen.free_symbols and differing and ctx.remaining() > 0.1:
@@ -174,6 +183,46 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
     return Outcome(False, "exact" if decided is False else "numeric sampling", explanation,
                    findings[0].tag if findings else None, point_pairs(point),
                    as_sympy(va, digits), as_sympy(sample.reference[first], digits))
+
+
+def _exact_at_once(a: sp.Expr, b: sp.Expr) -> tuple[bool | None, sp.Expr | None]:
+    """What :func:`_exact` decides before simplifying: ``a - b`` is 0, or a nonzero number."""
+    d = a - b
+    if d == 0:
+        return True, sp.Integer(0)
+    if _nonzero_number(d):               # 10^40 + 1 - 10^40: SymPy's arithmetic is exact
+        return False, d
+    return None, None
+
+
+def _simplified(exact_a, b, a, ctx) -> tuple[bool | None, sp.Expr | None]:
+    """The exact stage (:func:`_exact`), a nonzero number discounted for typed decimals."""
+    decided, offset = _exact(exact_a, b, ctx.share(0.2))
+    return (None, None) if decided is False and _discounted(a, ctx) else (decided, offset)
+
+
+def _discounted(a, ctx) -> bool:
+    """Whether a nonzero exact difference is no verdict: it may be the typed rounding."""
+    return _has_decimals(a, ctx) or bool(ctx.job.tolerance)
+
+
+def _constant_difference(values, sample, digits) -> bool:
+    """Whether the answer may differ from the reference by a constant at every point.
+
+    Only then can simplification still decide something once the points differ
+    (a difference that is a nonzero number: "offset"); a difference that
+    varies, or vanishes at some point, is not a number, and an expression that
+    is nonzero at a point of the domain does not simplify to 0. So a wrong
+    answer skips the simplification (a fifth of the time limit) it cannot pass.
+    """
+    if any(va is None for va, _ in values) or any(
+            _conjugate_allowed(sample, i) for i in range(len(values))):
+        return True                     # undefined, or either root: let simplification say
+    with mpmath.workdps(digits + 10):
+        gaps = [va - vb for (va, _), vb in zip(values, sample.reference)]
+        loose = mpmath.mpf(10) ** -6
+        return all(abs(g - gaps[0]) <= loose * max(abs(gaps[0]), abs(vb), sample.scale)
+                   for g, vb in zip(gaps, sample.reference))
 
 
 def _conjugate_allowed(sample, index: int) -> bool:

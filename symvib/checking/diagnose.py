@@ -652,10 +652,12 @@ def _numerically_zero(expr, probe, constant=False) -> bool:
     frozen = probe.ctx.freeze(expr)
     terms = sp.Add.make_args(frozen)
     for point in probe.points:
-        value = evaluate(frozen, point, probe.digits)
+        sizes = [evaluate(t, point, probe.digits) for t in terms]
+        value = _sum(sizes, probe.digits) if len(terms) > 1 else sizes[0]
+        if value is None:       # a term undefined where the sum may not be: the sum itself
+            value = evaluate(frozen, point, probe.digits)
         if value is None:
             return False
-        sizes = [evaluate(t, point, probe.digits) for t in terms]
         size = max([abs(s) for s in sizes if s is not None] + [probe.scale])
         with mpmath.workdps(probe.digits + 10):
             slack = exact_bound(probe.digits) if not probe.tolerant else mpmath.mpf(10) ** -4
@@ -664,7 +666,28 @@ def _numerically_zero(expr, probe, constant=False) -> bool:
     return True
 
 
+def _sum(values, digits: int):
+    """The sum of the terms' values, or None if one is undefined.
+
+    Each value is good to ``digits`` digits of its own size, so the sum is good to
+    about 10^-digits of the largest term: far below the 10^-(digits - 12) of it
+    by which :func:`_numerically_zero` tells zero. Evaluating the whole sum
+    instead makes SymPy raise its precision again and again to resolve a zero.
+    """
+    if any(v is None for v in values):
+        return None
+    with mpmath.workdps(digits + 10):
+        return mpmath.fsum(values)
+
+
+#: Operations above which a residual is not simplified for display: SymPy does not finish
+#: within the half second (and the result would not be short anyway).
+_SHORT_OPS = 150
+
+
 def _short(expr, limit=80) -> str | None:
+    if sp.count_ops(expr) > _SHORT_OPS:
+        return None
     try:
         with budget(0.5):
             simple = sp.simplify(expr)
