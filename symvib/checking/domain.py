@@ -549,8 +549,31 @@ def exact_at(expr: sp.Basic, point: dict):
     return value if isinstance(value, sp.Basic) and value.is_Rational else None
 
 
+#: Values already computed in this worker, by expression, point and digits: grading a class
+#: checks many answers against one reference at the same points (the sample is drawn from
+#: the job's seed), and the diagnosis tries the same guesses of it. Only defined values are
+#: kept (None may be an evaluation out of time).
+_VALUES: dict = {}
+_KEPT_VALUES = 20000
+
+
 def evaluate(expr: sp.Basic, point: dict, digits: int = DIGITS):
     """``expr`` at ``point`` as an mpmath complex, or None where it is undefined (or too slow)."""
+    try:
+        key = (expr, frozenset(point.items()), digits)
+        known = _VALUES.get(key)
+    except TypeError:                   # an unhashable value in the point: not kept
+        return _evaluate(expr, point, digits)
+    if known is None:
+        known = _evaluate(expr, point, digits)
+        if known is not None:
+            if len(_VALUES) >= _KEPT_VALUES:
+                _VALUES.clear()
+            _VALUES[key] = known
+    return known
+
+
+def _evaluate(expr: sp.Basic, point: dict, digits: int):
     try:
         with budget(_EVALUATION_SECONDS):
             value = expr.xreplace(point)
