@@ -14,8 +14,9 @@ The pipeline (the comparison itself is :mod:`symvib.checking.compare`):
    function is called with those symbols, its ``math``/``numpy`` calls mapped
    to SymPy's;
 2. *decide*, in a worker process under a time, CPU and memory limit
-   (:mod:`symvib.checking.sandbox`): exact simplification under the assumptions; then
-   random points of the physical domain at 40 digits; relations as relations;
+   (:mod:`symvib.checking.sandbox`): random points of the physical domain at 40
+   digits, and exact simplification under the assumptions where it can still decide
+   (not for an answer that differs by varying amounts); relations as relations;
 3. *diagnose*: sign, constant factor, missing or extra term, sin/cos swapped,
    ωn for ωd, the phase's quadrant, the equation of motion and the initial
    conditions.

@@ -11,14 +11,18 @@ already parsed, their names matched -- and returns an :class:`Outcome`:
    (``x_0``, ``v_0``, phases and constants ``A``, ``B`` are real); textbook
    symbols (ζ, ωn, ωd, r, c_c) are written in m, c, k when the other side uses
    those;
-3. *exact*: simplification of the difference under those assumptions, within a
-   share of the time limit (:func:`symvib.checking.budget.budget`). A
-   difference that simplifies to a nonzero number is final -- never rounded
-   away -- unless the student typed decimals or a tolerance is given;
-4. *numeric*: otherwise, values at random points of the physical domain:
-   compared exactly where both sides are rational numbers there (polynomials,
-   rational functions), else evaluated to 40 digits plus the digits of the
-   largest numbers written (:func:`symvib.checking.domain.working_digits`);
+3. *numeric*: values at random points of the physical domain: compared
+   exactly where both sides are rational numbers there (polynomials, rational
+   functions), else evaluated to 40 digits plus the digits of the largest
+   numbers written (:func:`symvib.checking.domain.working_digits`);
+4. *exact*: simplification of the difference under those assumptions, within a
+   share of the time limit (:func:`symvib.checking.budget.budget`), when the
+   points agree or the difference may be the same nonzero number at all of
+   them (a difference nonzero at a point of the domain cannot simplify to 0,
+   nor one that varies to a number, so a wrong answer does not wait for
+   it). A difference that simplifies to 0 is "exact"; to a nonzero number, it
+   is final -- never rounded away -- unless the student typed decimals or a
+   tolerance is given;
 5. *diagnosis*: when they differ, the mistake a student most likely made
    (:mod:`symvib.checking.diagnose`).
 """
@@ -126,9 +130,10 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
                        else "offset")
     tolerance = Tolerance(sides.a_frozen, ctx, digits)
     values, differing = [], []
+    reserve = 0.2 if decided is None else 0.0     # the exact stage's share, should it run
     with mpmath.workdps(digits + 10):
         for index, (point, vb) in enumerate(zip(sample.points, sample.reference)):
-            if differing and ctx.remaining() < 0.3 * ctx.job.timeout:
+            if differing and ctx.remaining() < (0.3 + reserve) * ctx.job.timeout:
                 del sample.points[index:], sample.reference[index:]     # enough to answer
                 break
             full = {**point, **ctx.decimal_values}
@@ -214,10 +219,12 @@ def _constant_difference(values, sample, digits) -> bool:
     varies, or vanishes at some point, is not a number, and an expression that
     is nonzero at a point of the domain does not simplify to 0. So a wrong
     answer skips the simplification (a fifth of the time limit) it cannot pass.
+    Where the conjugate of a complex reference counts (either square root),
+    the difference is still taken from the reference's own value: a difference
+    that is a number is that number there too.
     """
-    if any(va is None for va, _ in values) or any(
-            _conjugate_allowed(sample, i) for i in range(len(values))):
-        return True                     # undefined, or either root: let simplification say
+    if any(va is None for va, _ in values):
+        return True                     # undefined somewhere: let simplification say
     with mpmath.workdps(digits + 10):
         gaps = [va - vb for (va, _), vb in zip(values, sample.reference)]
         loose = mpmath.mpf(10) ** -6

@@ -60,11 +60,12 @@ class _Probe:
         return [evaluate(frozen, p, self.digits) for p in self.points]
 
     def matches(self, expr) -> bool:
+        """Whether the guess gives the answer at every point (evaluated until one differs)."""
         if self.ctx.remaining() <= 0:
             raise OutOfTime
-        got = self.values(expr)
-        return all(not differs(va, g, allowed) for va, g, allowed in
-                   zip(self.answer, got, self.allowed))
+        frozen = self.ctx.freeze(expr)
+        return all(not differs(va, evaluate(frozen, p, self.digits), allowed)
+                   for va, p, allowed in zip(self.answer, self.points, self.allowed))
 
     def equal(self, x, y) -> bool:
         """Whether two subexpressions agree at the points (to 20 digits, or 4 if tolerant)."""
@@ -73,8 +74,11 @@ class _Probe:
         if x.is_number and y.is_number and x != y:
             return False
         close = mpmath.mpf(10) ** (-4 if self.tolerant else -20)
+        x, y = self.ctx.freeze(x), self.ctx.freeze(y)
         with mpmath.workdps(DIGITS + 10):
-            for u, v in zip(self.values(x), self.values(y)):
+            for point in self.points:           # until a point tells them apart
+                u = evaluate(x, point, self.digits)
+                v = None if u is None else evaluate(y, point, self.digits)
                 if u is None or v is None:
                     return False
                 if abs(u - v) > close * max(abs(u), abs(v), 1e-30):
