@@ -11,14 +11,18 @@ already parsed, their names matched -- and returns an :class:`Outcome`:
    (``x_0``, ``v_0``, phases and constants ``A``, ``B`` are real); textbook
    symbols (ζ, ωn, ωd, r, c_c) are written in m, c, k when the other side uses
    those;
-3. *exact*: simplification of the difference under those assumptions, within a
-   share of the time limit (:func:`symvib.checking.budget.budget`). A
-   difference that simplifies to a nonzero number is final -- never rounded
-   away -- unless the student typed decimals or a tolerance is given;
-4. *numeric*: otherwise, values at random points of the physical domain:
-   compared exactly where both sides are rational numbers there (polynomials,
-   rational functions), else evaluated to 40 digits plus the digits of the
-   largest numbers written (:func:`symvib.checking.domain.working_digits`);
+3. *numeric*: values at random points of the physical domain: compared
+   exactly where both sides are rational numbers there (polynomials, rational
+   functions), else evaluated to 40 digits plus the digits of the largest
+   numbers written (:func:`symvib.checking.domain.working_digits`);
+4. *exact*: simplification of the difference under those assumptions, within a
+   share of the time limit (:func:`symvib.checking.budget.budget`), when the
+   points agree or the difference may be the same nonzero number at all of
+   them (a difference nonzero at a point of the domain cannot simplify to 0,
+   nor one that varies to a number, so a wrong answer does not wait for
+   it). A difference that simplifies to 0 is "exact"; to a nonzero number, it
+   is final -- never rounded away -- unless the student typed decimals or a
+   tolerance is given;
 5. *diagnosis*: when they differ, the mistake a student most likely made
    (:mod:`symvib.checking.diagnose`).
 """
@@ -105,14 +109,19 @@ def _compare_values(a: sp.Expr, b: sp.Expr, ctx: Context, *, label=None,
 def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) -> Outcome:
     exact_a = a.xreplace(ctx.decimal_values)
     sides = Sides(exact_a, b, ctx.freeze(a), ctx.freeze(b), used, label)
-    decided, offset = _exact(exact_a, b, ctx.share(0.2))
-    if decided is False and (_has_decimals(a, ctx) or ctx.job.tolerance):
-        decided = None                  # a nonzero difference may be the typed rounding
+    accepted = Outcome(True, "exact", join(context, "Your answer simplifies to the "
+                                                   f"reference{with_defs}."))
+    decided, offset = _exact_at_once(exact_a, b)
+    if decided is False and _discounted(a, ctx):
+        decided = None
     if decided is True:
-        return Outcome(True, "exact", join(context, "Your answer simplifies to the "
-                                            f"reference{with_defs}."))
+        return accepted
     digits = working_digits(sides.a_frozen, sides.b_frozen, ctx=ctx)
     sample = draw_sample(sides.b_frozen, ctx, sides.a_frozen.free_symbols, digits=digits)
+    if decided is None and not sample.points:
+        decided, offset = _simplified(exact_a, b, a, ctx)
+        if decided is True:
+            return accepted
     if not sample.points:
         return Outcome(False, "exact" if decided is False else "undecided",
                        "The reference is undefined at every point tried, so the answer could "
@@ -121,9 +130,10 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
                        else "offset")
     tolerance = Tolerance(sides.a_frozen, ctx, digits)
     values, differing = [], []
+    reserve = 0.2 if decided is None else 0.0     # the exact stage's share, should it run
     with mpmath.workdps(digits + 10):
         for index, (point, vb) in enumerate(zip(sample.points, sample.reference)):
-            if differing and ctx.remaining() < 0.3 * ctx.job.timeout:
+            if differing and ctx.remaining() < (0.3 + reserve) * ctx.job.timeout:
                 del sample.points[index:], sample.reference[index:]     # enough to answer
                 break
             full = {**point, **ctx.decimal_values}
@@ -140,6 +150,10 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
                        for i, ((va, _), vb) in enumerate(zip(values, sample.reference))]
             worst = tolerance.fits(sample.points, targets, sample.scale)
             differing = [] if worst is None else [worst]
+    if decided is None and (not differing or _constant_difference(values, sample, digits)):
+        decided, offset = _simplified(exact_a, b, a, ctx)
+        if decided is True:
+            return accepted
     if decided is False:
         outcome = _offset_outcome(offset, sample, values, differing, context, digits)
         if not sides.b_frozen.free_symbols and differing and ctx.remaining() > 0.1:
@@ -174,6 +188,48 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
     return Outcome(False, "exact" if decided is False else "numeric sampling", explanation,
                    findings[0].tag if findings else None, point_pairs(point),
                    as_sympy(va, digits), as_sympy(sample.reference[first], digits))
+
+
+def _exact_at_once(a: sp.Expr, b: sp.Expr) -> tuple[bool | None, sp.Expr | None]:
+    """What :func:`_exact` decides before simplifying: ``a - b`` is 0, or a nonzero number."""
+    d = a - b
+    if d == 0:
+        return True, sp.Integer(0)
+    if _nonzero_number(d):               # 10^40 + 1 - 10^40: SymPy's arithmetic is exact
+        return False, d
+    return None, None
+
+
+def _simplified(exact_a, b, a, ctx) -> tuple[bool | None, sp.Expr | None]:
+    """The exact stage (:func:`_exact`), a nonzero number discounted for typed decimals."""
+    decided, offset = _exact(exact_a, b, ctx.share(0.2))
+    return (None, None) if decided is False and _discounted(a, ctx) else (decided, offset)
+
+
+def _discounted(a, ctx) -> bool:
+    """Whether a nonzero exact difference is no verdict: it may be the typed rounding."""
+    return _has_decimals(a, ctx) or bool(ctx.job.tolerance)
+
+
+def _constant_difference(values, sample, digits) -> bool:
+    """Whether the answer may differ from the reference by a constant at every point.
+
+    Only then can simplification still decide something once the points differ
+    (a difference that is a nonzero number: "offset"); a difference that
+    varies, or vanishes at some point, is not a number, and an expression that
+    is nonzero at a point of the domain does not simplify to 0. So a wrong
+    answer skips the simplification (a fifth of the time limit) it cannot pass.
+    Where the conjugate of a complex reference counts (either square root),
+    the difference is still taken from the reference's own value: a difference
+    that is a number is that number there too.
+    """
+    if any(va is None for va, _ in values):
+        return True                     # undefined somewhere: let simplification say
+    with mpmath.workdps(digits + 10):
+        gaps = [va - vb for (va, _), vb in zip(values, sample.reference)]
+        loose = mpmath.mpf(10) ** -6
+        return all(abs(g - gaps[0]) <= loose * max(abs(gaps[0]), abs(vb), sample.scale)
+                   for g, vb in zip(gaps, sample.reference))
 
 
 def _conjugate_allowed(sample, index: int) -> bool:

@@ -60,11 +60,12 @@ class _Probe:
         return [evaluate(frozen, p, self.digits) for p in self.points]
 
     def matches(self, expr) -> bool:
+        """Whether the guess gives the answer at every point (evaluated until one differs)."""
         if self.ctx.remaining() <= 0:
             raise OutOfTime
-        got = self.values(expr)
-        return all(not differs(va, g, allowed) for va, g, allowed in
-                   zip(self.answer, got, self.allowed))
+        frozen = self.ctx.freeze(expr)
+        return all(not differs(va, evaluate(frozen, p, self.digits), allowed)
+                   for va, p, allowed in zip(self.answer, self.points, self.allowed))
 
     def equal(self, x, y) -> bool:
         """Whether two subexpressions agree at the points (to 20 digits, or 4 if tolerant)."""
@@ -73,8 +74,11 @@ class _Probe:
         if x.is_number and y.is_number and x != y:
             return False
         close = mpmath.mpf(10) ** (-4 if self.tolerant else -20)
+        x, y = self.ctx.freeze(x), self.ctx.freeze(y)
         with mpmath.workdps(DIGITS + 10):
-            for u, v in zip(self.values(x), self.values(y)):
+            for point in self.points:           # until a point tells them apart
+                u = evaluate(x, point, self.digits)
+                v = None if u is None else evaluate(y, point, self.digits)
                 if u is None or v is None:
                     return False
                 if abs(u - v) > close * max(abs(u), abs(v), 1e-30):
@@ -652,10 +656,12 @@ def _numerically_zero(expr, probe, constant=False) -> bool:
     frozen = probe.ctx.freeze(expr)
     terms = sp.Add.make_args(frozen)
     for point in probe.points:
-        value = evaluate(frozen, point, probe.digits)
+        sizes = [evaluate(t, point, probe.digits) for t in terms]
+        value = _sum(sizes, probe.digits) if len(terms) > 1 else sizes[0]
+        if value is None:       # a term undefined where the sum may not be: the sum itself
+            value = evaluate(frozen, point, probe.digits)
         if value is None:
             return False
-        sizes = [evaluate(t, point, probe.digits) for t in terms]
         size = max([abs(s) for s in sizes if s is not None] + [probe.scale])
         with mpmath.workdps(probe.digits + 10):
             slack = exact_bound(probe.digits) if not probe.tolerant else mpmath.mpf(10) ** -4
@@ -664,7 +670,28 @@ def _numerically_zero(expr, probe, constant=False) -> bool:
     return True
 
 
+def _sum(values, digits: int):
+    """The sum of the terms' values, or None if one is undefined.
+
+    Each value is good to ``digits`` digits of its own size, so the sum is good to
+    about 10^-digits of the largest term: far below the 10^-(digits - 12) of it
+    by which :func:`_numerically_zero` tells zero. Evaluating the whole sum
+    instead makes SymPy raise its precision again and again to resolve a zero.
+    """
+    if any(v is None for v in values):
+        return None
+    with mpmath.workdps(digits + 10):
+        return mpmath.fsum(values)
+
+
+#: Operations above which a residual is not simplified for display: SymPy does not finish
+#: within the half second (and the result would not be short anyway).
+_SHORT_OPS = 150
+
+
 def _short(expr, limit=80) -> str | None:
+    if sp.count_ops(expr) > _SHORT_OPS:
+        return None
     try:
         with budget(0.5):
             simple = sp.simplify(expr)
