@@ -6,6 +6,7 @@ thread, the thread's own CPU time, read by a watcher thread that raises OutOfTim
 it. Each test runs its spinning block on the main thread and in a thread of its own.
 """
 
+import signal
 import threading
 import time
 
@@ -191,7 +192,10 @@ def test_a_budget_entered_and_left_1000_times_leaves_no_thread_or_timer_behind(r
                 pass
 
     before = threading.active_count()
+    handler = signal.getsignal(signal.SIGPROF)
     run(work)
+    assert signal.getitimer(signal.ITIMER_PROF) == (0.0, 0.0)     # no timer left armed
+    assert signal.getsignal(signal.SIGPROF) is handler
     deadline = time.monotonic() + 5
     while threading.active_count() > before and time.monotonic() < deadline:
         time.sleep(0.01)                     # the watcher ends with the last budget
