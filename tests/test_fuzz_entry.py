@@ -35,6 +35,7 @@ from test_fuzz import LATEX, LONG_EXAMPLES, NOISE, TEXT, WALL_TIME, Progress, mu
 
 import symvib
 from symvib import SDOF, check, check_steps, derive, grade, load_model
+from symvib._budget import UNTRUSTED_SECONDS
 from symvib.cli import main
 from symvib.errors import SymvibError
 from symvib.modelfile import examples
@@ -47,6 +48,9 @@ MEMORY = 2**30
 CPU_TIME = WALL_TIME
 #: CPU seconds of one derivation: its budget (symvib.derivation.DERIVE_SECONDS) and a margin.
 DERIVE_TIME = 1.5 * symvib.derivation.DERIVE_SECONDS
+#: CPU seconds of a model file's derivation: its budget (UNTRUSTED_SECONDS, the file being
+#: input from outside the program) and the steps around it (the body, the decimals).
+FILE_DERIVE_TIME = 3 * UNTRUSTED_SECONDS
 #: Seconds of one check, whose work is done in the worker: the timeout given to it, the
 #: worker's start and a loaded machine.
 CHECK_TIMEOUT = 2.0
@@ -202,7 +206,7 @@ def _load(text):
 def _load_and_derive(text):
     model = _load(text)
     if model is not None:
-        _bounded(DERIVE_TIME, model.derive)
+        _bounded(FILE_DERIVE_TIME, model.derive)
 
 
 @_few(20)
