@@ -110,8 +110,10 @@ def expired() -> bool:
 # --------------------------------------------------------------------------- the main thread
 
 def _alarm(_signum, _frame):
+    """SIGPROF: raise OutOfTime once the process's CPU clock has passed the deadline (a
+    signal that comes early, by the kernel's accounting, is left to the next one)."""
     state = _state()
-    if state.deadlines and not state.leaving and state.deadlines[-1] <= state.clock() + 0.01:
+    if state.deadlines and not state.leaving and state.deadlines[-1] <= state.clock():
         raise OutOfTime
 
 
