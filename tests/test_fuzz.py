@@ -14,6 +14,7 @@ The normal run draws :data:`EXAMPLES` inputs per test; set
 ``fuzz`` and ``slow``.
 """
 
+import contextlib
 import os
 import time
 
@@ -58,6 +59,15 @@ class Progress:
         self.count += 1
         if self.count % self.every == 0:
             self.write()
+
+    @contextlib.contextmanager
+    def failure(self, value):
+        """Log an input that fails, with what it raised, before hypothesis sees it."""
+        try:
+            yield
+        except Exception as error:
+            self.write(f"FAILURE on {value!r:.400}: {type(error).__name__}: {error!s:.400}")
+            raise
 
     def write(self, note: str = "") -> None:
         if not PROGRESS:
@@ -271,7 +281,8 @@ def test_long_fuzz(source, marks):
     @given(strategy)
     def run(text):
         progress.tick()
-        _bounded(call, text)
+        with progress.failure(text):
+            _bounded(call, text)
 
     try:
         run()

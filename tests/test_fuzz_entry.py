@@ -406,7 +406,8 @@ def test_long_fuzz_of_the_entry_points(entry, marks):
     @given(strategy)
     def run(value):
         progress.tick()
-        call(value)
+        with progress.failure(value):
+            call(value)
 
     try:
         run()
