@@ -122,7 +122,7 @@ def parse_unit(unit: str):
     try:
         parsed = registry.parse_units(text)
     except Exception as exc:    # pint raises its UndefinedUnitError, or a syntax error
-        name = getattr(exc, "unit_names", None) or getattr(exc, "args", [""])[0]
+        name = getattr(exc, "unit_names", None) or (getattr(exc, "args", None) or [""])[0]
         name = name[0] if isinstance(name, (list, tuple)) and name else name
         hint = (" (pounds force are lbf, pounds mass lb)" if str(name).startswith("lb")
                 else "")

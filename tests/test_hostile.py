@@ -19,7 +19,9 @@ import sympy as sp
 from symvib import SDOF, coordinate, derive, load_model
 from symvib._budget import OutOfTime, budget, limited
 from symvib.cli import _number, main
-from symvib.errors import ModelError, ModelFileError, ParseError
+from symvib.errors import ModelError, ModelFileError, ParseError, UnitError
+from symvib.modelfile import example_path
+from symvib.units import parse_unit
 import symvib
 from symvib.symbols import omega_n, t, zeta
 from symvib.parsing import (
@@ -451,3 +453,20 @@ def test_an_enclosing_budget_running_out_stays_out_of_time():
     with pytest.raises(OutOfTime):
         with budget(0.1):
             spin()
+
+
+# found by the long fuzz run of load_model: pint's bare AssertionError (no args) on a unit
+# that ends in an operator made parse_unit raise a bare IndexError
+@pytest.mark.parametrize("unit", ["kg^", "/", "m/s^", "N·", "()", "kg^2^", "."])
+def test_a_unit_pint_cannot_read_is_a_unit_error(unit):
+    with pytest.raises(UnitError, match=rf"^unknown unit {re.escape(repr(unit))}$"):
+        parse_unit(unit)
+
+
+def test_a_model_file_with_such_a_unit_is_a_model_file_error(tmp_path):
+    text = example_path("harmonic").read_text(encoding="utf-8")
+    path = tmp_path / "unit.toml"
+    path.write_text(re.sub(r'(\nm = \{[^}]*unit = ")[^"]*"', r'\1kg^"', text, count=1),
+                    encoding="utf-8")
+    with pytest.raises(ModelFileError, match=r"\[symbols\] m unit: unknown unit 'kg\^'$"):
+        load_model(path)
