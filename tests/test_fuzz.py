@@ -68,6 +68,9 @@ class Progress:
         except Exception as error:
             self.write(f"FAILURE on {value!r:.400}: {type(error).__name__}: {error!s:.400}")
             raise
+        except KeyboardInterrupt:           # the time cap: what was running then
+            self.write(f"INTERRUPTED during {value!r:.2000}")
+            raise
 
     def write(self, note: str = "") -> None:
         if not PROGRESS:
