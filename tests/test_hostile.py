@@ -8,6 +8,7 @@ within :data:`SECONDS`.
 """
 
 import re
+import sys
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -405,6 +406,21 @@ def test_extreme_sympy_objects_are_model_errors(call, match):
 def test_a_crash_in_the_checker_on_extreme_objects_is_a_parse_error(call, match):
     with pytest.raises(ParseError, match=match):
         call()
+
+
+@pytest.mark.slow
+def test_an_object_too_deep_for_the_worker_is_the_same_parse_error():
+    """With the caller's recursion limit raised (IPython sets 3000, so in a notebook or after
+    a notebook test), the answer pickles but the worker cannot read it back: the same
+    ParseError as where the caller fails, not "could not be read by the worker"."""
+    limit = sys.getrecursionlimit()
+    sys.setrecursionlimit(3000)
+    try:
+        with pytest.raises(ParseError, match=r"checking the answer: the input is beyond what "
+                                             r"can be evaluated safely \(RecursionError"):
+            symvib.check(_deep(700), "x")
+    finally:
+        sys.setrecursionlimit(limit)
 
 
 @pytest.mark.parametrize(("path", "error", "match"), [

@@ -644,6 +644,8 @@ def _answer(data: bytes) -> tuple:
     seconds, timeout = _SECONDS.unpack_from(data)
     try:
         function, args = pickle.loads(data[_SECONDS.size:])
+    except RecursionError as error:     # deeper than this worker's limit; the caller's may be
+        return ("error", error)         # higher (IPython sets 3000): its boundary reports it
     except Exception as error:
         return ("error", SymvibError("the check could not be read by the worker: "
                                      f"{type(error).__name__}: {error}"))
