@@ -410,8 +410,12 @@ QUICK = [("sqrt(k/m)", "sqrt(k)/sqrt(m)", True), ("x^2 - 1", "(x - 1)*(x + 1)", 
 @pytest.mark.slow
 @pytest.mark.skipif(not Path("/proc/self/fd").exists(), reason="needs /proc")
 def test_many_checks_and_timeouts_leak_nothing():
-    """200 checks and 3 timeouts: flat memory, the same open files, no zombie children."""
+    """200 checks and 3 timeouts: flat memory, the same open files, no zombie children.
+
+    Children of the test process that are not the checker's (a kernel or server another
+    test in this xdist worker left running) are there before and after: not counted."""
     sandbox.shutdown()
+    others = {pid for pid, _ in _children()}
     descriptors = len(os.listdir("/proc/self/fd"))
     for text, ref, _ in QUICK * 5:
         check(text, ref)
@@ -423,11 +427,11 @@ def test_many_checks_and_timeouts_leak_nothing():
             with pytest.raises(CheckTimeout):
                 sandbox.run(time.sleep, 60, timeout=0.2)
     assert _resident_bytes() - resident < 20 << 20
-    children = _children()
+    children = [(pid, state) for pid, state in _children() if pid not in others]
     assert all(state != "Z" for _, state in children), children
     assert len(children) <= (os.cpu_count() or 1)
     sandbox.shutdown()
-    assert _children() == []
+    assert [child for child in _children() if child[0] not in others] == []
     assert len(os.listdir("/proc/self/fd")) == descriptors
 
 
