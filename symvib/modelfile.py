@@ -123,9 +123,11 @@ else:  # pragma: no cover - Python 3.10 reads TOML with the tomli backport
 
 import sympy as sp
 
+from ._budget import UNTRUSTED_SECONDS, limited, untrusted
 from ._sympify import sympify_strict
 from .body import FreeBody
-from .errors import ModelFileError, ParseError, SymvibError, SymvibTypeError, UnitError
+from .errors import (ModelError, ModelFileError, ParseError, SymvibError, SymvibTypeError,
+                     UnitError)
 from .equivalent import equivalent_stiffness
 # the element kinds live in symvib.modelfile_kinds; the names stay importable from here
 from .modelfile_kinds import (  # noqa: F401
@@ -235,6 +237,21 @@ def read_model(text: str, *, source: str = "<model>") -> ModelFile:
     if not isinstance(text, str):
         raise ModelFileError(f"{source}: a model file's text must be a string, "
                              f"got {type(text).__name__}")
+    with untrusted():          # linearizing a body may solve for its equilibria: bounded too
+        try:
+            return _read(text, source)
+        except ModelError as exc:
+            if not str(exc).startswith(_READING):
+                raise
+            raise ModelFileError(f"{source}: {exc}") from None
+
+
+_READING = "reading the model file"
+
+
+@limited(UNTRUSTED_SECONDS, _READING)
+def _read(text: str, source: str) -> ModelFile:
+    """The file read, under the CPU-time bound of input from outside the program."""
     return _Reader(source).read(_toml(text, source))
 
 

@@ -16,7 +16,8 @@ from symvib import derive, load_model, models, time_limit
 from symvib._budget import (REFIRE, UNTRUSTED_SECONDS, OutOfTime, _state, _watched, budget, expired,
                             limited, untrusted)
 from symvib.derivation import DERIVE_SECONDS
-from symvib.errors import ModelError, SymvibTypeError
+from symvib.errors import ModelError, ModelFileError, SymvibTypeError
+from symvib.modelfile import read_model
 from symvib.parsing import estimate_terms
 
 #: Seconds a stopped block may run past its budget: the watcher's or the timer's delay
@@ -290,3 +291,45 @@ def test_a_bad_time_limit_is_refused(seconds, error, message):
     with pytest.raises(error, match=message):
         with time_limit(seconds):
             pass
+
+
+def _pendulum_file(name: str) -> str:
+    """A pendulum with a spring, linearized when read; a fresh symbol name per call keeps
+    the per-process caches of equilibria and expansions out of it."""
+    return f"""
+[model]
+coordinate = "theta"
+angular = true
+inertia = "m*l**2"
+
+[symbols]
+m = {{ assume = "positive" }}
+l = {{ assume = "positive" }}
+{name} = {{ assume = "positive" }}
+g = {{ assume = "positive" }}
+
+[[forces]]
+kind = "pendulum_gravity"
+mass = "m"
+length = "l"
+
+[[forces]]
+kind = "moment"
+label = "spring"
+expr = "-{name}*l**2*sin(theta)*cos(theta)/4"
+
+[derive]
+linearize_about = 0
+"""
+
+
+def test_reading_a_model_file_is_bounded_in_cpu_time():
+    """Reading a file may linearize its body (solving for the equilibria): that is under the
+    bound of input from outside too, a ModelFileError naming the file and the bound."""
+    started = time.process_time()
+    with time_limit(0.01), pytest.raises(ModelFileError, match=r"^slow\.toml: reading the "
+                                         r"model file took more than 0\.01 s of CPU time"):
+        read_model(_pendulum_file("k_slow"), source="slow.toml")
+    assert time.process_time() - started < 1
+    model = read_model(_pendulum_file("k_read"), source="ok.toml")     # 5 s is plenty
+    assert model.free_body().linearized_from is not None
