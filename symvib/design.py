@@ -523,9 +523,9 @@ def solve_design(equation, unknown, *, interval=None, time_limit: float = 5.0) -
         A closed interval the solution must lie in (either end may be
         ``sympy.oo``); needed for a condition SymPy cannot solve exactly.
     time_limit : float
-        Seconds the exact route may take before the numeric one is used (a
-        bound on the main thread; elsewhere the degree and size limits alone
-        keep the exact route short).
+        CPU seconds the exact route may take before the numeric one is used,
+        in any thread (:func:`symvib._budget.budget`); the degree and size
+        limits keep the exact route short as well.
 
     Returns
     -------

@@ -25,10 +25,9 @@ SymPy equation. Nothing of the text is ever executed: SymPy's ``sympify`` and
    the sign of ``Abs(sin(exp(10**7)))`` by computing millions of digits; so each
    power and function is first applied to low-precision estimates of its
    constant arguments (:class:`~symvib.bounds._Magnitudes`) and refused past the size bounds
-   of :class:`Limits`. These bounds hold in any thread and need no signal:
-   a ``SIGALRM`` budget works only on the main thread, interrupts only between
-   bytecodes, and may be swallowed by SymPy's own ``except Exception``; and
-   :mod:`symvib.checking`, which holds the budget, imports this module. Building
+   of :class:`Limits`. These bounds need no clock: a CPU budget
+   (:mod:`symvib._budget`) interrupts only between bytecodes, so one SymPy call
+   that decides a sign from millions of digits would run to its end first. Building
    is also bounded by ``Limits.seconds`` of the thread's CPU time, checked between nodes. Whatever Python
    or SymPy still raises on hostile input (``RecursionError``, ``OverflowError``,
    ...) is reported as a :class:`~symvib.errors.ParseError`.

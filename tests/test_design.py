@@ -405,8 +405,8 @@ def test_a_slow_exact_route_gives_way_to_the_numeric_one(monkeypatch):
 
 
 def test_off_the_main_thread_the_exact_route_still_runs():
-    """budget() cannot use SIGALRM off the main thread; the degree and size limits bound
-    the work there, and the answer is the same."""
+    """Off the main thread budget() uses its watcher instead of SIGPROF: the exact route
+    runs there too, and the answer is the same."""
     results = []
     condition = sp.Eq(magnification_factor(r, 0.1), 3)
     worker = threading.Thread(target=lambda: results.append(solve_design(condition, r)))
