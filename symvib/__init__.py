@@ -9,8 +9,7 @@ model files (TOML) and the checker (:data:`_LAZY`): ``import symvib`` costs
 little more than ``import sympy, numpy``.
 """
 
-import importlib
-
+from ._lazy import lazy as _lazily
 from .errors import (
     CheckTimeout,
     EvaluatorError,
@@ -137,17 +136,6 @@ _LAZY = {
 }
 
 
-def __getattr__(name: str):
-    """Load ``symvib.plots``, ``symvib.identify``, ``symvib.exercises`` and the names of
-    :data:`_LAZY` on first use."""
-    if name in ("plots", "identify", "exercises"):
-        return importlib.import_module(f".{name}", __name__)
-    if name in _LAZY:
-        value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(set(globals()) | set(__all__))
+# symvib.plots, symvib.identify, symvib.exercises and the names of _LAZY load on first use
+__getattr__, __dir__ = _lazily(__name__, _LAZY, __all__,
+                               modules=("plots", "identify", "exercises"))

@@ -11,7 +11,7 @@ The pipeline, one module a stage: :mod:`.candidate` reads the student's answer
 """
 
 
-import importlib
+from .._lazy import lazy as _lazily
 
 #: Where each public name lives: loaded on first use, so that importing one stage
 #: (say :mod:`.budget`, for the design solver) does not load the checker.
@@ -27,13 +27,4 @@ __all__ = ["check", "check_steps", "read_steps", "reference_quantity", "Verdict"
            "GradedAnswer", "QuestionSummary"]
 
 
-def __getattr__(name: str):
-    if name in _HOMES:
-        value = getattr(importlib.import_module(f".{_HOMES[name]}", __name__), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__ = _lazily(__name__, _HOMES, __all__)

@@ -20,7 +20,7 @@ Examples
 True
 """
 
-import importlib
+from .._lazy import lazy as _lazily
 
 #: Where each public name lives: loaded on first use, so that a program that imports the
 #: package without using it (the ``symvib`` command, for ``derive``) does not load them.
@@ -40,13 +40,4 @@ __all__ = ["template", "template_names", "TEMPLATES", "Template", "Parameter", "
            "read_roster", "roster_ids", "question_ids", "approximate"]
 
 
-def __getattr__(name: str):
-    if name in _HOMES:
-        value = getattr(importlib.import_module(f".{_HOMES[name]}", __name__), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__ = _lazily(__name__, _HOMES, __all__)
