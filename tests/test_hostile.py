@@ -397,7 +397,10 @@ def test_extreme_sympy_objects_are_model_errors(call, match):
     (lambda: symvib.check(_deep(700), "x"), r"checking the answer: the input is beyond what can "
                                             r"be evaluated safely \(RecursionError"),
     (lambda: symvib.check("x", _deep(700)), r"\(RecursionError"),
-    (lambda: symvib.check_steps(["x", _deep(700)]), r"checking the steps: .*RecursionError"),
+    # the steps are read in the caller; where its recursion limit is raised (IPython), the
+    # step reaches the check of the answer, which the worker cannot read
+    (lambda: symvib.check_steps(["x", _deep(700)]),
+     r"checking the (steps|answer): .*RecursionError"),
     (lambda: symvib.grade({"s": {"q": "x"}}, {"q": BIG}, workers=1),
      r"grading the answers: .*ValueError: Exceeds the limit \(4300 digits\)"),
     (lambda: symvib.grade({"s": {"q": _deep(700)}}, {"q": "x"}, workers=1),
