@@ -22,7 +22,7 @@ SLOW_SUFFIX = "_properties.py"
 #: whole-suite run recorded in tests/durations.txt (``python -m pytest -n 2`` on the quiet
 #: 2-core machine; regenerate it with tests/_durations.py): the comparison table of the
 #: checker, the model derivations, the numeric cross-checks.
-SLOW_SECONDS = 0.2
+SLOW_SECONDS = 0.12
 #: How many of the longest tests (by their total time) xdist starts first.
 FIRST = 12
 
