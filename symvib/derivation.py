@@ -441,7 +441,7 @@ def _model_steps(model: SDOF, x0, v0, *, rotational: bool | None = None,
                      what="derivation step 'Characteristic roots'")
     unstable = _is_unstable(model)
     cases = [case for case, _ in cases_to_build(model)]
-    m, c, k = model.mass, model.damping, model.stiffness
+    c, k = model.damping, model.stiffness
     steps = [Step.said("Equation of motion", eom, _eom_prose(model, words, inertia), "Eq. 15")]
     steps += _standard_steps(model, words, eom, unstable)
     if not k.is_zero and not unstable:
@@ -488,7 +488,7 @@ def _model_steps(model: SDOF, x0, v0, *, rotational: bool | None = None,
         condition = "" if len(cases) == 1 else f" ({_ZETA_TEXT[case]})"
         steps.append(Step.said(
             f"Free response, {case.value}{condition}", response,
-            Prose(f"With ", start, f", {_SHAPE[case]}; {_checked(cross_check)}."),
+            Prose("With ", start, f", {_SHAPE[case]}; {_checked(cross_check)}."),
             equations[case]))
     if not c.is_zero and DampingCase.UNDERDAMPED in cases:
         steps += _decay_steps(model)
@@ -616,7 +616,7 @@ def _secular_rows(model, words: _Words) -> list[tuple]:
     particular = sp.simplify(guess.subs(solved[0]))
     require_zero(sp.expand(model.mass * particular.diff(t, 2) + model.stiffness * particular
                            - model.forcing), what="derivation step 'Response at resonance'")
-    prose = Prose(f"The undamped model is driven at its natural frequency, ",
+    prose = Prose("The undamped model is driven at its natural frequency, ",
                   sp.Eq(omega, omega_n, evaluate=False), " (", sp.Eq(omega_n, wn, evaluate=False),
                   "), so "
                   "the harmonic trial solves only the homogeneous equation; try ",

@@ -218,7 +218,7 @@ def coulomb_rows(model: CoulombDamped, x0, v0) -> list[tuple]:
         return rows                     # undecided by symbols: the half cycles stand
     rows += [
         ("Free response, half cycle by half cycle", response,
-         Prose(f"From ", x, f"(0) = ", x0, " and ", x.diff(t), "(0) = ", v0, f": {count} half "
+         Prose("From ", x, "(0) = ", x0, " and ", x.diff(t), "(0) = ", v0, f": {count} half "
                "cycles, each checked in its equation, the displacement and velocity "
                "continuous at every reversal."), None),
         ("Stop time", sp.Eq(sp.Symbol("t_s"), stop, evaluate=False),

@@ -511,7 +511,6 @@ def _np_lag(r, zeta, a, b, m, high):
 def curve_math(kind: str, r: float, zeta: float) -> float:
     """Scalar kernel of the curve ``kind`` (``math``), as :func:`curve_numpy`."""
     if r > 1.0:
-        q = r
         a = ((1.0 - r) / r) * ((1.0 + r) / r) * 0.5
         b = zeta / r
         g, m = (0.5 / r) / r, 1.0
