@@ -183,12 +183,15 @@ def execute(nb, *, timeout: int = CELL_TIMEOUT):
     from nbclient import NotebookClient
 
     folder = Path(tempfile.mkdtemp(prefix="symvib-kernel-"))
+    manager = kernel_manager(folder)
     try:
-        client = NotebookClient(nb, km=kernel_manager(folder), timeout=timeout,
+        client = NotebookClient(nb, km=manager, timeout=timeout,
                                 record_timing=False, allow_errors=False,
                                 resources={"metadata": {"path": str(HERE)}})
         client.execute()
     finally:
+        if manager.has_kernel:       # nbclient keeps alive a kernel whose manager it was given
+            manager.shutdown_kernel(now=True)
         shutil.rmtree(folder, ignore_errors=True)
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)",
                                  "language": "python"}

@@ -85,6 +85,31 @@ def test_kernel_is_this_python_and_headless():
     assert backend == "Agg"
 
 
+def _kernels_of_this_process() -> list[int]:
+    found = []
+    for entry in Path("/proc").iterdir():
+        try:
+            parent = int((entry / "stat").read_text().rpartition(")")[2].split()[1])
+            command = (entry / "cmdline").read_bytes()
+        except (OSError, ValueError, IndexError):
+            continue
+        if parent == os.getpid() and b"ipykernel" in command:
+            found.append(int(entry.name))
+    return found
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc (Linux)")
+def test_a_run_leaves_no_kernel_behind():
+    """nbclient keeps alive a kernel whose manager it is given: execute shuts it down (a
+    whole-suite run had left one kernel per lesson running until the process ended)."""
+    before = set(_kernels_of_this_process())
+    nb = nbformat.v4.new_notebook()
+    nb.cells.append(nbformat.v4.new_code_cell("1 + 1"))
+    build.execute(nb, timeout=60)
+    assert nb.cells[0].outputs[0]["data"]["text/plain"] == "2"
+    assert set(_kernels_of_this_process()) - before == set()
+
+
 def _is_answer(cell) -> bool:
     return cell.cell_type == "code" and cell.metadata.get("nbgrader", {}).get("solution", False)
 
