@@ -223,7 +223,8 @@ def subprocess_medians(codes: list[str], rounds: int) -> list[float]:
 
 def cold() -> None:
     """Forget every cache a symbolic derivation may use: SymPy's, and symvib's own."""
-    from symvib import damping, energy, free
+    from symvib import damping, free
+    from symvib._memo import clear_memos
     from symvib.mdof import MDOF
 
     clear_cache()
@@ -231,7 +232,7 @@ def cold() -> None:
         method.cache_clear()
     free._solved_case.cache_clear()
     damping._DECIDED.clear()
-    energy._SOLVED.clear()
+    clear_memos()                 # equilibria, linearizations, Laplace solutions, proofs
 
 
 def seconds(value: float) -> str:

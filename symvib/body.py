@@ -13,6 +13,7 @@ from dataclasses import dataclass, field, replace
 import sympy as sp
 from sympy.core.assumptions import check_assumptions
 
+from ._memo import Memo
 from ._sympify import sympify_strict
 from ._validate import constant, real
 from .energy import _real_roots
@@ -76,18 +77,9 @@ def _shift(expr: sp.Expr, x: sp.Expr, value: sp.Expr) -> sp.Expr:
 #: The first-order Taylor polynomials (and simplified rest balances) computed in this process,
 #: by their arguments: reading a model file with ``linearize_about`` linearizes it (to check
 #: the position), and a derivation of the same file linearizes it again -- 0.3 s for a
-#: pendulum with a spring each time. Bounded like :data:`symvib.energy._SOLVED`.
-_LINEARIZED: dict = {}
-_LINEARIZED_SIZE = 512
-
-
-def _remembered(key: tuple, compute):
-    """``compute()``, once per process for ``key`` (:data:`_LINEARIZED`); errors not kept."""
-    if key not in _LINEARIZED:
-        if len(_LINEARIZED) >= _LINEARIZED_SIZE:
-            _LINEARIZED.clear()
-        _LINEARIZED[key] = compute()
-    return _LINEARIZED[key]
+#: pendulum with a spring each time (a :class:`~symvib._memo.Memo`).
+_LINEARIZED = Memo(512)
+_remembered = _LINEARIZED.get_or
 
 
 def _first_order(expr: sp.Expr, x: sp.Expr, about: sp.Expr) -> sp.Expr:

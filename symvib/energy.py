@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from ._memo import Memo
 from ._sympify import sympify_strict
 from .errors import (
     ModelError,
@@ -234,8 +235,7 @@ def _factor_roots(factor: sp.Expr, u: sp.Symbol, domain: sp.Set, shown: str, per
 #: the balance in a standard Dummy of the coordinate's name: a periodic balance costs
 #: periodicity() and solveset() half a second (a pendulum with a spring), and a derivation
 #: asks for the same one each time it is run.
-_SOLVED: dict = {}
-_SOLVED_SIZE = 256
+_SOLVED = Memo(256)
 
 
 def _real_roots(balance: sp.Expr, u: sp.Symbol, shown: str) -> list:
@@ -246,14 +246,14 @@ def _real_roots(balance: sp.Expr, u: sp.Symbol, shown: str) -> list:
     """
     standard = sp.Dummy(u.name, dummy_index=-1, **u.assumptions0)   # equal to all others
     key = (balance.xreplace({u: standard}), shown, tuple(sorted(u.assumptions0.items())))
-    if key not in _SOLVED:
-        if len(_SOLVED) >= _SOLVED_SIZE:
-            _SOLVED.clear()
+
+    def solved():
         try:
-            _SOLVED[key] = tuple(_solved_roots(balance, u, shown))
-        except NoEquilibriumError as exc:
-            _SOLVED[key] = str(exc)
-    found = _SOLVED[key]
+            return tuple(_solved_roots(balance, u, shown))
+        except NoEquilibriumError as exc:        # kept as its message: no equilibrium is final
+            return str(exc)
+
+    found = _SOLVED.get_or(key, solved)
     if isinstance(found, str):
         raise NoEquilibriumError(found)
     return list(found)

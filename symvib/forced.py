@@ -35,6 +35,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 from sympy.simplify.fu import TR8
 
+from ._memo import Memo
 from ._validate import constant, initial_conditions
 from ._verify import is_identically_zero, solves, starts_at
 from .curves import magnification_factor, phase_angle
@@ -349,8 +350,7 @@ def _static(load: sp.Expr, model) -> sp.Expr:
 #: harmonic, and the same harmonic's residual comes again when its steady state is asked
 #: for alone (the general check takes a second for a phase atan(c ω/(k − m ω²)) with
 #: k < m ω²). Only proofs are kept; a residual that is not zero is checked each time.
-_PROVED: dict = {}
-_PROVED_SIZE = 256
+_PROVED = Memo(256)
 
 
 def _require_zero(expr: sp.Expr, *, what: str) -> None:
@@ -361,12 +361,8 @@ def _require_zero(expr: sp.Expr, *, what: str) -> None:
     for the beats form (``sinc``) in half angles. Then symvib's general check.
     Each residual is proved once per process (:data:`_PROVED`).
     """
-    if expr == 0 or expr in _PROVED:
-        return
-    _require_zero_computed(expr, what=what)
-    if len(_PROVED) >= _PROVED_SIZE:
-        _PROVED.clear()
-    _PROVED[expr] = True
+    if expr != 0:
+        _PROVED.get_or(expr, lambda: _require_zero_computed(expr, what=what) or True)
 
 
 def _require_zero_computed(expr: sp.Expr, *, what: str) -> None:

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from ._memo import Memo
 from ._sympify import sympify_strict
 from ._validate import initial_conditions
 from ._verify import require_zero
@@ -262,19 +263,15 @@ def _real_symbols(*exprs) -> dict:
 #: The verified solutions of this process, by their arguments: the response of a model is
 #: asked for again by the quantities built on it (a support's absolute acceleration, the
 #: peaks), and solving and verifying it costs seconds. Bounded; a failure is not kept.
-_SOLVED: dict = {}
-_SOLVED_SIZE = 128
+_SOLVED = Memo(128)
 
 
 def _solve(m, c, k, forcing, x0, v0, case: DampingCase, *, generic: bool = False) -> _Solution:
     """The verified response of one damping case, as shifted pieces; solved once per process
     for each set of arguments (:data:`_SOLVED`)."""
-    key = (m, c, k, forcing, x0, v0, case, generic)
-    if key not in _SOLVED:
-        if len(_SOLVED) >= _SOLVED_SIZE:
-            _SOLVED.clear()
-        _SOLVED[key] = _solve_computed(m, c, k, forcing, x0, v0, case, generic=generic)
-    return _SOLVED[key]
+    return _SOLVED.get_or((m, c, k, forcing, x0, v0, case, generic),
+                          lambda: _solve_computed(m, c, k, forcing, x0, v0, case,
+                                                  generic=generic))
 
 
 def _solve_computed(m, c, k, forcing, x0, v0, case: DampingCase, *,

@@ -11,6 +11,7 @@ import sympy as sp
 
 from symvib import MDOF, SDOF, DampingCase, Force, FreeBody, coordinate, derive, free, models, t
 from symvib import energy, omega, spring, weight
+from symvib._memo import Memo
 from symvib.cli import main
 from symvib.errors import NoEquilibriumError, SymvibTypeError, UnitError, VerificationError
 from symvib.latex import relation_latex, relation_text
@@ -124,7 +125,7 @@ def spring_pendulum(name: str) -> FreeBody:
 def test_a_balance_solved_again_gives_the_same_roots_and_errors(monkeypatch):
     """The second time, the stored answer: the roots, or the same error, in the caller's
     coordinate (a balance in phi is not reported in theta)."""
-    monkeypatch.setattr(energy, "_SOLVED", {})
+    monkeypatch.setattr(energy, "_SOLVED", Memo(energy._SOLVED.size))
     m_, g, l = sp.symbols("m g l", positive=True)
     theta = coordinate("theta", angular=True)
     pendulum = FreeBody(m_ * l**2, theta, [-m_ * g * l * sp.sin(theta)])
@@ -141,8 +142,7 @@ def test_a_balance_solved_again_gives_the_same_roots_and_errors(monkeypatch):
 
 def test_the_store_is_bounded(monkeypatch):
     """Past its size the store starts again, so that a long session does not grow it."""
-    monkeypatch.setattr(energy, "_SOLVED", {})
-    monkeypatch.setattr(energy, "_SOLVED_SIZE", 2)
+    monkeypatch.setattr(energy, "_SOLVED", Memo(2))
     u = coordinate("u")
     for n in range(1, 4):
         assert FreeBody(1, u, [-u + n]).equilibria() == [n]

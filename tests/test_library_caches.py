@@ -49,9 +49,9 @@ def test_the_linearization_cache_keeps_no_error_and_is_bounded():
         FreeBody(m, x, [-k * x - m * x.diff(t, 2)]).linearized()
     assert not any(key[0] == "first order" and key[1].has(sp.Derivative(x, (t, 2)))
                    for key in body_module._LINEARIZED)
-    for i in range(body_module._LINEARIZED_SIZE + 1):
+    for i in range(body_module._LINEARIZED.size + 1):
         body_module._remembered(("test", i), lambda: i)
-    assert len(body_module._LINEARIZED) <= body_module._LINEARIZED_SIZE
+    assert len(body_module._LINEARIZED) <= body_module._LINEARIZED.size
 
 
 def test_a_remembered_laplace_solution_equals_the_computed_one():
