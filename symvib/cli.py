@@ -482,8 +482,8 @@ def _read_steps(path) -> dict:
 
 def _written(candidate: str, model: ModelFile) -> set[str]:
     """The parameters with numeric values that the candidate writes as symbols
-    (``written_parameters`` of the module of :func:`symvib.grade`, loaded with it)."""
-    return sys.modules[checking.grade.__module__].written_parameters(candidate, model)
+    (:func:`symvib.checking.grading.written_parameters`)."""
+    return checking.written_parameters(candidate, model)
 
 
 # --------------------------------------------------------------------------- grade

@@ -18,7 +18,8 @@ from .._lazy import lazy as _lazily
 _HOMES = {
     **dict.fromkeys(["DEFAULT_TIMEOUT", "QUANTITIES", "check", "check_steps", "read_steps",
                      "reference_quantity"], "checker"),
-    **dict.fromkeys(["GradeReport", "GradedAnswer", "QuestionSummary", "grade"], "grading"),
+    **dict.fromkeys(["GradeReport", "GradedAnswer", "QuestionSummary", "grade",
+                     "written_parameters"], "grading"),
     **dict.fromkeys(["Counterexample", "StepsVerdict", "Verdict"], "verdict"),
 }
 
