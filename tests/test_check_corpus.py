@@ -18,6 +18,7 @@ The references are the lecture note's results (docs/theory.md): Eqs. 7, 11, 12,
 
 from __future__ import annotations
 
+import functools
 import random
 import re
 from dataclasses import dataclass, field
@@ -291,8 +292,9 @@ def _algebra(reference: str) -> list[str]:
     return forms
 
 
-def corpus() -> list[Answer]:
-    """The labelled corpus (the same every run)."""
+@functools.cache
+def corpus() -> tuple[Answer, ...]:
+    """The labelled corpus (the same every run), built on first use, not at collection."""
     out = []
     for name, forms in RIGHT_FORMS.items():
         reference, case = REFERENCES[name]
@@ -316,7 +318,7 @@ def corpus() -> list[Answer]:
         if (answer.candidate, answer.reference) not in seen:
             seen.add((answer.candidate, answer.reference))
             unique.append(answer)
-    return unique
+    return tuple(unique)
 
 
 # --------------------------------------------------------------------------- the oracle
@@ -354,17 +356,23 @@ def _point(symbols, rng: random.Random, case: str | None) -> dict:
     return point
 
 
-def _values(expr, point) -> list:
+def _functions(expr, symbols) -> list:
+    """One mpmath function of ``symbols`` per part of ``expr`` (compiled once, called per point)."""
     parts = list(expr) if isinstance(expr, sp.Tuple) else [expr]
-    out = []
-    for part in parts:
-        function = sp.lambdify(list(point), part, "mpmath")
-        out.append(mpmath.mpc(function(*point.values())))
-    return out
+    return [sp.lambdify(symbols, part, "mpmath") for part in parts]
 
 
+def _values(functions, point) -> list:
+    return [mpmath.mpc(function(*point.values())) for function in functions]
+
+
+@functools.cache
 def oracle(answer: Answer, points: int = 12) -> bool:
-    """Whether the answer is right, decided without check: values at 50 digits."""
+    """Whether the answer is right, decided without check: values at 50 digits.
+
+    Pure (its points are drawn from the answer's own seed), so computed once per answer
+    and shared by the tests that ask.
+    """
     number = re.fullmatch(r"-?(\d+)\.(\d+)(?:e([+-]?\d+))?", answer.candidate.strip())
     if number:                      # within half a unit of its last digit
         whole, fraction, exponent = number[1], number[2], int(number[3] or 0)
@@ -378,10 +386,11 @@ def oracle(answer: Answer, points: int = 12) -> bool:
     rng = random.Random(hash(answer.candidate + answer.reference) % 2**32)
     symbols = sorted(candidate.free_symbols | reference.free_symbols, key=lambda s: s.name)
     with mpmath.workdps(50):
+        functions = _functions(candidate, symbols), _functions(reference, symbols)
         for _ in range(points):
             point = _point(symbols, rng, answer.case)
             try:
-                a, b = _values(candidate, point), _values(reference, point)
+                a, b = _values(functions[0], point), _values(functions[1], point)
             except (ZeroDivisionError, ValueError):
                 continue
             if len(a) != len(b):
@@ -397,18 +406,23 @@ def oracle(answer: Answer, points: int = 12) -> bool:
 
 # --------------------------------------------------------------------------- the tests
 
-CORPUS = corpus()
+def __getattr__(name: str):
+    """``CORPUS``, the labelled corpus, built when first asked for (benchmarks/bench_check.py)."""
+    if name == "CORPUS":
+        return corpus()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def test_the_corpus_is_large_and_balanced():
-    right = [a for a in CORPUS if a.right]
-    assert len(CORPUS) >= 300
-    assert 0.4 <= len(right) / len(CORPUS) <= 0.6
-    assert len(set((a.candidate, a.reference) for a in CORPUS)) == len(CORPUS)
+    answers = corpus()
+    right = [a for a in answers if a.right]
+    assert len(answers) >= 300
+    assert 0.4 <= len(right) / len(answers) <= 0.6
+    assert len(set((a.candidate, a.reference) for a in answers)) == len(answers)
 
 
 def test_the_oracle_agrees_with_the_labels():
-    disagree = [a for a in CORPUS if oracle(a) != a.right]
+    disagree = [a for a in corpus() if oracle(a) != a.right]
     assert disagree == []
 
 
@@ -428,26 +442,23 @@ def _grade(answer: Answer):
         return Verdict(False, "timeout", str(error))
 
 
-@pytest.fixture(scope="module")
-def graded():
-    return [(answer, _grade(answer)) for answer in CORPUS]
-
-
 @pytest.mark.slow
-def test_no_wrong_answer_is_accepted(graded):
+def test_the_checker_on_the_corpus():
+    """No wrong answer accepted, at most 1 % of the right ones rejected, the planted mistake
+    named for 85 % of the wrong ones.
+
+    One test for the three, on one grading of the corpus: as three tests sharing a module
+    fixture, xdist graded it again on each worker (and after each switch of module) that ran
+    one of them. The worst failure is asserted first.
+    """
+    graded = [(answer, _grade(answer)) for answer in corpus()]
     accepted = [(a.candidate, a.reference) for a, v in graded if v.equivalent and not oracle(a)]
-    assert accepted == []
+    assert accepted == [], "wrong answers accepted"
 
-
-@pytest.mark.slow
-def test_at_most_one_percent_of_right_answers_are_rejected(graded):
     right = [(a, v) for a, v in graded if oracle(a)]
     rejected = [(a.candidate, a.reference, v.explanation) for a, v in right if not v.equivalent]
     assert len(rejected) <= 0.01 * len(right), rejected
 
-
-@pytest.mark.slow
-def test_the_planted_mistake_is_named_for_85_percent(graded):
     wrong = [(a, v) for a, v in graded if not a.right]
     named = [a for a, v in wrong if v.diagnosis == a.tag]
     missed = [(a.candidate, a.tag, v.diagnosis) for a, v in wrong if v.diagnosis != a.tag]
