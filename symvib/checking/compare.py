@@ -43,7 +43,7 @@ from .domain import (
     numbers_text, physical, point_pairs, point_text, show, to_mpf, working_digits,
 )
 from .budget import OutOfTime, budget
-from .._verify import is_identically_zero
+from .._verify import _vanishes_termwise, is_identically_zero
 from ..symbols import t as time_symbol
 
 __all__ = ["compare"]
@@ -59,6 +59,23 @@ def _rewrites(d: sp.Expr):
         yield sp.expand_trig(d)
     if d.has(sp.atan, sp.atan2):
         yield d.rewrite(sp.atan)
+
+
+def _cancels_when_rewritten(d: sp.Expr) -> bool:
+    """Whether ``d`` is 0 by expansion and term-by-term cancellation after a rewrite, no simplify.
+
+    Hyperbolic functions written as exponentials (Eq. 27's cosh and sinh against the
+    exponentials of the roots), sines and cosines of sums expanded: each is an identity,
+    and the grouping by transcendental factors with each coefficient over one denominator
+    (:func:`symvib._verify.is_identically_zero`'s cheap stage) proves in a tenth of a second
+    what ``simplify`` may not within its whole share of the time limit.
+    """
+    forms = []
+    if d.has(sp.sinh, sp.cosh, sp.tanh):
+        forms.append(d.rewrite(sp.exp))
+    if d.has(sp.sin, sp.cos, sp.tan):
+        forms.append(sp.expand_trig(d))
+    return any(_vanishes_termwise(sp.expand(form)) for form in forms)
 
 
 def _nonzero_number(d: sp.Expr) -> bool:
@@ -77,7 +94,7 @@ def _exact(a: sp.Expr, b: sp.Expr, seconds: float) -> tuple[bool | None, sp.Expr
         return False, d
     try:
         with budget(seconds):
-            if is_identically_zero(d, numeric=False):
+            if _cancels_when_rewritten(d) or is_identically_zero(d, numeric=False):
                 return True, sp.Integer(0)
             for form in _rewrites(d):
                 if form == 0 or sp.simplify(form) == 0:
