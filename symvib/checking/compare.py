@@ -37,7 +37,7 @@ import sympy as sp
 
 from .diagnose import diagnose, explain
 from .domain import (
-    DIGITS, DISPLAY, UNDEFINED, Context, Job, Outcome, Sides, Tolerance,
+    DIGITS, DISPLAY, UNDEFINED, Context, Evaluator, Job, Outcome, Sides, Tolerance,
     align_definitions, as_sympy, definitions_text, differs, domain_text,
     draw_sample, evaluate, exact_at, exact_bound, is_monomial, is_real, join, nested_context,
     numbers_text, physical, point_pairs, point_text, show, to_mpf, working_digits,
@@ -148,13 +148,14 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
     tolerance = Tolerance(sides.a_frozen, ctx, digits)
     values, differing = [], []
     reserve = 0.2 if decided is None else 0.0     # the exact stage's share, should it run
+    answer = Evaluator(sides.a_frozen, digits)    # not tried further once it is too slow
     with mpmath.workdps(digits + 10):
         for index, (point, vb) in enumerate(zip(sample.points, sample.reference)):
             if differing and ctx.remaining() < (0.3 + reserve) * ctx.job.timeout:
                 del sample.points[index:], sample.reference[index:]     # enough to answer
                 break
             full = {**point, **ctx.decimal_values}
-            va = evaluate(sides.a_frozen, full, digits)
+            va = answer(full)
             allowed = tolerance.allowed(point, va if va is not None else vb, vb, sample.scale)
             if _differ_at(sides, point, full, tolerance, va, vb, allowed, sample.scale, digits) \
                     and not (_conjugate_allowed(sample, index) and va is not None

@@ -36,7 +36,7 @@ from ..symbols import t as time_symbol
 __all__ = [
     "Job", "Outcome", "Context", "Sides", "Points", "Sampler", "Tolerance", "DIGITS", "EXACT",
     "UNDEFINED", "DIAGNOSIS_POINTS", "DISPLAY", "physical", "substitute", "textbook",
-    "align_definitions", "draw_sample", "evaluate", "exact_at", "working_digits", "exact_bound",
+    "align_definitions", "draw_sample", "evaluate", "Evaluator", "exact_at", "working_digits", "exact_bound",
     "differs", "is_real", "to_mpf", "show", "brief", "number_text", "numbers_text",
     "point_text", "point_pairs", "as_sympy", "definitions_text",
     "domain_text", "defined_label", "is_monomial", "join", "nested_context",
@@ -559,6 +559,52 @@ _KEPT_VALUES = 20000
 
 def evaluate(expr: sp.Basic, point: dict, digits: int = DIGITS):
     """``expr`` at ``point`` as an mpmath complex, or None where it is undefined (or too slow)."""
+    value = _value(expr, point, digits)
+    return None if value is _SLOW else value
+
+
+#: What :func:`_evaluate` returns for an evaluation that ran out of its own time.
+_SLOW = object()
+#: Points at which an answer may run out of its evaluation time before :class:`Evaluator`
+#: stops trying it at the rest of the sample.
+_SLOW_POINTS = 2
+
+
+class Evaluator:
+    """One expression's values, point after point, as :func:`evaluate` gives them.
+
+    Once it has run out of its evaluation time (:data:`_EVALUATION_SECONDS`) at
+    :data:`_SLOW_POINTS` points, it is too large to evaluate (``exp(exp(exp(exp(x))))``):
+    it is undefined at the rest of the sample without half a second spent at each.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x", positive=True)
+    >>> values = Evaluator(x**2, DIGITS)
+    >>> values({x: sp.Integer(3)})
+    mpc(real='9.0', imag='0.0')
+    >>> values.slow
+    0
+    """
+
+    def __init__(self, expr: sp.Basic, digits: int = DIGITS) -> None:
+        self.expr = expr
+        self.digits = digits
+        self.slow = 0
+
+    def __call__(self, point: dict):
+        if self.slow >= _SLOW_POINTS:
+            return None
+        value = _value(self.expr, point, self.digits)
+        if value is _SLOW:
+            self.slow += 1
+            return None
+        return value
+
+
+def _value(expr: sp.Basic, point: dict, digits: int):
+    """:func:`evaluate`'s value, or :data:`_SLOW`; defined values are kept in :data:`_VALUES`."""
     try:
         key = (expr, frozenset(point.items()), digits)
         known = _VALUES.get(key)
@@ -566,7 +612,7 @@ def evaluate(expr: sp.Basic, point: dict, digits: int = DIGITS):
         return _evaluate(expr, point, digits)
     if known is None:
         known = _evaluate(expr, point, digits)
-        if known is not None:
+        if known is not None and known is not _SLOW:
             if len(_VALUES) >= _KEPT_VALUES:
                 _VALUES.clear()
             _VALUES[key] = known
@@ -588,7 +634,7 @@ def _evaluate(expr: sp.Basic, point: dict, digits: int):
     except OutOfTime:
         if expired():                  # the enclosing budget ran out, not this evaluation
             raise
-        return None
+        return _SLOW
     except (ArithmeticError, TypeError, ValueError, AttributeError, RecursionError,
             NotImplementedError):
         return None
