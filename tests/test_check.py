@@ -516,7 +516,7 @@ def test_check_steps_timeout_names_the_step():
     x = sp.Symbol("x", positive=True)
     huge = sp.Add(sp.Pow(sp.Integer(7), sp.Integer(10**9), evaluate=False), x, evaluate=False)
     with pytest.raises(CheckTimeout, match="step 2: the check took longer"):
-        check_steps([x, huge], timeout=1)
+        check_steps([x, huge], timeout=0.5)
 
 
 def test_check_steps_parse_error():
@@ -532,9 +532,9 @@ def test_hanging_simplification_is_stopped_within_the_limit():
     huge = sp.Add(sp.Pow(sp.Integer(7), sp.Integer(10**9), evaluate=False), x, evaluate=False)
     check("x", "x")
     start = time.perf_counter()
-    with pytest.raises(CheckTimeout, match="time limit of 1.5 s"):
-        check(huge, x, timeout=1.5)
-    assert time.perf_counter() - start < 1.5 + 1.0
+    with pytest.raises(CheckTimeout, match="time limit of 0.5 s"):
+        check(huge, x, timeout=0.5)
+    assert time.perf_counter() - start < 0.5 + 1.0
 
 
 def test_slow_evaluation_gives_a_verdict_within_the_limit():

@@ -144,10 +144,10 @@ def test_a_check_that_runs_out_of_time_is_recorded():
     x = sp.Symbol("x", positive=True)
     huge = sp.Add(sp.Pow(sp.Integer(7), sp.Integer(10**9), evaluate=False), x, evaluate=False)
     result = grade({"ann": {"q": "x"}, "bob": {"q": "2*x"}}, {"q": huge}, workers=2,
-                   timeout=1)
+                   timeout=0.5)
     for student in ("ann", "bob"):
         assert result[student, "q"].status == "unreadable" and result[student, "q"].timed_out
-        assert "time limit of 1 s" in result[student, "q"].error
+        assert "time limit of 0.5 s" in result[student, "q"].error
 
 
 @pytest.mark.parametrize("submissions, key, message", [
