@@ -777,3 +777,26 @@ def test_the_default_time_limit_comes_from_the_environment(monkeypatch):
     monkeypatch.setenv("SYMVIB_CHECK_TIMEOUT", "soon")
     with pytest.raises(SymvibTypeError, match="SYMVIB_CHECK_TIMEOUT must be a positive number"):
         check("x", "x")
+
+
+class _Recorder:
+    """A stand-in for the worker pool: records the limit and the job's CPU, runs it here."""
+
+    def __init__(self) -> None:
+        self.seen = []
+
+    def run(self, function, job, timeout):
+        self.seen.append((timeout, job.timeout))
+        return function(job)
+
+
+def test_the_environments_limit_is_more_wall_time_not_more_work(monkeypatch):
+    """With SYMVIB_CHECK_TIMEOUT the check may take longer, its stages get the default's CPU
+    (the verdict of an idle machine, later); an explicit timeout= is both."""
+    pool = _Recorder()
+    monkeypatch.setenv("SYMVIB_CHECK_TIMEOUT", "20")
+    assert check("sqrt(k/m)", "sqrt(k)/sqrt(m)", pool=pool).method == "exact"
+    check("sqrt(k/m)", "sqrt(k)/sqrt(m)", pool=pool, timeout=12)
+    monkeypatch.setenv("SYMVIB_CHECK_TIMEOUT", "2")
+    check("sqrt(k/m)", "sqrt(k)/sqrt(m)", pool=pool)
+    assert pool.seen == [(20.0, 5.0), (12.0, 12.0), (2.0, 2.0)]

@@ -58,7 +58,9 @@ of memory beyond its start-up size, a CPU limit and no file writes; when the
 time is up it is killed, even inside SymPy's C code, and
 :class:`~symvib.errors.CheckTimeout` is raised. Within the worker, exact
 simplification gets a fifth of the time and each numeric value half a second,
-so a slow simplification gives way to sampling. Text is refused with
+so a slow simplification gives way to sampling (of the CPU time; a limit set by
+``SYMVIB_CHECK_TIMEOUT`` for a loaded server is wall time only, the stages
+divide at most the default 5 s of CPU: the same verdict as on an idle machine). Text is refused with
 :class:`~symvib.errors.ParseError` before any work when it is unsafe or
 oversized. A Python function candidate is called in the calling process (it
 is the caller's own code) to build its expression; only what it returns is
@@ -116,7 +118,8 @@ __all__ = ["check", "check_steps", "read_steps", "reference_quantity", "QUANTITI
 
 #: Seconds a check may take by default (the environment variable ``SYMVIB_CHECK_TIMEOUT``
 #: overrides it, for a busy course server: the limit is wall time, the stages inside a check
-#: count CPU time, so under load a check needs more wall time for the same verdict).
+#: count CPU time, so under load a check needs more wall time for the same verdict; the
+#: stages then still divide at most these seconds of CPU, see :func:`stage_seconds`).
 DEFAULT_TIMEOUT = 5.0
 
 
@@ -133,6 +136,23 @@ def default_timeout() -> float:
         raise SymvibTypeError(f"SYMVIB_CHECK_TIMEOUT must be a positive number of seconds, "
                               f"got {text!r}")
     return value
+
+
+def stage_seconds(timeout, limit: float) -> float:
+    """The CPU seconds the stages of a check divide, for ``timeout=`` and the limit it gives.
+
+    An explicit ``timeout=`` is both the wall-time limit and the CPU the stages
+    divide (a fifth for simplification, ...). The limit of ``SYMVIB_CHECK_TIMEOUT``
+    is wall time for a loaded machine: the stages divide no more than
+    :data:`DEFAULT_TIMEOUT` of CPU, so that a check gives the verdict it gives
+    on an idle machine with the default limit, only later.
+
+    Examples
+    --------
+    >>> stage_seconds(None, 20.0), stage_seconds(20.0, 20.0), stage_seconds(None, 2.0)
+    (5.0, 20.0, 2.0)
+    """
+    return limit if timeout is not None else min(limit, DEFAULT_TIMEOUT)
 
 
 # --------------------------------------------------------------------------- options
@@ -477,7 +497,8 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
         A relative tolerance for numeric answers, replacing the rounding rule.
     timeout : float
         Seconds the check may take (default :func:`default_timeout`: 5 s, or
-        ``SYMVIB_CHECK_TIMEOUT``).
+        ``SYMVIB_CHECK_TIMEOUT``, whose extra wall time gives the stages no more
+        CPU than 5 s would: :func:`stage_seconds`).
     significant_figures : int, optional
         Require one number written with this many significant figures whose
         value is the reference's rounded to them (STACK's ``NumSigFigs``; see
@@ -534,7 +555,9 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
             reference = _reference(reference, quantity, x0, v0, case).value
             quantity = x0 = v0 = None
         return check_quantity(candidate, reference, unit, compare=plain)
-    timeout = _timeout(default_timeout() if timeout is None else timeout)
+    limit = _timeout(default_timeout() if timeout is None else timeout)
+    stages = stage_seconds(timeout, limit)
+    timeout = limit
     tolerance = _tolerance(tolerance)
     assumed = _assumptions(assumptions)
     ref = _reference(reference, quantity, x0, v0, case)
@@ -548,7 +571,7 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
     if verdict is not None:
         return replace(verdict, candidate=expr, reference=reference_value)
     decided = _decide(expr, reference_value, decimals, latex, ref, timeout=timeout,
-                      tolerance=tolerance, domain=_domain(domain),
+                      stages=stages, tolerance=tolerance, domain=_domain(domain),
                       case=ref.case or _case(case), definitions=ref.definitions +
                       _definitions(definitions), ode=_ode(ode, ref), pool=pool)
     return decided if figures is None else sigfigs.wrong_value(decided, figures)
@@ -577,10 +600,10 @@ def _ode(value, ref: _Reference):
     return value
 
 
-def _decide(expr, reference, decimals, latex, ref, *, timeout, tolerance, domain, case,
-            definitions, ode, pool=None) -> Verdict:
+def _decide(expr, reference, decimals, latex, ref, *, timeout, stages, tolerance, domain,
+            case, definitions, ode, pool=None) -> Verdict:
     placed, holders, unplaced = place_decimals(expr, decimals)
-    job = Job(placed, reference, timeout, decimals=holders, unplaced=unplaced,
+    job = Job(placed, reference, stages, decimals=holders, unplaced=unplaced,
               tolerance=tolerance, domain=domain, case=case, definitions=definitions,
               ode=ode, initial=ref.initial)
     outcome: Outcome = sandbox.run(compare, job, timeout=timeout, pool=pool)

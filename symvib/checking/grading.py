@@ -396,7 +396,7 @@ def _for_answer(answer: str, reference, options: dict) -> tuple:
 
 
 def _grade_one(student: str, question: str, answer: str, reference, options: dict,
-               timeout: float, pool=None) -> GradedAnswer:
+               timeout: float | None, pool=None) -> GradedAnswer:
     """Check one answer; any error becomes the answer's error message, never the caller's."""
     if not answer.strip():
         return GradedAnswer(student, question, answer)
@@ -456,8 +456,10 @@ def grade(submissions: Mapping, key: Mapping, *, workers: int | None = None,
         :mod:`symvib.exercises` writes).
     workers : int, optional
         Worker processes, and threads that feed them (``os.cpu_count()`` by default).
-    timeout : float
-        Seconds each answer's check may take.
+    timeout : float, optional
+        Seconds each answer's check may take (by default :func:`check`'s, on the
+        machine that runs it: 5 s, or ``SYMVIB_CHECK_TIMEOUT``, which adds wall
+        time but no CPU for the stages, :func:`~symvib.checking.checker.stage_seconds`).
     previous : GradeReport or path, optional
         An earlier report, or the JSON or CSV file it was written to: its
         answers with the same text, graded against the same reference, are
@@ -491,7 +493,7 @@ def grade(submissions: Mapping, key: Mapping, *, workers: int | None = None,
     ann: 1/1
     bob: 0/1
     """
-    timeout = _timeout(default_timeout() if timeout is None else timeout)
+    _timeout(default_timeout() if timeout is None else timeout)   # refused now, not per answer
     size = _workers(workers)
     if not isinstance(key, Mapping) or not key:
         raise SymvibTypeError(f"key must map question ids to references, got {key!r}")
@@ -512,7 +514,7 @@ def grade(submissions: Mapping, key: Mapping, *, workers: int | None = None,
     return GradeReport(answers, questions, reused=len(jobs) - len(todo))
 
 
-def _on_threads(size: int, todo: list, references: dict, timeout: float) -> list:
+def _on_threads(size: int, todo: list, references: dict, timeout: float | None) -> list:
     if not todo:
         return []
     with sandbox.Pool(size) as pool:
@@ -523,7 +525,7 @@ def _on_threads(size: int, todo: list, references: dict, timeout: float) -> list
             return [future.result() for future in futures]
 
 
-def _on_dask(scheduler, todo: list, references: dict, timeout: float) -> list:
+def _on_dask(scheduler, todo: list, references: dict, timeout: float | None) -> list:
     if not isinstance(scheduler, str) and not callable(getattr(scheduler, "submit", None)):
         raise SymvibTypeError("scheduler must be a dask scheduler address like "
                               f"'tcp://host:8786' or a dask Client, got {scheduler!r}")
