@@ -168,7 +168,8 @@ def _decide_values(a, b, ctx, used, with_defs, label, context, time_response) ->
                        for i, ((va, _), vb) in enumerate(zip(values, sample.reference))]
             worst = tolerance.fits(sample.points, targets, sample.scale)
             differing = [] if worst is None else [worst]
-    if decided is None and (not differing or _constant_difference(values, sample, digits)):
+    if decided is None and (not differing or _constant_difference(values, sample, digits)) \
+            and not (_discounted(a, ctx) and _typed_values_differ(values, sample, digits)):
         decided, offset = _simplified(exact_a, b, a, ctx)
         if decided is True:
             return accepted
@@ -248,6 +249,22 @@ def _constant_difference(values, sample, digits) -> bool:
         loose = mpmath.mpf(10) ** -6
         return all(abs(g - gaps[0]) <= loose * max(abs(gaps[0]), abs(vb), sample.scale)
                    for g, vb in zip(gaps, sample.reference))
+
+
+def _typed_values_differ(values, sample, digits) -> bool:
+    """Whether the answer, with its decimals as typed, is not the reference at some point.
+
+    Then the exact stage cannot decide an answer with typed decimals (or a
+    tolerance): the difference is not 0 there, so it does not simplify to 0, and
+    a nonzero number would be discounted (:func:`_discounted`) -- ``9.165`` for
+    ``2 sqrt(21)`` is judged by its rounding alone, without a futile simplify.
+    The margin, 10^-(d-20) relative, is far beyond the round-off of d digits.
+    """
+    with mpmath.workdps(digits + 10):
+        margin = mpmath.mpf(10) ** -(digits - 20)
+        return any(va is not None and abs(va - vb) > margin * max(abs(va), abs(vb),
+                                                                  sample.scale)
+                   for (va, _), vb in zip(values, sample.reference))
 
 
 def _conjugate_allowed(sample, index: int) -> bool:
