@@ -19,6 +19,7 @@ how two results differ), which run in the worker process of
 from __future__ import annotations
 
 import contextvars
+import functools
 import math
 import random
 import re
@@ -751,7 +752,8 @@ class Tolerance:
         halves = [h for _, h in self.present]
         try:
             with budget(max(0.05, min(2.0, self.ctx.remaining() / 4))):
-                rows = [self._row(point, vb, holders, scale) for point, vb in
+                compiled = self._compiled(holders, points[0])
+                rows = [self._row(point, vb, compiled, scale) for point, vb in
                         zip(points, references)]
                 return _fitted(rows, centre, halves, self.digits)
         except OutOfTime:
@@ -761,13 +763,26 @@ class Tolerance:
         except (ArithmeticError, TypeError, ValueError, ZeroDivisionError):
             return None
 
-    def _row(self, point, vb, holders, scale):
+    def _compiled(self, holders: list, point: dict):
+        """``(symbols, functions)``: the candidate and its slopes as mpmath functions of the
+        decimals and then the point's symbols, compiled once for all the points."""
+        symbols = [s for s in point if s not in holders]
+        functions = [sp.lambdify(holders + symbols, e, "mpmath")
+                     for e in [self.candidate, *(s for s, _ in self.slopes)]]
+        return symbols, functions
+
+    def _row(self, point, vb, compiled, scale):
         """The candidate and its slopes at ``point`` as mpmath functions of the decimals."""
-        values = [self.candidate.xreplace(point)] + [s.xreplace(point) for s, _ in self.slopes]
-        functions = [sp.lambdify(holders, v, "mpmath") for v in values]
+        symbols, functions = compiled
         with mpmath.workdps(self.digits + 10):
+            at = [to_mpf(sp.sympify(point[s]), self.digits + 10) for s in symbols]
             size = max(abs(vb), scale)
-        return functions, vb, size
+        return [functools.partial(_at_point, f, at) for f in functions], vb, size
+
+
+def _at_point(function, at: list, *decimals):
+    """``function(*decimals, *at)``: a compiled function of the decimals at one point."""
+    return function(*decimals, *at)
 
 
 #: Relative residual below which one choice of the typed decimals gives the reference.
