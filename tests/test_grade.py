@@ -3,11 +3,13 @@
 import csv
 import io
 import json
+import os
 
 import pytest
 import sympy as sp
 
 from symvib import GradeReport, grade, models
+from symvib.checking import sandbox
 from symvib.checking.grading import GradedAnswer
 from symvib.cli import main
 from symvib.errors import ParseError, SymvibTypeError
@@ -148,6 +150,44 @@ def test_a_check_that_runs_out_of_time_is_recorded():
     for student in ("ann", "bob"):
         assert result[student, "q"].status == "unreadable" and result[student, "q"].timed_out
         assert "time limit of 0.5 s" in result[student, "q"].error
+
+
+class _InProcessPool:
+    """A stand-in for a worker pool of grade's own: records its size, runs jobs here."""
+
+    sizes: list = []
+
+    def __init__(self, size):
+        self.sizes.append(size)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return False
+
+    def start(self):
+        pass
+
+    def run(self, function, *args, timeout):
+        return function(*args)
+
+
+def test_a_class_is_graded_in_the_shared_workers_when_they_are_enough(monkeypatch):
+    """Up to os.cpu_count() workers, grade starts no process: the shared pool's serve it."""
+    sandbox.start()
+    monkeypatch.setattr(sandbox, "Pool", None)          # any new pool would fail
+    result = grade({"ann": {"wn": "sqrt(k/m)"}, "bob": {"wn": "sqrt(m/k)"}},
+                   {"wn": "sqrt(k/m)"}, workers=1)
+    assert [result[s, "wn"].status for s in ("ann", "bob")] == ["right", "wrong"]
+
+
+def test_more_workers_than_cores_get_a_pool_of_their_own(monkeypatch):
+    monkeypatch.setattr(os, "cpu_count", lambda: 1)
+    monkeypatch.setattr(sandbox, "Pool", _InProcessPool)
+    _InProcessPool.sizes.clear()
+    result = grade({"ann": {"wn": "sqrt(k/m)"}}, {"wn": "sqrt(k/m)"}, workers=2)
+    assert result["ann", "wn"].status == "right" and _InProcessPool.sizes == [2]
 
 
 @pytest.mark.parametrize("submissions, key, message", [

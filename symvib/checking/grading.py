@@ -10,8 +10,11 @@ or the message that says why it could not be read -- a
 *Parallelism.* Each answer is one call of :func:`~symvib.checking.checker.check`,
 which sends its comparison to a worker process of a
 :class:`~symvib.checking.sandbox.Pool`; :func:`grade` makes the calls from a
-thread pool of the worker pool's size, so that every worker is busy and no
-check waits for a free one (waiting would count against its timeout). With
+thread pool of ``workers`` threads, so that every worker is busy and no check
+waits for a free one (waiting would count against its timeout). Up to
+``os.cpu_count()`` workers they are the shared pool's, which :func:`check` uses
+too (started once per process: a second class, or a class graded after a check,
+starts no process); more get a pool of their own for the class. With
 ``scheduler=`` (an address ``"tcp://host:port"`` or a ``dask.distributed.Client``)
 the checks run as tasks of a dask cluster instead, each in the shared pool of
 the dask worker's machine (``pip install symvib[grade]``).
@@ -455,7 +458,8 @@ def grade(submissions: Mapping, key: Mapping, *, workers: int | None = None,
         options}`` when each student has numbers of their own (the key
         :mod:`symvib.exercises` writes).
     workers : int, optional
-        Worker processes, and threads that feed them (``os.cpu_count()`` by default).
+        Checks at once: threads, each feeding a worker process (``os.cpu_count()``
+        by default: the shared pool's; more start a pool of their own).
     timeout : float, optional
         Seconds each answer's check may take (by default :func:`check`'s, on the
         machine that runs it: 5 s, or ``SYMVIB_CHECK_TIMEOUT``, which adds wall
@@ -517,12 +521,20 @@ def grade(submissions: Mapping, key: Mapping, *, workers: int | None = None,
 def _on_threads(size: int, todo: list, references: dict, timeout: float | None) -> list:
     if not todo:
         return []
+    if size <= (os.cpu_count() or 1):     # the shared pool's workers are enough: no new process
+        sandbox.start()              # all its workers import SymPy at once, before the clock runs
+        return _fed(size, todo, references, timeout, None)
     with sandbox.Pool(size) as pool:
-        pool.start()                 # all workers import SymPy at once, before the clock runs
-        with ThreadPoolExecutor(max_workers=size, thread_name_prefix="symvib-grade") as threads:
-            futures = [threads.submit(_grade_one, *job, *references[job][:2], timeout, pool)
-                       for job in todo]
-            return [future.result() for future in futures]
+        pool.start()
+        return _fed(size, todo, references, timeout, pool)
+
+
+def _fed(size: int, todo: list, references: dict, timeout: float | None, pool) -> list:
+    """The answers checked from ``size`` threads, each job in a worker of ``pool``."""
+    with ThreadPoolExecutor(max_workers=size, thread_name_prefix="symvib-grade") as threads:
+        futures = [threads.submit(_grade_one, *job, *references[job][:2], timeout, pool)
+                   for job in todo]
+        return [future.result() for future in futures]
 
 
 def _on_dask(scheduler, todo: list, references: dict, timeout: float | None) -> list:
