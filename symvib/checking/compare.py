@@ -65,17 +65,42 @@ def _cancels_when_rewritten(d: sp.Expr) -> bool:
     """Whether ``d`` is 0 by expansion and term-by-term cancellation after a rewrite, no simplify.
 
     Hyperbolic functions written as exponentials (Eq. 27's cosh and sinh against the
-    exponentials of the roots), sines and cosines of sums expanded: each is an identity,
+    exponentials of the roots), sines and cosines of sums expanded, the arguments of
+    atan2 freed of common positive factors (:func:`_scaled_atan2`): each is an identity,
     and the grouping by transcendental factors with each coefficient over one denominator
     (:func:`symvib._verify.is_identically_zero`'s cheap stage) proves in a tenth of a second
     what ``simplify`` may not within its whole share of the time limit.
     """
-    forms = []
-    if d.has(sp.sinh, sp.cosh, sp.tanh):
-        forms.append(d.rewrite(sp.exp))
-    if d.has(sp.sin, sp.cos, sp.tan):
-        forms.append(sp.expand_trig(d))
-    return any(_vanishes_termwise(sp.expand(form)) for form in forms)
+    try:
+        forms = []
+        if d.has(sp.sinh, sp.cosh, sp.tanh):
+            forms.append(d.rewrite(sp.exp))
+        if d.has(sp.sin, sp.cos, sp.tan):
+            forms.append(sp.expand_trig(d))
+        if d.has(sp.atan2):
+            forms.append(d.replace(lambda e: isinstance(e, sp.atan2), _scaled_atan2))
+        return any(_vanishes_termwise(sp.expand(form)) for form in forms)
+    except OutOfTime:
+        raise
+    except Exception:           # SymPy failing on an odd input: simplify may still decide
+        return False
+
+
+def _scaled_atan2(e: sp.Expr) -> sp.Expr:
+    """atan2(y, x) with the positive factors common to y and x divided out.
+
+    atan2(a y, a x) = atan2(y, x) for a > 0 (the angle of a point does not change
+    when it is scaled): ``atan2(2ζr/(1 + r²), (1 - r²)/(1 + r²))`` and
+    ``atan2(4ζr, 2 - 2r²)`` are Eq. 36's ``atan2(2ζr, 1 - r²)``.
+    """
+    (ny, dy), (nx, dx) = (sp.together(a).as_numer_denom() for a in e.args)
+    if not (dy.is_positive and dx.is_positive):
+        return e
+    ny, nx = sp.expand(ny * dx), sp.expand(nx * dy)
+    common = sp.gcd(ny, nx)
+    if common.is_positive:
+        ny, nx = sp.cancel(ny / common), sp.cancel(nx / common)
+    return sp.atan2(ny, nx)
 
 
 def _nonzero_number(d: sp.Expr) -> bool:
