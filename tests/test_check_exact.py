@@ -265,3 +265,26 @@ def test_a_decimal_added_to_a_large_integer_keeps_its_own_rounding(candidate, re
     """SymPy adds x + 10^40 + 0.5 into x + (10^40 + 1/2): the 0.5 still stands for its
     rounding only, not for a tenth of the whole number (which accepted a wrong answer)."""
     assert check(candidate, reference, timeout=30).equivalent is equivalent
+
+
+# ------------------------------------------------ identities proved without simplify
+
+@pytest.mark.parametrize("candidate, reference", [
+    # atan2(a y, a x) = atan2(y, x) for a > 0 (Eq. 36 with its arguments scaled)
+    ("atan2(2*zeta*r/(1 + r^2), (1 - r^2)/(1 + r^2))", "atan2(2*zeta*r, 1 - r^2)"),
+    ("atan2(4*zeta*r, 2 - 2*r^2)", "atan2(2*zeta*r, 1 - r^2)"),
+    # cosh as exponentials, the radicals of the roots written alike (Eq. 27)
+    ("x_0*cosh(sqrt(c^2 - 4*k*m)*t/(2*m))",
+     "x_0*(exp(sqrt(c^2/(4*m^2) - k/m)*t) + exp(-sqrt(c^2/(4*m^2) - k/m)*t))/2"),
+    # the amplitude-phase form of Eq. 10, sin of a sum expanded
+    ("sqrt(x_0^2 + v_0^2) sin(t + atan2(x_0, v_0))", "x_0 cos(t) + v_0 sin(t)"),
+])
+def test_rewritten_forms_are_proved_exactly(candidate, reference):
+    verdict = check(candidate, reference)
+    assert verdict.equivalent and verdict.method == "exact", verdict.explanation
+
+
+def test_a_negative_factor_common_to_the_arguments_of_atan2_is_not_divided_out():
+    """atan2(-y, -x) is atan2(y, x) -+ pi: another quadrant, not the same angle."""
+    verdict = check("atan2(-2*zeta*r, r^2 - 1)", "atan2(2*zeta*r, 1 - r^2)")
+    assert not verdict.equivalent and verdict.diagnosis == "quadrant"
