@@ -86,6 +86,7 @@ def pdflatex():
 # The checker's time limit is the caller's wall time, and the stages inside a check count
 # CPU time (so a verdict does not depend on load). The suite runs its checks on a shared
 # machine, two test processes at once: give each check the wall time of a busy server
-# (the stages' shares grow with it too, so not more than needed: 20 s is 4x the default).
+# (20 s is 4x the default). It is wall time only: the stages still share at most the
+# default 5 s of CPU, so the suite checks with the work a user's check gets.
 # The limit itself is tested with explicit timeouts (tests/test_sandbox.py, test_check.py).
 os.environ.setdefault("SYMVIB_CHECK_TIMEOUT", "20")
