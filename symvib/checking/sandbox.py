@@ -11,7 +11,11 @@ of worker processes (:func:`run` uses one pool of ``os.cpu_count()`` workers):
   ``symvib`` package and the caller's ``sys.path`` -- without ``''``, the
   working directory and the caller's script directory -- in front; in an empty
   temporary directory and with a clean environment. A ``numpy.py`` among the
-  students' files in the grader's working directory is never imported;
+  students' files in the grader's working directory is never imported.
+  On Linux a pool's workers are forked from a launcher process started that
+  way (:mod:`symvib.checking._launcher`), which imports SymPy once: a worker
+  that replaces one stopped at its limit starts in milliseconds, not the half
+  second of an import;
 * its limits are set inside it before it reads a job: address space
   (``RLIMIT_AS``, start-up size plus :data:`MEMORY_BUDGET`), CPU seconds per
   job (``RLIMIT_CPU``), no file writes (``RLIMIT_FSIZE = 0``), no core dumps;
@@ -58,6 +62,7 @@ import time
 import weakref
 
 from ..errors import CheckTimeout, SymvibError, SymvibTypeError
+from . import _launcher
 from .budget import OutOfTime, budget
 
 __all__ = ["Pool", "run", "start", "shutdown", "MEMORY_BUDGET", "START_TIMEOUT", "GRACE"]
@@ -79,6 +84,9 @@ _HOME = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__
 _BOOTSTRAP = ("import json, sys; path = json.loads(sys.argv[1]); "
               "sys.path[:] = path + [p for p in sys.path if p not in path]; "
               "from symvib.checking.sandbox import _serve; _serve()")
+#: The launcher's: the same path, then the loop that forks workers which serve.
+_LAUNCHER_BOOTSTRAP = _BOOTSTRAP.replace(
+    "_serve()", "from symvib.checking._launcher import serve; serve(int(sys.argv[2]), _serve)")
 
 #: The caller's environment variables a worker keeps; nothing else (no PYTHON*).
 _KEPT_ENVIRONMENT = ("PATH", "LANG", "LC_ALL", "LC_CTYPE", "TMPDIR", "SYSTEMROOT")
@@ -155,11 +163,7 @@ class _Worker:
         self.answers: queue.Queue = queue.Queue()
         self.directory = tempfile.mkdtemp(prefix="symvib-worker-")
         try:
-            self.process = subprocess.Popen(
-                [sys.executable, "-I", "-B", "-c", _BOOTSTRAP, json.dumps(_worker_path())],
-                stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                cwd=self.directory, env=_worker_environment(), close_fds=True,
-            )
+            self.process = pool._process(self.directory)
         except BaseException:
             shutil.rmtree(self.directory, ignore_errors=True)
             raise
@@ -186,6 +190,8 @@ class _Worker:
                 if not (isinstance(message, tuple) and message[:1] == ("ready",)):
                     break
                 ready = True
+                if isinstance(self.process, _launcher.Child):     # its pid, before it is used
+                    self.process.forked.wait(START_TIMEOUT)
                 self.pool._ready(self)
                 continue
             self.answers.put(message)
@@ -264,6 +270,7 @@ class Pool:
         self._failures = 0                      # workers that did not start
         self._failure = ""
         self._epoch = 0
+        self._launchers: dict[tuple, _launcher.Launcher] = {}
 
     def __enter__(self) -> Pool:
         return self
@@ -275,6 +282,28 @@ class Pool:
 
     def _count(self) -> int:
         return len(self._idle) + len(self._busy) + len(self._starting)
+
+    def _process(self, directory: str):
+        """A new worker process in ``directory``: forked by the launcher where there is one.
+
+        The launcher is the pool's for this interpreter, path and environment
+        (a caller that changes them gets a new one); without fork (or off
+        Linux) the worker is started as its own ``python -I -B``.
+        """
+        command = [sys.executable, "-I", "-B", "-c"]
+        path, env = json.dumps(_worker_path()), _worker_environment()
+        if not _launcher.available():
+            return subprocess.Popen(
+                [*command, _BOOTSTRAP, path], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                stderr=subprocess.DEVNULL, cwd=directory, env=env, close_fds=True)
+        key = (sys.executable, path, tuple(sorted(env.items())))
+        launcher = self._launchers.get(key)
+        if launcher is None or not launcher.running():
+            if launcher is not None:
+                launcher.stop()
+            launcher = _launcher.Launcher([*command, _LAUNCHER_BOOTSTRAP, path], env)
+            self._launchers[key] = launcher
+        return launcher.fork(directory)
 
     def _spawn(self) -> None:
         try:
@@ -423,9 +452,13 @@ class Pool:
             self._epoch += 1
             for worker in workers:
                 worker.stopped_by_shutdown = True
+            launchers = list(self._launchers.values())
+            self._launchers.clear()
             self._cond.notify_all()
         for worker in workers:
             worker.kill()
+        for launcher in launchers:
+            launcher.stop()
         for worker in workers:
             if worker.reader is not threading.current_thread():
                 worker.reader.join(timeout=5)
@@ -585,7 +618,7 @@ def _forget_after_fork() -> None:
     global _default_lock
     _default_lock = threading.Lock()
     for pool in list(_pools):
-        _inherited.append((pool._idle, pool._busy, pool._starting))
+        _inherited.append((pool._idle, pool._busy, pool._starting, pool._launchers))
         pool._reset()
 
 
