@@ -31,11 +31,19 @@ x = sp.Symbol("x", positive=True)
 HUGE = sp.Add(sp.Pow(sp.Integer(7), sp.Integer(10**9), evaluate=False), x, evaluate=False)
 
 
-@pytest.fixture
-def pool():
+@pytest.fixture(scope="module")
+def shared_pool():
     with sandbox.Pool(1) as one:
-        one.start()
         yield one
+
+
+@pytest.fixture
+def pool(shared_pool):
+    """A pool of one worker, running and idle: the tests of this file share it (and its
+    launcher, which imports SymPy once), each starting with a worker ready."""
+    shared_pool.start()
+    assert len(shared_pool._idle) == 1 and not shared_pool._busy
+    return shared_pool
 
 
 def _busy_worker(pool, wait=5.0):
@@ -180,18 +188,19 @@ def _timed(call):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("job", [
-    pytest.param(lambda: check(HUGE, x, timeout=1), id="C-code"),
-    pytest.param(lambda: sandbox.run(_spin, timeout=1), id="python-spin"),
-    pytest.param(lambda: sandbox.run(time.sleep, 60, timeout=1), id="sleep"),
+    pytest.param(lambda: check(HUGE, x, timeout=0.5), id="C-code"),
+    pytest.param(lambda: sandbox.run(_spin, timeout=0.5), id="python-spin"),
+    pytest.param(lambda: sandbox.run(time.sleep, 60, timeout=0.5), id="sleep"),
 ])
 def test_eight_concurrent_slow_checks_time_out_at_the_limit(job):
-    """8 threads, os.cpu_count() workers: each caller has its CheckTimeout within 1.5 s."""
+    """8 threads, os.cpu_count() workers: each caller has its CheckTimeout within 0.5 s of
+    the limit of 0.5 s (GRACE, 0.3 s, included)."""
     sandbox.start()                             # the start-up is not part of the limit
     with ThreadPoolExecutor(8) as threads:
         results = list(threads.map(lambda _: _timed(job), range(8)))
-    assert all(message is not None and "time limit of 1 s" in message
+    assert all(message is not None and "time limit of 0.5 s" in message
                for _, message in results), results
-    assert max(elapsed for elapsed, _ in results) < 1.5, results
+    assert max(elapsed for elapsed, _ in results) < 0.5 + 0.5, results
     assert check("x", "x").equivalent
 
 
@@ -268,17 +277,18 @@ def test_worker_that_cannot_start(monkeypatch):
         sandbox.Pool(2).start()
 
 
-@pytest.mark.parametrize("signum, message", [
-    (signal.SIGKILL, r"crashed the worker \(killed by SIGKILL\)"),
-    (signal.SIGTERM, r"crashed the worker \(killed by SIGTERM\)"),
-    (signal.SIGSEGV, r"crashed the worker \(killed by SIGSEGV\)"),
-    (signal.SIGSTOP, "took longer than the time limit of 2 s"),
+@pytest.mark.parametrize("signum, timeout, message", [
+    (signal.SIGKILL, 2, r"crashed the worker \(killed by SIGKILL\)"),
+    (signal.SIGTERM, 2, r"crashed the worker \(killed by SIGTERM\)"),
+    (signal.SIGSEGV, 2, r"crashed the worker \(killed by SIGSEGV\)"),
+    # a stopped worker is waited for until the limit: a short one (the others end at the kill)
+    (signal.SIGSTOP, 1, "took longer than the time limit of 1 s"),
 ])
-def test_worker_killed_mid_check(pool, signum, message):
+def test_worker_killed_mid_check(pool, signum, timeout, message):
     result = {}
     thread = threading.Thread(
         target=lambda: result.setdefault("timed", _timed(lambda: pool.run(time.sleep, 30,
-                                                                            timeout=2))))
+                                                                            timeout=timeout))))
     thread.start()
     worker = _busy_worker(pool)
     time.sleep(0.2)
@@ -286,7 +296,7 @@ def test_worker_killed_mid_check(pool, signum, message):
     thread.join()
     elapsed, text = result["timed"]
     assert text is not None and re.search(message, text), text
-    assert elapsed < 2 + sandbox.GRACE + 0.5
+    assert elapsed < timeout + sandbox.GRACE + 0.5
     assert pool.run(math.factorial, 5, timeout=5) == 120
 
 
