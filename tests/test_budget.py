@@ -12,7 +12,7 @@ import time
 
 import pytest
 
-from symvib import derive, load_model, models, time_limit
+from symvib import _budget, derive, load_model, models, time_limit
 from symvib._budget import (REFIRE, UNTRUSTED_SECONDS, OutOfTime, _state, _watched, budget, expired,
                             limited, untrusted)
 from symvib.derivation import DERIVE_SECONDS
@@ -224,16 +224,20 @@ def _tall_building_file(tmp_path, storeys=8):
     return path
 
 
-@pytest.mark.slow
-def test_a_model_file_under_the_term_bound_that_would_run_long_is_refused_within_5_s(tmp_path):
+def test_a_model_file_under_the_term_bound_that_would_run_long_is_refused_at_the_bound(
+        tmp_path, monkeypatch):
+    """A model file's derivation gets the bound of untrusted input (no time_limit around
+    it): lowered here from its 5 s (asserted by the test below) to 0.5 s, not to spend 5 s
+    of CPU time showing that the derivation stops at it."""
     model = load_model(_tall_building_file(tmp_path))
     assert all(estimate_terms(eq.lhs - eq.rhs) <= 100
                for eq in model.free_body().equations_of_motion())
+    monkeypatch.setattr(_budget, "UNTRUSTED_SECONDS", 0.5)
     started = time.process_time()
-    with pytest.raises(ModelError, match=r"^the derivation took more than 5 s of CPU time, "
+    with pytest.raises(ModelError, match=r"^the derivation took more than 0\.5 s of CPU time, "
                                          r"the bound on it \(symvib\.time_limit gives more\)"):
         model.derive()
-    assert time.process_time() - started < 6
+    assert time.process_time() - started < 0.5 + 2 * SLACK
 
 
 def test_time_limit_sets_the_bound_of_a_model_file_and_of_derive(tmp_path):
@@ -251,11 +255,11 @@ def test_derive_in_a_thread_is_stopped_within_its_time_limit():
     """Off the main thread (a web server, a thread pool) derive is bounded too."""
     def work():
         started = time.thread_time()
-        with time_limit(1), pytest.raises(ModelError, match=r"more than 1 s of CPU time"):
+        with time_limit(0.5), pytest.raises(ModelError, match=r"more than 0\.5 s of CPU time"):
             derive(models.shear_building(8, mass=1, stiffness=100))
         return time.thread_time() - started
 
-    assert _in_thread(work) < 1 + SLACK
+    assert _in_thread(work) < 0.5 + SLACK
 
 
 def test_limited_in_a_thread_names_the_bound():
