@@ -167,12 +167,15 @@ def _model(argument: str) -> ModelFile:
     """The model a ``MODEL.toml | NAME`` argument names: a file, or a standard model.
 
     ``derive`` and ``check --model`` both read their argument here, so every name
-    ``symvib models`` lists works in both.
+    ``symvib models`` lists works in both. A shipped example is read once per
+    process (:attr:`symvib.models.StandardModel.model_file`; a ModelFile is
+    immutable), a file every time.
     """
     path = Path(argument)
     if argument.endswith(".toml") or "/" in argument or os.sep in argument or path.is_file():
         return load_model(path)
-    return load_model(example_path(argument))
+    example_path(argument)                  # its error names the shipped examples
+    return MODELS[argument].model_file
 
 
 def _derive(args) -> int:

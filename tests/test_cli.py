@@ -270,12 +270,13 @@ def test_every_listed_model_works_in_every_subcommand(run):
         status, out, err = _in_process(run, "derive", name)
         assert (status, err) == (0, ""), name
         assert out.startswith(f"{entry.model_file.heading()}\n\n")
-        if isinstance(entry.build(), System):     # several coordinates: derived, not checked
+        body = entry.build()
+        if isinstance(body, System):              # several coordinates: derived, not checked
             status, out, err = _in_process(run, "check", "1", "--model", name,
                                            "--quantity", "natural_frequency")
             assert status == 2 and "check --model takes a model of one coordinate" in err
             continue
-        linear = entry.build().sdof()
+        linear = body.sdof()
         omega_n = sp.sstr(linear.natural_frequency)                         # Eq. 7
         if linear.stability() is Stability.UNSTABLE:    # the inverted pendulum: no ωn to check
             status, out, err = _in_process(run, "check", omega_n, "--model", name,
