@@ -286,9 +286,12 @@ class Pool:
     def _process(self, directory: str):
         """A new worker process in ``directory``: forked by the launcher where there is one.
 
-        The launcher is the pool's for this interpreter, path and environment
-        (a caller that changes them gets a new one); without fork (or off
-        Linux) the worker is started as its own ``python -I -B``.
+        One launcher per interpreter, path and environment (a caller that
+        changes them gets a new one) serves every pool of the process that
+        uses them, and stops when the last of those pools shuts down: a
+        :func:`symvib.grade` while the shared pool runs forks its workers at
+        once. Without fork (or off Linux) the worker is started as its own
+        ``python -I -B``.
         """
         command = [sys.executable, "-I", "-B", "-c"]
         path, env = json.dumps(_worker_path()), _worker_environment()
@@ -297,11 +300,14 @@ class Pool:
                 [*command, _BOOTSTRAP, path], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                 stderr=subprocess.DEVNULL, cwd=directory, env=env, close_fds=True)
         key = (sys.executable, path, tuple(sorted(env.items())))
-        launcher = self._launchers.get(key)
-        if launcher is None or not launcher.running():
-            if launcher is not None:
-                launcher.stop()
-            launcher = _launcher.Launcher([*command, _LAUNCHER_BOOTSTRAP, path], env)
+        with _launchers_lock:
+            launcher = _launchers.get(key)
+            if launcher is None or not launcher.running():
+                if launcher is not None:
+                    _release(launcher, None)
+                launcher = _launcher.Launcher([*command, _LAUNCHER_BOOTSTRAP, path], env)
+                _launchers[key] = launcher
+            _users.setdefault(launcher, set()).add(self)
             self._launchers[key] = launcher
         return launcher.fork(directory)
 
@@ -457,8 +463,9 @@ class Pool:
             self._cond.notify_all()
         for worker in workers:
             worker.kill()
-        for launcher in launchers:
-            launcher.stop()
+        with _launchers_lock:
+            for launcher in launchers:
+                _release(launcher, self)
         for worker in workers:
             if worker.reader is not threading.current_thread():
                 worker.reader.join(timeout=5)
@@ -550,6 +557,23 @@ class Pool:
 
 
 _pools: weakref.WeakSet = weakref.WeakSet()
+#: The launchers by (interpreter, path, environment), and the pools that use each.
+_launchers: dict[tuple, _launcher.Launcher] = {}
+_users: dict[_launcher.Launcher, set] = {}
+_launchers_lock = threading.Lock()
+
+
+def _release(launcher: _launcher.Launcher, pool: Pool | None) -> None:
+    """``pool`` no longer uses ``launcher`` (None: no pool does); stop it when none does."""
+    users = _users.get(launcher, set())
+    users.discard(pool)
+    if pool is not None and users:
+        return
+    _users.pop(launcher, None)
+    for key, known in list(_launchers.items()):
+        if known is launcher:
+            del _launchers[key]
+    launcher.stop()
 _inherited: list = []            # a forked child's copies of its parent's workers: never touched
 _default_lock = threading.Lock()
 _default: Pool | None = None
@@ -615,8 +639,10 @@ def _shutdown_all() -> None:
 
 def _forget_after_fork() -> None:
     """In a forked child: the workers are the parent's; start afresh, touch nothing."""
-    global _default_lock
+    global _default_lock, _launchers_lock, _launchers, _users
     _default_lock = threading.Lock()
+    _inherited.append((_launchers, _users))
+    _launchers_lock, _launchers, _users = threading.Lock(), {}, {}
     for pool in list(_pools):
         _inherited.append((pool._idle, pool._busy, pool._starting, pool._launchers))
         pool._reset()
