@@ -20,7 +20,7 @@ import sympy as sp
 
 import symvib
 from symvib import SDOF, CheckTimeout, IndeterminateCaseError, ParseError, SymvibError, check
-from symvib.checking import sandbox
+from symvib.checking import _launcher, sandbox
 from symvib.damping import _damping_case
 from symvib.errors import NonlinearModelError, SymvibTypeError
 
@@ -298,6 +298,56 @@ def test_worker_killed_mid_check(pool, signum, timeout, message):
     assert text is not None and re.search(message, text), text
     assert elapsed < timeout + sandbox.GRACE + 0.5
     assert pool.run(math.factorial, 5, timeout=5) == 120
+
+
+def _parent():
+    return os.getppid()
+
+
+forked = pytest.mark.skipif(not _launcher.available(), reason="workers are forked on Linux only")
+
+
+@forked
+def test_the_pools_of_a_process_fork_their_workers_from_one_launcher(tmp_path, monkeypatch):
+    """Two pools, one launcher, the parent of every worker: it outlives the first pool's
+    shutdown and ends by itself (status 0, its workers reaped) at the last one's."""
+    monkeypatch.setenv("TMPDIR", str(tmp_path))      # a launcher of their own: no other pool's
+    first, second = sandbox.Pool(1), sandbox.Pool(1)
+    try:
+        parents = {first.run(_parent, timeout=30), second.run(_parent, timeout=30)}
+        (launcher,) = {*first._launchers.values(), *second._launchers.values()}
+        assert parents == {launcher.process.pid} != {os.getpid()}
+        first.shutdown()
+        assert launcher.running()
+        assert second.run(math.factorial, 4, timeout=30) == 24
+    finally:
+        second.shutdown()
+        first.shutdown()
+    assert launcher.process.returncode == 0
+    assert not launcher.listener.is_alive()
+
+
+@forked
+def test_a_launcher_that_dies_takes_its_workers_and_the_next_job_starts_another(tmp_path,
+                                                                               monkeypatch):
+    monkeypatch.setenv("TMPDIR", str(tmp_path))
+    with sandbox.Pool(1) as pool:
+        pool.start()
+        (launcher,) = pool._launchers.values()
+        result = {}
+        thread = threading.Thread(target=lambda: result.setdefault("timed", _timed(
+            lambda: pool.run(time.sleep, 30, timeout=20))))
+        thread.start()
+        _busy_worker(pool)
+        os.kill(launcher.process.pid, signal.SIGKILL)
+        thread.join()
+        elapsed, text = result["timed"]
+        assert text is not None and re.search(r"crashed the worker \(killed by SIGKILL\)",
+                                              text), text
+        assert elapsed < 10                 # at once, not at the limit of 20 s
+        assert pool.run(math.factorial, 5, timeout=30) == 120
+        (fresh,) = pool._launchers.values()
+        assert fresh is not launcher and fresh.running() and not launcher.running()
 
 
 def test_shutdown_stops_running_jobs(pool):

@@ -34,6 +34,7 @@ import subprocess
 import sys
 import tempfile
 import threading
+import time
 
 __all__: list[str] = []
 
@@ -61,6 +62,7 @@ class Child:
         self.number = number
         self.stdin = stdin
         self.stdout = stdout
+        self.created = time.monotonic()
         self.pid: int | None = None
         self.returncode: int | None = None
         #: Set once ``pid`` is known (the worker may speak to the pool before that).
@@ -82,13 +84,20 @@ class Child:
         return self.returncode
 
     def kill(self) -> None:
-        """SIGKILL the worker (through its launcher, which alone may reuse its pid)."""
+        """SIGKILL the worker (through its launcher, which alone may reuse its pid).
+
+        A worker not forked yet is waited for while its launcher may still be
+        starting (its ``start_timeout``); a launcher stuck past that is killed,
+        and every worker it forked with it.
+        """
         if self.returncode is not None:
             return
-        if self.pid is None:            # not forked yet: the launcher is still starting
+        left = self.launcher.start_timeout - (time.monotonic() - self.created)
+        if not self.forked.wait(max(left, 0.0)):
             self.launcher.kill()
             return
-        self.launcher.send(["kill", self.number])
+        if self.returncode is None:
+            self.launcher.send(["kill", self.number])
 
 
 class Launcher:
@@ -100,12 +109,16 @@ class Launcher:
         The launcher's command line, to which the number of its socket is appended.
     env : dict
         Its whole environment, which its workers inherit.
+    start_timeout : float
+        Seconds it may take to start (its imports) before a worker it has not
+        forked yet is given up, and the launcher with it.
 
     The launcher runs in an empty temporary directory of its own, removed when
     it is stopped.
     """
 
-    def __init__(self, command: list[str], env: dict[str, str]) -> None:
+    def __init__(self, command: list[str], env: dict[str, str], start_timeout: float) -> None:
+        self.start_timeout = start_timeout
         self.directory = tempfile.mkdtemp(prefix="symvib-launcher-")
         mine, theirs = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
         try:
@@ -195,11 +208,19 @@ class Launcher:
             self.process.kill()
 
     def stop(self) -> None:
-        """Stop the launcher, reap it and close the socket; its workers end with it."""
-        self.kill()
-        self.process.wait()
+        """End the launcher, which kills and reaps the workers left; reap it, close the socket.
+
+        Shutting the socket down is its signal to end (whoever else holds a copy
+        of it, such as a forked child of this process); it is killed if it has
+        not ended within 5 s.
+        """
         with contextlib.suppress(OSError):
             self.socket.shutdown(socket.SHUT_RDWR)
+        try:
+            self.process.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            self.kill()
+            self.process.wait()
         if self.listener is not threading.current_thread():
             self.listener.join(timeout=5)
         self.socket.close()
@@ -212,8 +233,9 @@ def serve(control: int, work) -> None:
     """The launcher's loop: fork a worker that runs ``work()`` for each request, reap them.
 
     Runs in the launcher process (started with the number of its socket,
-    ``control``) until the pool closes the socket; then it kills and reaps the
-    workers that remain and returns.
+    ``control``) until the pool shuts the socket down; then it kills and reaps
+    the workers that remain and ends the process (``os._exit``: nothing of
+    the interpreter's shutdown is needed).
     """
     channel = socket.socket(fileno=control)
     signal.signal(signal.SIGINT, signal.SIG_IGN)       # a Ctrl-C is for the workers
@@ -261,6 +283,7 @@ def serve(control: int, work) -> None:
     for pid in workers:
         with contextlib.suppress(OSError):
             os.waitpid(pid, 0)
+    os._exit(0)
 
 
 def _tell(channel: socket.socket, message: list) -> None:

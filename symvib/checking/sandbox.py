@@ -305,7 +305,8 @@ class Pool:
             if launcher is None or not launcher.running():
                 if launcher is not None:
                     _release(launcher, None)
-                launcher = _launcher.Launcher([*command, _LAUNCHER_BOOTSTRAP, path], env)
+                launcher = _launcher.Launcher([*command, _LAUNCHER_BOOTSTRAP, path], env,
+                                              START_TIMEOUT)
                 _launchers[key] = launcher
             _users.setdefault(launcher, set()).add(self)
             self._launchers[key] = launcher
