@@ -304,6 +304,18 @@ def _parent():
     return os.getppid()
 
 
+def _spinning(pid, wait=30.0):
+    """Return once process ``pid`` has used 0.05 s of CPU time (an idle worker uses none)."""
+    ticks = os.sysconf("SC_CLK_TCK")
+    limit = time.monotonic() + wait
+    while time.monotonic() < limit:
+        fields = Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()
+        if int(fields[11]) + int(fields[12]) >= 0.05 * ticks:      # utime + stime
+            return
+        time.sleep(0.01)
+    raise AssertionError(f"process {pid} did not start its job")
+
+
 forked = pytest.mark.skipif(not _launcher.available(), reason="workers are forked on Linux only")
 
 
@@ -336,9 +348,9 @@ def test_a_launcher_that_dies_takes_its_workers_and_the_next_job_starts_another(
         (launcher,) = pool._launchers.values()
         result = {}
         thread = threading.Thread(target=lambda: result.setdefault("timed", _timed(
-            lambda: pool.run(time.sleep, 30, timeout=20))))
+            lambda: pool.run(_spin, timeout=20))))
         thread.start()
-        _busy_worker(pool)
+        _spinning(_busy_worker(pool).process.pid)   # taken: a job not taken would be retried
         os.kill(launcher.process.pid, signal.SIGKILL)
         thread.join()
         elapsed, text = result["timed"]

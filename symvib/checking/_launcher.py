@@ -9,14 +9,14 @@ environment, an empty directory -- imports them once, and then forks each
 worker from itself: a fork takes milliseconds, and the workers share the
 imported modules' memory until they write to it.
 
-The launcher is single-threaded and does nothing but fork, kill and reap. It
-talks to the pool over one ``AF_UNIX`` ``SOCK_SEQPACKET`` socket: the pool sends
+The launcher is single-threaded and does nothing but fork, kill and reap. The
+parent talks to it over one ``AF_UNIX`` ``SOCK_SEQPACKET`` socket: it sends
 ``["fork", id, directory]`` with the two pipe ends of the new worker's stdin
 and stdout, and ``["kill", id]``; the launcher answers ``["forked", id, pid]``
 and, when it has reaped the worker, ``["ended", id, returncode]`` (negative: the
 signal that killed it, as in :mod:`subprocess`). A worker dies with its
-launcher (``PR_SET_PDEATHSIG``), and the launcher ends when the pool stops it
-or goes away. :class:`Child` is a worker as the pool sees it, with the part of
+launcher (``PR_SET_PDEATHSIG``), and the launcher ends when the parent stops it
+(its last pool shut down) or goes away. :class:`Child` is a worker as its pool sees it, with the part of
 :class:`subprocess.Popen` that the pool uses.
 """
 
@@ -101,7 +101,8 @@ class Child:
 
 
 class Launcher:
-    """The process that forks a pool's workers, and the thread that hears from it.
+    """The process that forks the workers of the pools that use it, and the thread that hears
+    from it.
 
     Parameters
     ----------

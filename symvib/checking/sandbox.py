@@ -562,6 +562,9 @@ _pools: weakref.WeakSet = weakref.WeakSet()
 _launchers: dict[tuple, _launcher.Launcher] = {}
 _users: dict[_launcher.Launcher, set] = {}
 _launchers_lock = threading.Lock()
+_inherited: list = []            # a forked child's copies of its parent's workers: never touched
+_default_lock = threading.Lock()
+_default: Pool | None = None
 
 
 def _release(launcher: _launcher.Launcher, pool: Pool | None) -> None:
@@ -575,9 +578,6 @@ def _release(launcher: _launcher.Launcher, pool: Pool | None) -> None:
         if known is launcher:
             del _launchers[key]
     launcher.stop()
-_inherited: list = []            # a forked child's copies of its parent's workers: never touched
-_default_lock = threading.Lock()
-_default: Pool | None = None
 
 
 def _default_pool() -> Pool:
