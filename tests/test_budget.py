@@ -224,6 +224,7 @@ def _tall_building_file(tmp_path, storeys=8):
     return path
 
 
+@pytest.mark.slow
 def test_a_model_file_under_the_term_bound_that_would_run_long_is_refused_at_the_bound(
         tmp_path, monkeypatch):
     """A model file's derivation gets the bound of untrusted input (no time_limit around

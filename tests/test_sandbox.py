@@ -319,6 +319,7 @@ def _spinning(pid, wait=30.0):
 forked = pytest.mark.skipif(not _launcher.available(), reason="workers are forked on Linux only")
 
 
+@pytest.mark.slow
 @forked
 def test_the_pools_of_a_process_fork_their_workers_from_one_launcher(tmp_path, monkeypatch):
     """Two pools, one launcher, the parent of every worker: it outlives the first pool's
@@ -339,6 +340,7 @@ def test_the_pools_of_a_process_fork_their_workers_from_one_launcher(tmp_path, m
     assert not launcher.listener.is_alive()
 
 
+@pytest.mark.slow
 @forked
 def test_a_launcher_that_dies_takes_its_workers_and_the_next_job_starts_another(tmp_path,
                                                                                monkeypatch):
