@@ -20,7 +20,7 @@ import sympy as sp
 
 import symvib
 from symvib import SDOF, CheckTimeout, IndeterminateCaseError, ParseError, SymvibError, check
-from symvib.checking import sandbox
+from symvib.checking import _launcher, sandbox
 from symvib.damping import _damping_case
 from symvib.errors import NonlinearModelError, SymvibTypeError
 
@@ -31,11 +31,19 @@ x = sp.Symbol("x", positive=True)
 HUGE = sp.Add(sp.Pow(sp.Integer(7), sp.Integer(10**9), evaluate=False), x, evaluate=False)
 
 
-@pytest.fixture
-def pool():
+@pytest.fixture(scope="module")
+def shared_pool():
     with sandbox.Pool(1) as one:
-        one.start()
         yield one
+
+
+@pytest.fixture
+def pool(shared_pool):
+    """A pool of one worker, running and idle: the tests of this file share it (and its
+    launcher, which imports SymPy once), each starting with a worker ready."""
+    shared_pool.start()
+    assert len(shared_pool._idle) == 1 and not shared_pool._busy
+    return shared_pool
 
 
 def _busy_worker(pool, wait=5.0):
@@ -180,18 +188,19 @@ def _timed(call):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("job", [
-    pytest.param(lambda: check(HUGE, x, timeout=1), id="C-code"),
-    pytest.param(lambda: sandbox.run(_spin, timeout=1), id="python-spin"),
-    pytest.param(lambda: sandbox.run(time.sleep, 60, timeout=1), id="sleep"),
+    pytest.param(lambda: check(HUGE, x, timeout=0.5), id="C-code"),
+    pytest.param(lambda: sandbox.run(_spin, timeout=0.5), id="python-spin"),
+    pytest.param(lambda: sandbox.run(time.sleep, 60, timeout=0.5), id="sleep"),
 ])
 def test_eight_concurrent_slow_checks_time_out_at_the_limit(job):
-    """8 threads, os.cpu_count() workers: each caller has its CheckTimeout within 1.5 s."""
+    """8 threads, os.cpu_count() workers: each caller has its CheckTimeout within 0.5 s of
+    the limit of 0.5 s (GRACE, 0.3 s, included)."""
     sandbox.start()                             # the start-up is not part of the limit
     with ThreadPoolExecutor(8) as threads:
         results = list(threads.map(lambda _: _timed(job), range(8)))
-    assert all(message is not None and "time limit of 1 s" in message
+    assert all(message is not None and "time limit of 0.5 s" in message
                for _, message in results), results
-    assert max(elapsed for elapsed, _ in results) < 1.5, results
+    assert max(elapsed for elapsed, _ in results) < 0.5 + 0.5, results
     assert check("x", "x").equivalent
 
 
@@ -268,17 +277,18 @@ def test_worker_that_cannot_start(monkeypatch):
         sandbox.Pool(2).start()
 
 
-@pytest.mark.parametrize("signum, message", [
-    (signal.SIGKILL, r"crashed the worker \(killed by SIGKILL\)"),
-    (signal.SIGTERM, r"crashed the worker \(killed by SIGTERM\)"),
-    (signal.SIGSEGV, r"crashed the worker \(killed by SIGSEGV\)"),
-    (signal.SIGSTOP, "took longer than the time limit of 2 s"),
+@pytest.mark.parametrize("signum, timeout, message", [
+    (signal.SIGKILL, 2, r"crashed the worker \(killed by SIGKILL\)"),
+    (signal.SIGTERM, 2, r"crashed the worker \(killed by SIGTERM\)"),
+    (signal.SIGSEGV, 2, r"crashed the worker \(killed by SIGSEGV\)"),
+    # a stopped worker is waited for until the limit: a short one (the others end at the kill)
+    (signal.SIGSTOP, 1, "took longer than the time limit of 1 s"),
 ])
-def test_worker_killed_mid_check(pool, signum, message):
+def test_worker_killed_mid_check(pool, signum, timeout, message):
     result = {}
     thread = threading.Thread(
         target=lambda: result.setdefault("timed", _timed(lambda: pool.run(time.sleep, 30,
-                                                                            timeout=2))))
+                                                                            timeout=timeout))))
     thread.start()
     worker = _busy_worker(pool)
     time.sleep(0.2)
@@ -286,8 +296,72 @@ def test_worker_killed_mid_check(pool, signum, message):
     thread.join()
     elapsed, text = result["timed"]
     assert text is not None and re.search(message, text), text
-    assert elapsed < 2 + sandbox.GRACE + 0.5
+    assert elapsed < timeout + sandbox.GRACE + 0.5
     assert pool.run(math.factorial, 5, timeout=5) == 120
+
+
+def _parent():
+    return os.getppid()
+
+
+def _spinning(pid, wait=30.0):
+    """Return once process ``pid`` has used 0.05 s of CPU time (an idle worker uses none)."""
+    ticks = os.sysconf("SC_CLK_TCK")
+    limit = time.monotonic() + wait
+    while time.monotonic() < limit:
+        fields = Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()
+        if int(fields[11]) + int(fields[12]) >= 0.05 * ticks:      # utime + stime
+            return
+        time.sleep(0.01)
+    raise AssertionError(f"process {pid} did not start its job")
+
+
+forked = pytest.mark.skipif(not _launcher.available(), reason="workers are forked on Linux only")
+
+
+@pytest.mark.slow
+@forked
+def test_the_pools_of_a_process_fork_their_workers_from_one_launcher(tmp_path, monkeypatch):
+    """Two pools, one launcher, the parent of every worker: it outlives the first pool's
+    shutdown and ends by itself (status 0, its workers reaped) at the last one's."""
+    monkeypatch.setenv("TMPDIR", str(tmp_path))      # a launcher of their own: no other pool's
+    first, second = sandbox.Pool(1), sandbox.Pool(1)
+    try:
+        parents = {first.run(_parent, timeout=30), second.run(_parent, timeout=30)}
+        (launcher,) = {*first._launchers.values(), *second._launchers.values()}
+        assert parents == {launcher.process.pid} != {os.getpid()}
+        first.shutdown()
+        assert launcher.running()
+        assert second.run(math.factorial, 4, timeout=30) == 24
+    finally:
+        second.shutdown()
+        first.shutdown()
+    assert launcher.process.returncode == 0
+    assert not launcher.listener.is_alive()
+
+
+@pytest.mark.slow
+@forked
+def test_a_launcher_that_dies_takes_its_workers_and_the_next_job_starts_another(tmp_path,
+                                                                               monkeypatch):
+    monkeypatch.setenv("TMPDIR", str(tmp_path))
+    with sandbox.Pool(1) as pool:
+        pool.start()
+        (launcher,) = pool._launchers.values()
+        result = {}
+        thread = threading.Thread(target=lambda: result.setdefault("timed", _timed(
+            lambda: pool.run(_spin, timeout=20))))
+        thread.start()
+        _spinning(_busy_worker(pool).process.pid)   # taken: a job not taken would be retried
+        os.kill(launcher.process.pid, signal.SIGKILL)
+        thread.join()
+        elapsed, text = result["timed"]
+        assert text is not None and re.search(r"crashed the worker \(killed by SIGKILL\)",
+                                              text), text
+        assert elapsed < 10                 # at once, not at the limit of 20 s
+        assert pool.run(math.factorial, 5, timeout=30) == 120
+        (fresh,) = pool._launchers.values()
+        assert fresh is not launcher and fresh.running() and not launcher.running()
 
 
 def test_shutdown_stops_running_jobs(pool):
