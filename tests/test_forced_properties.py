@@ -3,9 +3,11 @@
 Every damping case (ζ = 0, 0 < ζ < 1, ζ = 1, ζ > 1) and every regime (below,
 at and above resonance), with random exact masses, stiffnesses, force
 amplitudes (either sign) and force phases. The checks are independent of
-symvib's own verification: residuals evaluated to 40 digits at several times.
+symvib's own verification: residuals evaluated by mpmath with 60 digits at
+several times, and required below 1e-20.
 """
 
+import mpmath
 import pytest
 import sympy as sp
 from hypothesis import HealthCheck, example, given, settings
@@ -66,13 +68,47 @@ def build(m, k, case_zeta, ratio, F0, psi):
     return SDOF(m, c, k, F0 * sp.sin(w * t + psi)), case, z, w
 
 
-def small(value) -> bool:
-    return abs(complex(sp.N(value, DIGITS))) < 10 ** (-DIGITS // 2)
+def tiny(value) -> bool:
+    return abs(value) < 10 ** (-DIGITS // 2)
 
 
-def ode_residual(model, expr):
-    return (model.mass * sp.diff(expr, t, 2) + model.damping * sp.diff(expr, t)
-            + model.stiffness * expr - model.forcing)
+def mp(time):
+    """An exact rational time as an mpmath number at the working precision."""
+    time = sp.Rational(time)
+    return mpmath.mpf(time.p) / time.q
+
+
+@mpmath.workdps(DIGITS + 20)
+def small(value, times=(0,)) -> bool:
+    """Whether ``value`` is below 10^-(DIGITS/2) at each of ``times`` (of t, if it has t).
+
+    Evaluated by mpmath at a fixed DIGITS + 20 digits: SymPy's evalf of an
+    expression that is exactly zero raises its precision again and again
+    looking for a first correct digit, which is most of the cost of a check.
+    """
+    function = sp.lambdify(t, value, "mpmath")
+    return all(tiny(function(mp(time))) for time in times)
+
+
+@mpmath.workdps(DIGITS + 20)
+def residuals(model, expr, x0=None, v0=None) -> list:
+    """m x'' + c x' + k x - F at each of TIMES, then x(0) - x0 and x'(0) - v0 where given.
+
+    x, x' and x'' by :func:`mpmath.diffs` on ``expr`` lambdified for mpmath,
+    all at DIGITS + 20 digits (good to ~1e-60 here, against a bound of
+    1e-20); numeric derivatives, as SymPy's exact ones of a whole response
+    cost more than the rest of a check.
+    """
+    m, c, k = (sp.lambdify([], p, "mpmath")() for p in
+               (model.mass, model.damping, model.stiffness))
+    x, force = sp.lambdify(t, expr, "mpmath"), sp.lambdify(t, model.forcing, "mpmath")
+    result = []
+    for time in TIMES:
+        position, velocity, acceleration = mpmath.diffs(x, mp(time), 2)
+        result.append(m * acceleration + c * velocity + k * position - force(mp(time)))
+    position, velocity = mpmath.diffs(x, 0, 1)
+    return result + [position - x0 if x0 is not None else 0,
+                     velocity - v0 if v0 is not None else 0]
 
 
 def with_corners(*rest):
@@ -106,8 +142,7 @@ def test_steady_state_matches_eq35_eq36(m, k, case_zeta, ratio, F0, psi):
         assert phase > float(sp.pi / 2)
     else:
         assert ss.phase == sp.pi / 2
-    res = ode_residual(model, ss.expression)
-    assert all(small(res.subs(t, time)) for time in TIMES)
+    assert all(tiny(value) for value in residuals(model, ss.expression))
 
 
 @SETTINGS
@@ -120,15 +155,12 @@ def test_total_response_meets_ode_and_initial_conditions(m, k, case_zeta, ratio,
     assert model.damping_case() is case
     total = model.response(x0, v0).rhs
     assert not total.has(sp.nan, sp.zoo, sp.oo)
-    res = ode_residual(model, total)
-    assert all(small(res.subs(t, time)) for time in TIMES)
-    assert small(total.subs(t, 0) - x0)
-    assert small(sp.diff(total, t).subs(t, 0) - v0)
+    assert all(tiny(value) for value in residuals(model, total, x0, v0))
     if case is DampingCase.UNDAMPED and ratio == 1:                # secular (Eq. 29 at ω = ωn)
         wn = sp.sqrt(k / m)
         expected = (x0 * sp.cos(wn * t) + (v0 + F0 * sp.cos(psi) / (2 * m * wn)) / wn
                     * sp.sin(wn * t) - F0 * t * sp.cos(wn * t + psi) / (2 * m * wn))
-        assert all(small((total - expected).subs(t, time)) for time in TIMES)
+        assert small(total - expected, TIMES)
 
 
 @SETTINGS
