@@ -102,11 +102,17 @@ def evaluate(expr, times):
 
 
 def assert_exact_solution(model, expr, x0, v0):
-    """Eq. 16 and both initial conditions hold exactly."""
+    """Eq. 16 and both initial conditions hold exactly.
+
+    x'' is the derivative of x': ``diff(t, 2)`` would also run SymPy's
+    signsimp and factor_terms over it, several times the cost of the
+    derivative itself, before the expansion undoes them.
+    """
     m, c, k = model.mass, model.damping, model.stiffness
-    assert exactly_zero(m * expr.diff(t, 2) + c * expr.diff(t) + k * expr)
+    velocity = expr.diff(t)
+    assert exactly_zero(m * velocity.diff(t) + c * velocity + k * expr)
     assert exactly_zero(expr.subs(t, 0) - x0)
-    assert exactly_zero(expr.diff(t).subs(t, 0) - v0)
+    assert exactly_zero(velocity.subs(t, 0) - v0)
 
 
 def assert_matches_integration(model, expr, x0, v0):
