@@ -1,9 +1,9 @@
 """Tests of symvib.free: the free response in every damping case (Eqs. 9-10, 16-28).
 
 Each response is checked against the seed's own form (exactly where symvib
-builds it), in its equation of motion (Eq. 16) with ``checkodesol`` or by
-substitution, at t = 0 against x(0) = x0 and x'(0) = v0, and against the
-independent ``sympy.dsolve`` route.
+builds it), in its equation of motion (Eq. 16) by substitution (the residual
+expanded to zero, or else ``checkodesol`` or simplification), at t = 0 against
+x(0) = x0 and x'(0) = v0, and against the independent ``sympy.dsolve`` route.
 """
 
 import numpy as np
@@ -52,9 +52,18 @@ NUMERIC = [
 SYMBOLIC = [(0, U), (c, UD), (cc, CD), (c, OD)]
 
 
+def cheaply_zero(expr) -> bool:
+    """Whether ``expr`` expands to zero, or that over one denominator does: exact, cheap."""
+    expanded = sp.expand(expr)
+    return expanded == 0 or sp.cancel(expanded) == 0
+
+
 def same(a, b) -> bool:
-    """Whether two derived expressions are equal (differing only in arrangement)."""
-    return sp.simplify(a - b) == 0
+    """Whether two derived expressions are equal (differing only in arrangement).
+
+    Their difference is :func:`cheaply_zero`, or else simplifies to zero.
+    """
+    return cheaply_zero(a - b) or sp.simplify(a - b) == 0
 
 
 def ode(mass, damping, stiffness) -> sp.Equality:
@@ -65,17 +74,21 @@ def ode(mass, damping, stiffness) -> sp.Equality:
 def assert_solves(mass, damping, stiffness, response, ic=(x0, v0), *, by="checkodesol"):
     """The response satisfies Eq. 16 and x(0) = x0, x'(0) = v0.
 
-    Eq. 16 is checked by ``checkodesol``, or (``by="substitution"``, where
-    checkodesol itself fails inside SymPy) by substituting and simplifying.
+    Eq. 16 holds where m x'' + c x' + kx, differentiated here, is
+    :func:`cheaply_zero` (a proof); where it is not, ``checkodesol`` must show
+    it, or (``by="substitution"``, where checkodesol itself fails inside SymPy)
+    simplification.
     """
-    equation = ode(mass, damping, stiffness)
     expr = response.rhs
-    if by == "checkodesol":
-        assert checkodesol(equation, response, x) == (True, 0)
-    else:
-        assert same(equation.lhs.subs(x, expr).doit(), 0)
+    velocity = expr.diff(t)
+    residual = mass * velocity.diff(t) + damping * velocity + stiffness * expr
+    if not cheaply_zero(residual):
+        if by == "checkodesol":
+            assert checkodesol(ode(mass, damping, stiffness), response, x) == (True, 0)
+        else:
+            assert same(residual, 0)
     assert same(expr.subs(t, 0), ic[0])
-    assert same(expr.diff(t).subs(t, 0), ic[1])
+    assert same(velocity.subs(t, 0), ic[1])
 
 
 def exponents(expr) -> set:
