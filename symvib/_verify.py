@@ -252,6 +252,28 @@ def _at_zero(structure: dict, zero):
     return total
 
 
+def _canonical(expr: sp.Expr) -> sp.Expr:
+    """``expr`` with the cosines and sines of sums apart and its radicals of fractions split.
+
+    A phase ψ - φ, φ = atan(a/b) or atan2(y, x): cos(ψ - φ) = cos ψ cos φ + sin ψ sin φ,
+    where SymPy writes cos(atan(a/b)) = 1/√(a²/b² + 1) and cos(atan2(y, x)) = x/√(x² + y²),
+    the radicals of the amplitude beside it. A radical of a fraction, B^(p/2) for
+    B = N/D with D > 0, becomes N^(p/2)/√D^p with N expanded: √(a²/b² + 1) is
+    √(a² + b²)/|b| (SymPy knows |b| for numbers). Each rewrite is an identity
+    (√(N/D) = √N/√D for any N when D > 0); a D of unknown sign is left alone.
+    """
+    def split(power):
+        numerator, denominator = power.base.as_numer_denom()
+        if denominator == 1 or not denominator.is_positive:
+            return power
+        return sp.Pow(sp.expand(numerator), power.exp) * sp.sqrt(denominator) ** -power.exp.p
+
+    expr = expr.replace(lambda e: isinstance(e, (sp.cos, sp.sin)) and e.args[0].is_Add,
+                        sp.expand_trig)
+    return expr.replace(
+        lambda e: e.is_Pow and e.exp.is_Rational and e.exp.q == 2 and e.base.is_Add, split)
+
+
 class _NotRational(Exception):
     """An expression that is not rational in the variables of an :class:`_Algebra`."""
 
@@ -278,18 +300,25 @@ class _Fraction:
         return self + other * -1
 
 
+#: trial division of an integer under a square root up to this (the rest is one factor)
+_TRIAL = 10**5
+
+
 class _Algebra:
     """The t-free expressions given as fractions over the rationals, with square roots.
 
-    Every square root √D becomes a variable r with r² = D, every other
-    function value (e^{…}, cos φ, π, …) a variable of its own; a fraction is
-    zero when its numerator, each r² replaced by D, is the zero polynomial (a
-    proof; the converse need not hold). Raises :class:`_NotRational` for a
-    float, a root other than a square root, or a root inside a root.
+    Every square root √D becomes a variable r with r² = D (of an integer D > 1,
+    the product of those of its factors, as SymPy writes √3 √19289 as √57867),
+    every other function value (e^{…}, cos φ, π, …) a variable of its own; a
+    fraction is zero when its numerator, each r² replaced by D, is the zero
+    polynomial (a proof; the converse need not hold). The expressions are first
+    written :func:`_canonical`. Raises :class:`_NotRational` for a float, a root
+    other than a square root, or a root inside a root.
     """
 
     def __init__(self, exprs):
-        exprs = [sp.sympify(e) for e in exprs]
+        self._written = {}
+        exprs = [self._canonical(e) for e in exprs]
         if any(e.has(sp.Float) for e in exprs):
             raise _NotRational("a float")
         atoms = set().union(*(e.atoms(sp.Function, sp.NumberSymbol) for e in exprs))
@@ -302,8 +331,13 @@ class _Algebra:
                 if not (power.exp.is_Rational and power.exp.q == 2) or any(
                         not b.exp.is_Integer for b in power.base.atoms(sp.Pow)):
                     raise _NotRational(power)
-                root = roots.setdefault(power.base, sp.Dummy())
-                self.radicals[power] = root**power.exp.p
+                if power.base.is_Integer and power.base > 1:    # √(3·19289) = √3 √19289
+                    self.radicals[power] = sp.Mul(*(
+                        roots.setdefault(sp.Integer(prime), sp.Dummy()) ** (times * power.exp.p)
+                        for prime, times in sp.factorint(power.base, limit=_TRIAL).items()))
+                else:
+                    root = roots.setdefault(power.base, sp.Dummy())
+                    self.radicals[power] = root**power.exp.p
             if e.has(sp.I):
                 self.radicals[sp.I] = roots.setdefault(sp.Integer(-1), sp.Dummy())
         symbols = set().union(*(self._plain(e).free_symbols for e in exprs), roots.values(),
@@ -315,6 +349,12 @@ class _Algebra:
         self._lifted = {}
         self.squares = [(self.index[r], self.lift(base)) for base, r in roots.items()]
 
+    def _canonical(self, expr):
+        """``expr`` written :func:`_canonical`, once per expression."""
+        if expr not in self._written:
+            self._written[expr] = _canonical(sp.sympify(expr))
+        return self._written[expr]
+
     def _opaque_free(self, expr):
         return expr.xreplace(self.opaque) if self.opaque else expr
 
@@ -324,7 +364,7 @@ class _Algebra:
 
     def lift(self, expr) -> _Fraction:
         if expr not in self._lifted:
-            self._lifted[expr] = self._fraction(self._plain(sp.sympify(expr)))
+            self._lifted[expr] = self._fraction(self._plain(self._canonical(expr)))
         return self._lifted[expr]
 
     def _fraction(self, expr) -> _Fraction:

@@ -346,10 +346,11 @@ def _static(load: sp.Expr, model) -> sp.Expr:
     return load / model.stiffness
 
 
-#: The residuals proved zero in this process: a steady state is verified harmonic by
-#: harmonic, and the same harmonic's residual comes again when its steady state is asked
-#: for alone (the general check takes a second for a phase atan(c ω/(k − m ω²)) with
-#: k < m ω²). Only proofs are kept; a residual that is not zero is checked each time.
+#: The residuals proved zero in this process by the general check, what the cheap proof
+#: on the coefficients (symvib._verify.solves) leaves to it: a steady state is verified
+#: harmonic by harmonic, and the same harmonic's residual comes again when its steady
+#: state is asked for alone. Only proofs are kept; a residual that is not zero is checked
+#: each time.
 _PROVED = Memo(256)
 
 

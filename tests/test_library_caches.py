@@ -4,7 +4,7 @@
 (reading a model file with ``linearize_about`` linearizes it, and deriving it does again);
 ``symvib.laplace._SOLVED`` keeps the verified Laplace solutions (a support's absolute
 acceleration is built on the response just solved); ``symvib.forced._PROVED`` keeps the
-residuals of the steady states proved zero (a periodic steady state's harmonics, alone).
+residuals of the steady states proved zero by the general check.
 """
 
 import pytest
@@ -76,17 +76,21 @@ def test_the_absolute_acceleration_is_built_on_the_remembered_response():
     assert len(laplace._SOLVED) == 1
 
 
-def test_a_steady_state_is_proved_once_and_a_wrong_residual_never_kept():
-    """``symvib.forced._PROVED`` keeps proofs only: the same steady state again is equal,
-    and a residual that is not zero raises every time."""
+def test_a_residual_is_proved_once_and_a_wrong_residual_never_kept(monkeypatch):
+    """``symvib.forced._PROVED`` keeps proofs only: a steady state's residual proved by the
+    general check is kept, and a residual that is not zero raises every time."""
     forced._PROVED.clear()
-    model = SDOF(1, sp.Rational(1, 10), 4, 4 * sp.sin(sp.pi * t) / sp.pi)
+    model = SDOF(2, sp.Rational(1, 3), 5, 3 * sp.sin(2 * t))
     first = model.steady_state()
-    assert forced._PROVED
     assert model.steady_state() == first
     x = first.expression
-    residual = x.diff(t, 2) + x.diff(t) / 10 + 4 * x - 4 * sp.sin(sp.pi * t) / sp.pi
+    residual = 2 * x.diff(t, 2) + x.diff(t) / 3 + 5 * x - 3 * sp.sin(2 * t)
+    assert residual != 0                                          # not zero as written
+    forced._require_zero(residual, what="the steady state")
     assert residual in forced._PROVED
+    with monkeypatch.context() as patch:                         # remembered: not proved again
+        patch.setattr(forced, "_require_zero_computed", lambda *_, **__: pytest.fail("again"))
+        forced._require_zero(residual, what="the steady state")
     for _ in range(2):
         with pytest.raises(VerificationError, match=r"^wrong: the residual .* is not zero$"):
             forced._require_zero(residual + sp.sin(t), what="wrong")
