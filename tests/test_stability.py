@@ -13,7 +13,6 @@ from symvib import (
 from symvib.damping import cases_to_build, root_case
 
 m, c, k, g, l = sp.symbols("m c k g l", positive=True)
-x = SDOF(1, 1, 1).coordinate
 
 
 @pytest.mark.parametrize("model, expected", [
@@ -56,6 +55,11 @@ def test_a_known_non_positive_mass_stays_an_error():
         SDOF(-1, 1, 1)
 
 
+def vanishes(expr) -> bool:
+    """Whether ``expr`` is exactly zero: its expansion is (cheap), or it simplifies to zero."""
+    return sp.expand(expr) == 0 or sp.simplify(expr) == 0
+
+
 @pytest.mark.parametrize("damping, stiffness, form", [
     (0, -4, DampingCase.OVERDAMPED),              # e^{±2t}
     (-1, 4, DampingCase.UNDERDAMPED),             # a growing oscillation
@@ -70,12 +74,11 @@ def test_unstable_free_responses_are_verified_and_grow(damping, stiffness, form)
     assert root_case(model) is form and cases_to_build(model) == [(form, sp.true)]
     x0, v0 = sp.Rational(1, 10), sp.Rational(1, 5)
     response = model.free_response(x0, v0).rhs
-    residual = (x.diff(t, 2) + damping * x.diff(t) + stiffness * x).subs(x, response).doit()
-    assert sp.simplify(residual) == 0
-    assert sp.simplify(response.subs(t, 0) - x0) == 0
-    assert sp.simplify(sp.diff(response, t).subs(t, 0) - v0) == 0
-    assert response == model.free_response(x0, v0, method="dsolve").rhs or sp.simplify(
-        response - model.free_response(x0, v0, method="dsolve").rhs) == 0
+    velocity = sp.diff(response, t)
+    assert vanishes(velocity.diff(t) + damping * velocity + stiffness * response)
+    assert vanishes(response.subs(t, 0) - x0)
+    assert vanishes(velocity.subs(t, 0) - v0)
+    assert vanishes(response - model.free_response(x0, v0, method="dsolve").rhs)
     times = np.linspace(0, 8, 81)
     solution = solve_ivp(lambda _, y: [y[1], -damping * y[1] - stiffness * y[0]], (0, 8),
                          [float(x0), float(v0)], t_eval=times, rtol=1e-12, atol=1e-14,
@@ -90,7 +93,7 @@ def test_unstable_free_responses_are_verified_and_grow(damping, stiffness, form)
 def test_the_inverted_pendulum_grows_as_cosh():
     model = SDOF(m * l**2, 0, -m * g * l)
     response = model.free_response(sp.Rational(1, 100), 0).rhs
-    assert sp.simplify(response - sp.cosh(sp.sqrt(g / l) * t) / 100) == 0
+    assert vanishes((response - sp.cosh(sp.sqrt(g / l) * t) / 100).rewrite(sp.exp))
 
 
 def test_the_derivation_of_an_unstable_model_says_so():
