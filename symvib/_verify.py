@@ -62,6 +62,27 @@ def _numeric_zero(expr: sp.Expr, *, points: int = 6, digits: int = 40) -> bool:
     return False
 
 
+def _clearly_nonzero(expr: sp.Expr, *, digits: int = 40) -> bool:
+    """Whether ``expr`` is far from zero at the first of the points of
+    :func:`_numeric_zero` where it is a number: a witness that it is not zero.
+
+    Only where every symbol may take that positive rational value (none known
+    to be an integer, irrational or not positive); False is inconclusive.
+    """
+    symbols = sorted(expr.free_symbols, key=str)
+    if any(s.is_positive is False or s.is_integer or s.is_rational is False for s in symbols):
+        return False
+    rng = random.Random(20261213)
+    with mpmath.workdps(digits + 10):
+        for _ in range(4):
+            point = {s_: sp.Rational(rng.randint(1, 400), rng.randint(1, 100)) for s_ in symbols}
+            value = sp.N(expr.xreplace(point), digits)
+            if value.has(*_UNDEFINED):
+                continue
+            return value.is_number and abs(complex(value)) > 10 ** (-digits // 2)
+    return False
+
+
 def _factored_radicals(expr: sp.Expr) -> sp.Expr:
     """``expr`` with the base of every radical of a sum factored.
 
@@ -548,6 +569,8 @@ def is_identically_zero(expr: sp.Expr, *, numeric: bool = True) -> bool:
     expanded = sp.expand(expr)
     if expanded == 0 or _vanishes_termwise(expanded):
         return True
+    if _clearly_nonzero(expanded):                  # no simplify can make it zero
+        return False
     if sp.simplify(expanded) == 0:
         return True
     return numeric and _numeric_zero(expanded)
