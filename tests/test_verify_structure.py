@@ -44,7 +44,12 @@ class _NoSimplify:
 
 
 def _checkodesol(expr, damping=c):
-    """The full substitution by SymPy: m x'' + c x' + k x = 0."""
+    """The full substitution: m x'' + c x' + k x = 0, the residual expanded (or over one
+    denominator) to zero, else by SymPy's checkodesol."""
+    velocity = expr.diff(t)
+    residual = sp.expand(m * velocity.diff(t) + damping * velocity + k * expr)
+    if residual == 0 or sp.cancel(residual) == 0:
+        return True
     ode = sp.Eq(m * x(t).diff(t, 2) + damping * x(t).diff(t) + k * x(t), 0)
     return sp.checkodesol(ode, sp.Eq(x(t), expr), solve_for_func=False)[0]
 
