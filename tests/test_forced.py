@@ -6,6 +6,7 @@ agreement with ``scipy.integrate.solve_ivp`` (amplitude and phase read off the
 numeric solution), and the errors on bad input.
 """
 
+import mpmath
 import numpy as np
 import pytest
 import sympy as sp
@@ -60,20 +61,38 @@ def vanishes(expr) -> bool:
 
 
 def residual(model, expr, force=None):
-    """m x'' + c x' + k x - F for the candidate ``expr`` (direct substitution)."""
-    lhs = model.homogeneous_lhs().subs(model.coordinate, expr).doit()
+    """m x'' + c x' + k x - F for the candidate ``expr`` (direct substitution).
+
+    x'' is the derivative of x': SymPy's ``diff(t, 2)`` (which ``doit`` of the
+    substituted Derivative would call) also runs signsimp and factor_terms on it.
+    """
+    x, velocity = model.coordinate, sp.diff(expr, t)
+    lhs = model.homogeneous_lhs().xreplace({x.diff(t, 2): velocity.diff(t), x.diff(t): velocity,
+                                            x: expr})
     return lhs - (model.forcing if force is None else force)
 
 
 def numerically_zero(expr, digits=40) -> bool:
-    """``expr`` vanishes at several rational points (all symbols positive), to ``digits``."""
+    """``expr`` vanishes at several rational points (all symbols positive), to ``digits``.
+
+    Evaluated by mpmath at a fixed ``digits`` + 20 digits (SymPy's evalf of an
+    expression that is zero raises its precision again and again instead).
+    """
     symbols = sorted(expr.free_symbols, key=str)
     points = [[Rat(3 + 7 * i + j, 5 + i * j) for j in range(len(symbols))] for i in range(4)]
-    for point in points:
-        value = sp.N(expr.xreplace(dict(zip(symbols, point))), digits)
-        if abs(complex(value)) > 10 ** (-digits // 2):
-            return False
+    function = sp.lambdify(symbols, expr, "mpmath")
+    with mpmath.workdps(digits + 20):
+        for point in points:
+            if abs(function(*(mpmath.mpf(p.p) / p.q for p in point))) > 10 ** (-digits // 2):
+                return False
     return True
+
+
+def at_times(expr, times, digits=60) -> list:
+    """``expr`` at each of the rational ``times``, by mpmath at ``digits`` digits."""
+    function = sp.lambdify(t, expr, "mpmath")
+    with mpmath.workdps(digits):
+        return [function(mpmath.mpf(time.p) / time.q) for time in times]
 
 
 def same_angle(a, b) -> bool:
@@ -532,7 +551,7 @@ def test_response_of_an_unforced_model_is_the_free_response():
 
 def _integrate(model, x0, v0, t_end, t_eval):
     m_, c_, k_ = (float(v) for v in (model.mass, model.damping, model.stiffness))
-    force = sp.lambdify(t, model.forcing, "numpy")
+    force = sp.lambdify(t, model.forcing, "math")          # scalar times: math, not numpy
 
     def rhs(time, y):
         return [y[1], (force(time) - c_ * y[1] - k_ * y[0]) / m_]
@@ -792,12 +811,11 @@ def test_periodic_steady_state_is_the_sum_of_the_harmonics_steady_states():
     b = [4 / (n * sp.pi) if n % 2 else 0 for n in range(1, 6)]
     assert [sp.simplify(got - want) for got, want in zip(periodic.series.b, b)] == [0] * 5
     force = sum(bn * sp.sin(n * sp.pi * t) for n, bn in enumerate(b, 1))
-    x = model.coordinate
-    residual = (x.diff(t, 2) + x.diff(t) / 10 + 4 * x - force).subs(x, periodic.expression)
     one_by_one = sum(SDOF(1, Rat(1, 10), 4, bn * sp.sin(n * sp.pi * t)).steady_state().expression
                      for n, bn in enumerate(b, 1) if bn)
-    for at in (Rat(1, 10), Rat(7, 10), Rat(13, 10), Rat(19, 10)):     # at 40 digits
-        assert abs(residual.doit().subs(t, at).evalf(40)) < 1e-35
-        assert abs((periodic.expression - one_by_one).subs(t, at).evalf(40)) < 1e-35
+    at = [Rat(1, 10), Rat(7, 10), Rat(13, 10), Rat(19, 10)]
+    assert all(abs(value) < 1e-35 for value in                       # mpmath at 60 digits
+               at_times(residual(model, periodic.expression, force), at))
+    assert all(abs(value) < 1e-35 for value in at_times(periodic.expression - one_by_one, at))
     assert sp.simplify(periodic.series.mean_square_error
                        - (1 - sum(bn**2 for bn in b) / 2)) == 0
