@@ -9,6 +9,8 @@ m ẍ + c ẋ + kx = 0 (Eq. 16) and x(0) = x0, ẋ(0) = v0 exactly, and agree wi
 response scale |x0| + |v0|/ωn on a grid over two natural periods.
 """
 
+import functools
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -170,8 +172,11 @@ def test_dsolve_route_equals_characteristic_route(case, data, x0, v0):
 
 m_, k_ = sp.symbols("m k", positive=True)
 c_ = sp.Symbol("c", nonnegative=True)
-#: the all-case response of the symbolic model, built once
-PIECEWISE = SDOF(m_, c_, k_).free_response(sp.Symbol("x_0", real=True), sp.Symbol("v_0", real=True))
+@functools.cache
+def piecewise():
+    """The all-case response of the symbolic model, built once (when first asked for, not
+    while the tests are collected)."""
+    return SDOF(m_, c_, k_).free_response(sp.Symbol("x_0", real=True), sp.Symbol("v_0", real=True))
 
 
 @pytest.mark.parametrize("case", [U, UD, CD, OD])
@@ -182,7 +187,7 @@ def test_piecewise_at_the_numbers_matches_integration(case, data, x0, v0):
     model = data.draw(models(case))
     values = {m_: model.mass, c_: model.damping, k_: model.stiffness,
               sp.Symbol("x_0", real=True): x0, sp.Symbol("v_0", real=True): v0}
-    expr = PIECEWISE.rhs.subs(values)
+    expr = piecewise().rhs.subs(values)
     assert not isinstance(expr, sp.Piecewise)
     assert exactly_zero(expr - model.free_response(x0, v0).rhs)
     assert_matches_integration(model, expr, x0, v0)
