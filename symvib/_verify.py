@@ -273,6 +273,16 @@ def _at_zero(structure: dict, zero):
     return total
 
 
+def _cos_sin(angle: sp.Expr) -> tuple:
+    """cos and sin of ``angle``, a sum taken apart by the addition formulas term by term
+    (no multiple angles: cos 40ψ stays as it is)."""
+    if not angle.is_Add:
+        return sp.cos(angle), sp.sin(angle)
+    head, tail = angle.as_two_terms()
+    (c1, s1), (c2, s2) = (sp.cos(head), sp.sin(head)), _cos_sin(tail)
+    return c1 * c2 - s1 * s2, s1 * c2 + c1 * s2
+
+
 def _canonical(expr: sp.Expr) -> sp.Expr:
     """``expr`` with the cosines and sines of sums apart and its radicals of fractions split.
 
@@ -290,7 +300,7 @@ def _canonical(expr: sp.Expr) -> sp.Expr:
         return sp.Pow(sp.expand(numerator), power.exp) * sp.sqrt(denominator) ** -power.exp.p
 
     expr = expr.replace(lambda e: isinstance(e, (sp.cos, sp.sin)) and e.args[0].is_Add,
-                        sp.expand_trig)
+                        lambda e: _cos_sin(e.args[0])[isinstance(e, sp.sin)])
     return expr.replace(
         lambda e: e.is_Pow and e.exp.is_Rational and e.exp.q == 2 and e.base.is_Add, split)
 
