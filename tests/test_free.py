@@ -53,9 +53,15 @@ SYMBOLIC = [(0, U), (c, UD), (cc, CD), (c, OD)]
 
 
 def cheaply_zero(expr) -> bool:
-    """Whether ``expr`` expands to zero, or that over one denominator does: exact, cheap."""
+    """Whether ``expr`` expands to zero, or that over one denominator does, or does with the
+    radicands factored (√((c/2m)² - k/m) = √(c² - 4km)/(2m)): exact, cheap."""
     expanded = sp.expand(expr)
-    return expanded == 0 or sp.cancel(expanded) == 0
+    if expanded == 0 or sp.cancel(expanded) == 0:
+        return True
+    factored = expanded.replace(
+        lambda e: e.is_Pow and e.exp.is_Rational and e.exp.q == 2 and e.base.is_Add,
+        lambda e: sp.Pow(sp.factor(e.base), e.exp))
+    return factored != expanded and sp.cancel(sp.expand(factored)) == 0
 
 
 def same(a, b) -> bool:
