@@ -62,6 +62,27 @@ def _numeric_zero(expr: sp.Expr, *, points: int = 6, digits: int = 40) -> bool:
     return False
 
 
+def _clearly_nonzero(expr: sp.Expr, *, digits: int = 40) -> bool:
+    """Whether ``expr`` is far from zero at the first of the points of
+    :func:`_numeric_zero` where it is a number: a witness that it is not zero.
+
+    Only where every symbol may take that positive rational value (none known
+    to be an integer, irrational or not positive); False is inconclusive.
+    """
+    symbols = sorted(expr.free_symbols, key=str)
+    if any(s.is_positive is False or s.is_integer or s.is_rational is False for s in symbols):
+        return False
+    rng = random.Random(20261213)
+    with mpmath.workdps(digits + 10):
+        for _ in range(4):
+            point = {s_: sp.Rational(rng.randint(1, 400), rng.randint(1, 100)) for s_ in symbols}
+            value = sp.N(expr.xreplace(point), digits)
+            if value.has(*_UNDEFINED):
+                continue
+            return value.is_number and abs(complex(value)) > 10 ** (-digits // 2)
+    return False
+
+
 def _factored_radicals(expr: sp.Expr) -> sp.Expr:
     """``expr`` with the base of every radical of a sum factored.
 
@@ -252,6 +273,38 @@ def _at_zero(structure: dict, zero):
     return total
 
 
+def _cos_sin(angle: sp.Expr) -> tuple:
+    """cos and sin of ``angle``, a sum taken apart by the addition formulas term by term
+    (no multiple angles: cos 40ψ stays as it is)."""
+    if not angle.is_Add:
+        return sp.cos(angle), sp.sin(angle)
+    head, tail = angle.as_two_terms()
+    (c1, s1), (c2, s2) = (sp.cos(head), sp.sin(head)), _cos_sin(tail)
+    return c1 * c2 - s1 * s2, s1 * c2 + c1 * s2
+
+
+def _canonical(expr: sp.Expr) -> sp.Expr:
+    """``expr`` with the cosines and sines of sums apart and its radicals of fractions split.
+
+    A phase ψ - φ, φ = atan(a/b) or atan2(y, x): cos(ψ - φ) = cos ψ cos φ + sin ψ sin φ,
+    where SymPy writes cos(atan(a/b)) = 1/√(a²/b² + 1) and cos(atan2(y, x)) = x/√(x² + y²),
+    the radicals of the amplitude beside it. A radical of a fraction, B^(p/2) for
+    B = N/D with D > 0, becomes N^(p/2)/√D^p with N expanded: √(a²/b² + 1) is
+    √(a² + b²)/|b| (SymPy knows |b| for numbers). Each rewrite is an identity
+    (√(N/D) = √N/√D for any N when D > 0); a D of unknown sign is left alone.
+    """
+    def split(power):
+        numerator, denominator = power.base.as_numer_denom()
+        if denominator == 1 or not denominator.is_positive:
+            return power
+        return sp.Pow(sp.expand(numerator), power.exp) * sp.sqrt(denominator) ** -power.exp.p
+
+    expr = expr.replace(lambda e: isinstance(e, (sp.cos, sp.sin)) and e.args[0].is_Add,
+                        lambda e: _cos_sin(e.args[0])[isinstance(e, sp.sin)])
+    return expr.replace(
+        lambda e: e.is_Pow and e.exp.is_Rational and e.exp.q == 2 and e.base.is_Add, split)
+
+
 class _NotRational(Exception):
     """An expression that is not rational in the variables of an :class:`_Algebra`."""
 
@@ -278,18 +331,25 @@ class _Fraction:
         return self + other * -1
 
 
+#: trial division of an integer under a square root up to this (the rest is one factor)
+_TRIAL = 10**5
+
+
 class _Algebra:
     """The t-free expressions given as fractions over the rationals, with square roots.
 
-    Every square root √D becomes a variable r with r² = D, every other
-    function value (e^{…}, cos φ, π, …) a variable of its own; a fraction is
-    zero when its numerator, each r² replaced by D, is the zero polynomial (a
-    proof; the converse need not hold). Raises :class:`_NotRational` for a
-    float, a root other than a square root, or a root inside a root.
+    Every square root √D becomes a variable r with r² = D (of an integer D > 1,
+    the product of those of its factors, as SymPy writes √3 √19289 as √57867),
+    every other function value (e^{…}, cos φ, π, …) a variable of its own; a
+    fraction is zero when its numerator, each r² replaced by D, is the zero
+    polynomial (a proof; the converse need not hold). The expressions are first
+    written :func:`_canonical`. Raises :class:`_NotRational` for a float, a root
+    other than a square root, or a root inside a root.
     """
 
     def __init__(self, exprs):
-        exprs = [sp.sympify(e) for e in exprs]
+        self._written = {}
+        exprs = [self._canonical(e) for e in exprs]
         if any(e.has(sp.Float) for e in exprs):
             raise _NotRational("a float")
         atoms = set().union(*(e.atoms(sp.Function, sp.NumberSymbol) for e in exprs))
@@ -302,8 +362,13 @@ class _Algebra:
                 if not (power.exp.is_Rational and power.exp.q == 2) or any(
                         not b.exp.is_Integer for b in power.base.atoms(sp.Pow)):
                     raise _NotRational(power)
-                root = roots.setdefault(power.base, sp.Dummy())
-                self.radicals[power] = root**power.exp.p
+                if power.base.is_Integer and power.base > 1:    # √(3·19289) = √3 √19289
+                    self.radicals[power] = sp.Mul(*(
+                        roots.setdefault(sp.Integer(prime), sp.Dummy()) ** (times * power.exp.p)
+                        for prime, times in sp.factorint(power.base, limit=_TRIAL).items()))
+                else:
+                    root = roots.setdefault(power.base, sp.Dummy())
+                    self.radicals[power] = root**power.exp.p
             if e.has(sp.I):
                 self.radicals[sp.I] = roots.setdefault(sp.Integer(-1), sp.Dummy())
         symbols = set().union(*(self._plain(e).free_symbols for e in exprs), roots.values(),
@@ -315,6 +380,12 @@ class _Algebra:
         self._lifted = {}
         self.squares = [(self.index[r], self.lift(base)) for base, r in roots.items()]
 
+    def _canonical(self, expr):
+        """``expr`` written :func:`_canonical`, once per expression."""
+        if expr not in self._written:
+            self._written[expr] = _canonical(sp.sympify(expr))
+        return self._written[expr]
+
     def _opaque_free(self, expr):
         return expr.xreplace(self.opaque) if self.opaque else expr
 
@@ -324,7 +395,7 @@ class _Algebra:
 
     def lift(self, expr) -> _Fraction:
         if expr not in self._lifted:
-            self._lifted[expr] = self._fraction(self._plain(sp.sympify(expr)))
+            self._lifted[expr] = self._fraction(self._plain(self._canonical(expr)))
         return self._lifted[expr]
 
     def _fraction(self, expr) -> _Fraction:
@@ -508,6 +579,8 @@ def is_identically_zero(expr: sp.Expr, *, numeric: bool = True) -> bool:
     expanded = sp.expand(expr)
     if expanded == 0 or _vanishes_termwise(expanded):
         return True
+    if _clearly_nonzero(expanded):                  # no simplify can make it zero
+        return False
     if sp.simplify(expanded) == 0:
         return True
     return numeric and _numeric_zero(expanded)
