@@ -16,7 +16,7 @@ import sympy as sp
 from ._memo import Memo
 from ._sympify import sympify_strict
 from ._validate import initial_conditions
-from ._verify import require_zero
+from ._verify import require_zero, solves, starts_at
 from .damping import DampingCase, cases_to_build
 from .errors import ModelError, UnsupportedForcingError
 from .loads import Decomposition, decompose, known_sign
@@ -330,27 +330,29 @@ def _exp_zero(expr: sp.Expr, what: str) -> None:
 
 def _verify(system: _System, d: Decomposition, raw: dict, loads: dict, impulses: dict,
             x0, v0) -> None:
-    """The ODE on each interval, continuity of x, the jump of x' by I/m, the initial state."""
+    """Each piece solves the equation of motion from its start; then so does their sum.
+
+    The piece y_a(τ) switched on at a solves m y'' + c y' + k y = g_a(τ) (its load
+    piece) from y_a(0) = 0, y_a'(0) = I_a/m (the piece at 0 from x0 and v0 + I_0/m).
+    That is the same as the ODE on each interval, continuity of x and the jump of x'
+    by I/m at each break: the response on an interval less the response on the one
+    before is the piece switched on between them. Each piece is proved on its
+    coefficients (:func:`symvib._verify.solves`, written with exponentials as its load
+    is); what that does not prove, :func:`_exp_zero` checks on the substituted residual.
+    """
     m, c, k = system.mass, system.damping, system.stiffness
-    tau = d.tau
-    breaks = d.breaks
-    previous = None
-    for index, start in enumerate(breaks):
-        active = [a for a in raw if (start - a).is_nonnegative or sp.simplify(start - a).is_nonnegative]
-        x = sp.Add(*(raw[a].xreplace({tau: t - a}) for a in active))
-        load = sp.Add(*(loads[a].xreplace({tau: t - a}) for a in active if a in loads))
-        residual = m * x.diff(t, 2) + c * x.diff(t) + k * x - load
-        where = f"the response between t = {start} and the next break"
-        _exp_zero(residual, f"{where}: in the equation of motion")
-        jump = impulses.get(start, 0) / m
-        if previous is None:
-            _exp_zero(x.subs(t, 0) - x0, "the response at x(0)")
-            _exp_zero(x.diff(t).subs(t, 0) - v0 - jump, "the response at x'(0+)")
-        else:
-            _exp_zero((x - previous).subs(t, start), f"continuity of x at t = {start}")
-            _exp_zero((x - previous).diff(t).subs(t, start) - jump,
-                      f"the jump of x' at t = {start}")
-        previous = x
+    for a, piece in raw.items():
+        y = _to_exp(piece.xreplace({d.tau: t}))
+        load = sp.sympify(loads.get(a, 0)).xreplace({d.tau: t})
+        jump = impulses.get(a, 0) / m
+        y0, y1 = (x0, v0 + jump) if a == 0 else (sp.Integer(0), jump)
+        where = f"the piece switched on at t = {a}"
+        if not solves(y, (k, c, m), load):
+            _exp_zero(m * y.diff(t, 2) + c * y.diff(t) + k * y - load,
+                      f"{where}: in the equation of motion")
+        if not starts_at(y, y0, y1):
+            _exp_zero(y.subs(t, 0) - y0, f"{where}: its value at the start")
+            _exp_zero(y.diff(t).subs(t, 0) - y1, f"{where}: its slope at the start")
 
 
 def response(model, x0=None, v0=None, *, case=None) -> sp.Equality:

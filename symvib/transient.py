@@ -20,9 +20,13 @@ SymPy's own ``inverse_laplace_transform`` is not used: on the half-sine pulse
 with a damped system it takes seconds and returns unevaluated transforms.
 
 The result is verified before it is returned: on each interval between the
-load's break points it is substituted into m x'' + c x' + k x = F(t); x is
-continuous at each break and x' jumps there by I/m at an impulse I; and it
-meets x(0) = x0, x'(0+) = v0 + I₀/m (an impulse at t = 0 counts whole).
+load's break points it solves m x'' + c x' + k x = F(t); x is continuous at
+each break and x' jumps there by I/m at an impulse I; and it meets x(0) = x0,
+x'(0+) = v0 + I₀/m (an impulse at t = 0 counts whole). All of it is proved
+piece by piece: each r(t − a) switched on at a break solves the equation with
+the load piece switched on there, from r(0) = 0, r'(0) = I/m (the response
+on an interval less that on the one before is the piece switched on between
+them), on the coefficients of r (:func:`symvib._verify.solves`).
 
 Also: the first peak, overshoot and settling time of a response (exact where
 the response allows, else refined with mpmath), and the shock spectrum of a

@@ -14,8 +14,9 @@ from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq, minimize_scalar
 
-from symvib import SDOF, DampingCase, coordinate, evaluator, t
-from symvib.errors import ModelError, UnsupportedForcingError
+from symvib import SDOF, DampingCase, coordinate, evaluator, laplace, t
+from symvib.damping import cases_to_build
+from symvib.errors import ModelError, UnsupportedForcingError, VerificationError
 from symvib.excitation import impulse_response, step_response
 from symvib.loads import (
     decompose,
@@ -395,3 +396,48 @@ def test_sdof_response_takes_the_laplace_route_for_switched_loads():
     at = sp.Rational(1, 10)
     assert abs(float(got.rhs.subs(t, at) - expected.subs(t, at))) < 1e-15
     assert abs(float(got.rhs.subs(t, at)) - 0.164947) < 5e-7
+
+
+# --- the verification, piece by piece ----------------------------------------------------
+
+
+@pytest.mark.parametrize("wrong, match", [
+    (lambda w: t / 1000, "the piece switched on at t = 0: in the equation of motion"),
+    (lambda w: sp.cos(w * t) / 1000, "the piece switched on at t = 0: its value at the start"),
+    (lambda w: sp.sin(w * t) / 1000, "the piece switched on at t = 0: its slope at the start"),
+])
+def test_a_wrong_piece_is_refused(monkeypatch, wrong, match):
+    """A piece off by t/1000 fails the equation; by a free vibration cos ωn t or sin ωn t
+    (ωn the case's parameter), its start: each found by the full check after the cheap one."""
+    inverse = laplace._inverse
+
+    def off(terms):
+        y = inverse(terms)
+        w, = (s_ for s_ in y.free_symbols if s_.name == "omega_n")
+        return y + wrong(w)
+
+    monkeypatch.setattr(laplace, "_inverse", off)
+    one, zero = sp.Integer(1), sp.Integer(0)
+    with pytest.raises(VerificationError, match=match):
+        laplace._solve_computed(one, zero, sp.Integer(4), rectangular_pulse(8, 1), zero, zero,
+                                DampingCase.UNDAMPED)
+
+
+@pytest.mark.parametrize("model, x0, v0", [
+    (SDOF(1, sp.Rational(1, 5), 4, half_sine_pulse(1, 1)), 0, 0),
+    (SDOF(2, 10, 3, delayed(half_sine_pulse(2, 1), sp.Rational(1, 2)) + impulse(1, 2)), 0, 1),
+    (SDOF(1, 2, 1, delayed(5 * sp.exp(-t), 1)), 0, 0),
+    (SDOF(1, 0, sp.pi**2, half_sine_pulse(1, 1)), 0, 0),
+    (SDOF(m, c, k, ramp(F0, t1)), 0, 0),
+    (SDOF(m, 0, k, delayed(rectangular_pulse(F0, t1), t1) + impulse(F0, t1)),
+     sp.Symbol("x_0", real=True), sp.Symbol("v_0", real=True)),
+])
+def test_every_piece_is_proved_on_its_coefficients(monkeypatch, model, x0, v0):
+    """Pulses, delays, impulses, resonance, symbols: no piece needs the full check."""
+    def full_check(expr, what):
+        raise AssertionError(f"{what} was not proved on its coefficients")
+
+    monkeypatch.setattr(laplace, "_exp_zero", full_check)
+    for case, _ in cases_to_build(model):
+        laplace._solve_computed(model.mass, model.damping, model.stiffness, model.forcing,
+                                sp.sympify(x0), sp.sympify(v0), case)
