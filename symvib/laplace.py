@@ -209,8 +209,8 @@ def _terms(expr: sp.Expr, var: sp.Symbol) -> list:
                 coefficient *= sp.exp(base.args[0] * exponent)
             elif factor.has(var):
                 dependent *= factor.replace(_E, sp.exp)
-            else:
-                coefficient *= factor
+            else:                                   # _E may sit in a denominator
+                coefficient *= factor.replace(_E, sp.exp)
         rate = sp.expand(rate)
         result.append((coefficient, dependent * sp.exp(rate * var)))
     return result

@@ -15,7 +15,6 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq, minimize_scalar
 
 from symvib import SDOF, DampingCase, coordinate, evaluator, laplace, t
-from symvib.damping import cases_to_build
 from symvib.errors import ModelError, UnsupportedForcingError, VerificationError
 from symvib.excitation import impulse_response, step_response
 from symvib.loads import (
@@ -423,21 +422,32 @@ def test_a_wrong_piece_is_refused(monkeypatch, wrong, match):
                                 DampingCase.UNDAMPED)
 
 
-@pytest.mark.parametrize("model, x0, v0", [
-    (SDOF(1, sp.Rational(1, 5), 4, half_sine_pulse(1, 1)), 0, 0),
-    (SDOF(2, 10, 3, delayed(half_sine_pulse(2, 1), sp.Rational(1, 2)) + impulse(1, 2)), 0, 1),
-    (SDOF(1, 2, 1, delayed(5 * sp.exp(-t), 1)), 0, 0),
-    (SDOF(1, 0, sp.pi**2, half_sine_pulse(1, 1)), 0, 0),
-    (SDOF(m, c, k, ramp(F0, t1)), 0, 0),
+@pytest.mark.parametrize("model, x0, v0, case", [
+    (SDOF(1, sp.Rational(1, 5), 4, half_sine_pulse(1, 1)), 0, 0, "underdamped"),
+    (SDOF(2, 10, 3, delayed(half_sine_pulse(2, 1), sp.Rational(1, 2)) + impulse(1, 2)), 0, 1,
+     "overdamped"),
+    (SDOF(1, 2, 1, delayed(5 * sp.exp(-t), 1)), 0, 0, "critically damped"),   # resonant
+    (SDOF(1, 0, sp.pi**2, half_sine_pulse(1, 1)), 0, 0, "undamped"),          # resonant
+    (SDOF(1, 3, 0, ramp(1, 1)), 1, 0, "overdamped"),                          # no spring
+    (SDOF(m, c, k, ramp(F0, t1)), 0, 0, "underdamped"),
     (SDOF(m, 0, k, delayed(rectangular_pulse(F0, t1), t1) + impulse(F0, t1)),
-     sp.Symbol("x_0", real=True), sp.Symbol("v_0", real=True)),
+     sp.Symbol("x_0", real=True), sp.Symbol("v_0", real=True), "undamped"),
 ])
-def test_every_piece_is_proved_on_its_coefficients(monkeypatch, model, x0, v0):
+def test_every_piece_is_proved_on_its_coefficients(monkeypatch, model, x0, v0, case):
     """Pulses, delays, impulses, resonance, symbols: no piece needs the full check."""
     def full_check(expr, what):
         raise AssertionError(f"{what} was not proved on its coefficients")
 
     monkeypatch.setattr(laplace, "_exp_zero", full_check)
-    for case, _ in cases_to_build(model):
-        laplace._solve_computed(model.mass, model.damping, model.stiffness, model.forcing,
-                                sp.sympify(x0), sp.sympify(v0), case)
+    laplace._solve_computed(model.mass, model.damping, model.stiffness, model.forcing,
+                            sp.sympify(x0), sp.sympify(v0), DampingCase(case))
+
+
+def test_a_cosine_switched_off_against_solve_ivp():
+    """cos t on for 0 <= t < 1 on x'' + 4x: during it x = (cos t - cos 2t)/3; the start of the
+    piece at t = 1 holds sin 1 and cos 1 in a denominator, which the full check of the start
+    once could not evaluate (a TypeError)."""
+    model = SDOF(1, 0, 4, sp.cos(t) * rectangular_pulse(1, 1))
+    x = response(model, 0, 0).rhs
+    assert sp.simplify(on_interval(x, 0) - (sp.cos(t) - sp.cos(2 * t)) / 3) == 0
+    assert_matches_ode(model, 0, 0, 4.0, atol=1e-12)
