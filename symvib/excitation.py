@@ -21,7 +21,7 @@ import sympy as sp
 from ._sympify import sympify_strict
 from ._validate import constant, initial_conditions
 from ._validate import coordinate as checked_coordinate
-from ._verify import require_zero
+from ._verify import require_solution, require_zero
 from .body import FreeBody
 from .damping import DampingCase, cases_to_build
 from .errors import (
@@ -238,13 +238,11 @@ def _free(model, x0, v0, case: DampingCase, stable: bool) -> sp.Expr:
 
 
 def _verify_response(model, case, expr, forcing, x0, v0, what) -> None:
+    """``expr`` solves the case's m x'' + c x' + k x = F from x0, v0: proved on its
+    coefficients where it can (:func:`symvib._verify.require_solution`), else substituted."""
     exact = case_model(model, case)
-    x = model.coordinate
-    residual = exact.homogeneous_lhs().subs(x, expr).doit() - forcing
-    label = f"{case.value} {what}"
-    require_zero(residual, what=f"{label} in the equation of motion")
-    require_zero(expr.subs(t, 0) - x0, what=f"{label} at x(0)")
-    require_zero(sp.diff(expr, t).subs(t, 0) - v0, what=f"{label} at x'(0)")
+    require_solution(expr, (exact.stiffness, exact.damping, exact.mass), forcing, x0=x0, v0=v0,
+                     what=f"{case.value} {what}")
 
 
 def step_response(model, magnitude=None, *, case=None) -> sp.Equality:

@@ -1,6 +1,7 @@
 """Base excitation, the transmissibility peak, and step, impulse and convolution
 (Duhamel) responses, checked against the ODE, sympy.dsolve and solve_ivp."""
 
+import functools
 import warnings
 
 import numpy as np
@@ -18,7 +19,9 @@ from symvib import (
     coordinate,
     t,
 )
-from symvib.errors import UnsupportedForcingError
+import symvib._verify as verify
+from symvib import excitation
+from symvib.errors import UnsupportedForcingError, VerificationError
 from symvib.curves import (
     displacement_transmissibility,
     force_transmissibility,
@@ -390,26 +393,37 @@ DUHAMEL = [  # (case, forcing); resonant ones included
 ]
 
 
+@functools.cache
+def dsolve_general(name, forcing):
+    """sympy.dsolve's general solution of a case's ODE (the oracle; once per input)."""
+    hint = "nth_linear_constant_coeff_undetermined_coefficients"     # not 'factorable'
+    return sp.dsolve(ode(CASES[name], forcing), x, hint=hint).rhs
+
+
+def dsolve_from(name, forcing, x0, v0):
+    """dsolve's general solution with its constants C1, C2 fitted to x(0) = x0, x'(0) = v0."""
+    general = dsolve_general(name, forcing)
+    constants = sp.symbols("C1 C2")
+    fitted = sp.solve([general.subs(t, 0) - x0, general.diff(t).subs(t, 0) - v0], constants,
+                      dict=True)
+    assert len(fitted) == 1
+    return general.subs(fitted[0])
+
+
 @pytest.mark.parametrize("name, forcing", DUHAMEL)
 def test_duhamel_agrees_with_dsolve(name, forcing):
     """x = ∫0^t F(τ) h(t - τ) dτ equals sympy.dsolve from rest, resonant forcing included."""
-    model = CASES[name]
-    got = duhamel_response(model, forcing).rhs
-    expected = sp.dsolve(ode(model, forcing), x, ics={x.subs(t, 0): 0,
-                                                      x.diff(t).subs(t, 0): 0}).rhs
-    assert sp.simplify(got - expected) == 0
+    got = duhamel_response(CASES[name], forcing).rhs
+    assert sp.simplify(got - dsolve_from(name, forcing, 0, 0)) == 0
     assert not got.has(sp.Integral, sp.I)
 
 
 @pytest.mark.parametrize("name", CASES)
 def test_duhamel_with_initial_conditions_agrees_with_dsolve(name):
     """The free response of x(0), x'(0) is added: F = F0 sin 3t, x(0) = 1, x'(0) = -2."""
-    model = CASES[name]
     forcing = F0 * sp.sin(3 * t)
-    got = duhamel_response(model, forcing, x0=1, v0=-2).rhs
-    expected = sp.dsolve(ode(model, forcing), x, ics={x.subs(t, 0): 1,
-                                                      x.diff(t).subs(t, 0): -2}).rhs
-    assert sp.simplify(got - expected) == 0
+    got = duhamel_response(CASES[name], forcing, x0=1, v0=-2).rhs
+    assert sp.simplify(got - dsolve_from(name, forcing, 1, -2)) == 0
 
 
 @pytest.mark.parametrize("name", CASES)
@@ -553,3 +567,38 @@ def test_duhamel_of_a_pulse_is_the_laplace_response():
     assert duhamel_response(model, x0=1, v0=2).rhs == model.response(1, 2).rhs
     step = duhamel_response(SDOF(1, 2, 5), sp.Heaviside(t - 1)).rhs     # was refused before
     assert step == SDOF(1, 2, 5, sp.Heaviside(t - 1)).response(0, 0).rhs
+
+
+# --- the verification of step, impulse and convolution responses ----------------------
+
+
+@pytest.mark.parametrize("name, call, off, match", [
+    ("_free", lambda: step_response(SDOF(2, 3, 5), 1), t / 1000,
+     "underdamped step response in the equation of motion"),
+    ("_free", lambda: impulse_response(SDOF(1, 0, 4)), sp.cos(2 * t) / 1000,
+     r"undamped impulse response at x\(0\)"),
+    ("_free", lambda: impulse_response(SDOF(1, 0, 4)), sp.sin(2 * t) / 1000,
+     r"undamped impulse response at x'\(0\)"),
+    ("_real_form", lambda: duhamel_response(SDOF(1, 5, 4), t), t / 1000,
+     "overdamped convolution integral in the equation of motion"),
+])
+def test_a_wrong_response_is_refused(monkeypatch, name, call, off, match):
+    """Off by t/1000 (not a solution), or by a free vibration of x'' + 4x (a wrong start)."""
+    right = getattr(excitation, name)
+    monkeypatch.setattr(excitation, name, lambda *args, **kwargs: right(*args, **kwargs) + off)
+    with pytest.raises(VerificationError, match=match):
+        call()
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_responses_are_proved_on_their_coefficients(monkeypatch, name):
+    """Step, impulse and convolution responses need no substituted residual (each case)."""
+    def full_check(expr, what):
+        raise AssertionError(f"{what} was not proved on its coefficients")
+
+    for module in (verify, excitation):
+        monkeypatch.setattr(module, "require_zero", full_check)
+    model = CASES[name]
+    step_response(model, F0)
+    impulse_response(model, 3)
+    duhamel_response(model, F0 * t * sp.exp(-t) + sp.cos(3 * t))
