@@ -581,7 +581,12 @@ def _elementary(expr: sp.Expr) -> bool:
 def _integral(expr: sp.Expr, lo: sp.Expr, hi: sp.Expr) -> tuple[sp.Expr, bool]:
     """∫ expr dt over [lo, hi]: exactly for elementary pieces, else mpmath at 30 digits."""
     if _elementary(expr):
-        value = sp.integrate(sp.expand(expr), (t, lo, hi))
+        expanded = sp.expand(expr)
+        antiderivative = sp.integrate(expanded, t)      # entire: F(hi) - F(lo), no limits
+        if not antiderivative.has(sp.Integral, sp.Piecewise):
+            value = antiderivative.subs(t, hi) - antiderivative.subs(t, lo)
+        else:
+            value = sp.integrate(expanded, (t, lo, hi))
         if not value.has(sp.Integral):
             return sp.simplify(value), True
     if (expr.free_symbols - {t}) or not (lo.is_number and hi.is_number):
