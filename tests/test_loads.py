@@ -231,9 +231,9 @@ def test_fourier_series_refuses_bad_input(args, error, match):
 def test_series_converges_to_the_wave():
     """The square wave's partial sums approach it in the mean: the error falls with N."""
     wave = sp.Piecewise((1, t < sp.pi), (-1, True))
-    errors = [float(fourier_series(wave, 2 * sp.pi, n).mean_square_error) for n in (1, 3, 9)]
+    series = [fourier_series(wave, 2 * sp.pi, n) for n in (1, 3, 9)]
+    errors = [float(s.mean_square_error) for s in series]
     assert errors[0] > errors[1] > errors[2] > 0
     assert_allclose(errors[2], 1 - 8 / math.pi**2 * sum(1 / n**2 for n in (1, 3, 5, 7, 9)),
                     rtol=1e-12)
-    assert np.isclose(float(fourier_series(wave, 2 * sp.pi, 9).expression.subs(t, 1)), 1,
-                      atol=0.2)
+    assert np.isclose(float(series[2].expression.subs(t, 1)), 1, atol=0.2)
