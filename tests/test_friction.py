@@ -1,5 +1,6 @@
 """Dry (Coulomb) friction: the piecewise free response, its stop, and equivalent damping."""
 
+import functools
 import math
 
 import numpy as np
@@ -127,11 +128,17 @@ CASES = [
 ]
 
 
+@functools.cache
+def _free_response(m, k, F, x0, v0):
+    """One free response per case, for the tests of its pieces and of its switches."""
+    return CoulombDamped(m, k, F).free_response(x0, v0)
+
+
 @pytest.mark.parametrize("m, k, F, x0, v0", CASES)
 def test_each_piece_solves_its_half_cycle_equation(m, k, F, x0, v0):
     """m x'' + k x = -F sign(x') on every half cycle, with the sign x' has there."""
     model = CoulombDamped(m, k, F)
-    pieces, _ = _pieces(model.free_response(x0, v0))
+    pieces, _ = _pieces(_free_response(m, k, F, x0, v0))
     cycles = model.half_cycles(x0, v0)
     assert len(pieces) == len(cycles)
     for (expr, end), cycle in zip(pieces, cycles):
@@ -148,8 +155,7 @@ def test_each_piece_solves_its_half_cycle_equation(m, k, F, x0, v0):
 
 @pytest.mark.parametrize("m, k, F, x0, v0", CASES)
 def test_x_and_velocity_are_continuous_at_every_switch(m, k, F, x0, v0):
-    model = CoulombDamped(m, k, F)
-    pieces, rest = _pieces(model.free_response(x0, v0))
+    pieces, rest = _pieces(_free_response(m, k, F, x0, v0))
     first = pieces[0][0]
     assert _vanishes(first.subs(t, 0) - x0)
     assert _vanishes(first.diff(t).subs(t, 0) - v0)
