@@ -161,7 +161,8 @@ def test_decrement_of_symvib_free_response_gives_zeta(m, c, k, cycles):
     assert sp.simplify(sp.diff(x, t).subs(t, t_peak)) == 0
     assert float(sp.diff(x, t, 2).subs(t, t_peak)) < 0
     first, later = x.subs(t, t_peak), x.subs(t, t_peak + cycles * tau_d)
-    assert sp.simplify(first / later - sp.exp(cycles * zeta * wn * tau_d)) == 0
+    # exactly, by identities: powsimp merges the exponentials, expansion reduces sin(x + 2πn)
+    assert sp.expand(sp.powsimp(first / later) - sp.exp(cycles * zeta * wn * tau_d)) == 0
     delta = logarithmic_decrement(first, later, cycles=cycles)
     assert sp.simplify(delta - 2 * sp.pi * zeta / sp.sqrt(1 - zeta**2)) == 0
     assert sp.simplify(damping_ratio_from_decrement(delta) - zeta) == 0
