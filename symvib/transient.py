@@ -315,7 +315,7 @@ class _Spectrum:
 
     duration: float
     peak_force: float
-    forced: tuple            # ((lo, hi, numpy evaluator of x, of x', mpmath x, mpmath x'), ...)
+    forced: tuple            # ((lo, hi, numpy evaluator of x, of x', x, x'), ...)
     resonant: tuple          # ωn values at which a pole of the load meets the system's
 
 
@@ -370,10 +370,14 @@ def _spectrum_model(pulse: sp.Expr, zeta: sp.Expr) -> _Spectrum:
     for index, (lo, hi, _) in enumerate(loads):
         x = solution.on_interval(index)
         v = x.diff(t)
-        forced.append((float(lo), float(hi), evaluator(x, [t, _W]), evaluator(v, [t, _W]),
-                       evaluator(x, [t, _W], modules="mpmath"),
-                       evaluator(v, [t, _W], modules="mpmath")))
+        forced.append((float(lo), float(hi), evaluator(x, [t, _W]), evaluator(v, [t, _W]), x, v))
     return _Spectrum(float(breaks[-1]), _peak_force(loads), tuple(forced), tuple(resonant))
+
+
+@lru_cache(maxsize=64)
+def _mp_evaluator(expr: sp.Expr):
+    """``expr`` in (t, ωn) evaluated in mpmath: built only for a ratio at a resonant ωn."""
+    return evaluator(expr, [t, _W], modules="mpmath")
 
 
 _GOLDEN = (math.sqrt(5) - 1) / 2
@@ -430,7 +434,8 @@ def _mp_forced_maximum(piece, w: float, lo: float, hi: float, count: int) -> flo
     """As :func:`_forced_maximum` for one ωn, in mpmath at 40 digits (near resonance)."""
     with mpmath.workdps(40):
         W = mpmath.mpf(w)
-        f = lambda u: abs(piece[4](u, W))
+        x = _mp_evaluator(piece[4])
+        f = lambda u: abs(x(u, W))
         grid = [mpmath.mpf(lo) + (hi - lo) * mpmath.mpf(i) / (count - 1) for i in range(count)]
         values = [f(u) for u in grid]
         i = max(range(count), key=lambda j: values[j])
@@ -519,7 +524,8 @@ def shock_spectrum(pulse, zeta, ratios) -> tuple:
                 best = max(best, _mp_forced_maximum(piece, near, piece[0], piece[1], count))
             with mpmath.workdps(40):
                 W = mpmath.mpf(near)
-                x1m, v1m = last[4](mpmath.mpf(t1), W), last[5](mpmath.mpf(t1), W)
+                x1m = _mp_evaluator(last[4])(mpmath.mpf(t1), W)
+                v1m = _mp_evaluator(last[5])(mpmath.mpf(t1), W)
             residual = _residual_maximum(np.array(float(x1m)), np.array(float(v1m)),
                                          np.array(float(near)), float(zeta))
             peaks[i] = max(best, float(residual))
