@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import mpmath
 import sympy as sp
 
+from ._memo import Memo
 from ._sympify import sympify_strict
 from ._verify import require_zero
 from .errors import ModelError, SymvibTypeError, UnsupportedForcingError
@@ -440,7 +441,19 @@ def decompose(forcing) -> Decomposition:
     >>> d.breaks
     (0, 1, 3)
     """
-    forcing = _from_piecewise(sympify_strict(forcing, what="forcing"))
+    forcing = sympify_strict(forcing, what="forcing")
+    return _DECOMPOSED.get_or(forcing, lambda: _decompose_computed(forcing))
+
+
+#: The decompositions of this process, by load: the Laplace route, the peaks, the shock
+#: spectrum and the derivation each ask for the decomposition of the same load, and each
+#: is checked on every interval (seconds for a long one). Bounded.
+_DECOMPOSED = Memo(256)
+
+
+def _decompose_computed(forcing: sp.Expr) -> Decomposition:
+    """:func:`decompose`, computed."""
+    forcing = _from_piecewise(forcing)
     tau = sp.Dummy("tau", real=True)
     steps: dict = {}
     impulses: dict = {}

@@ -156,6 +156,15 @@ def test_decompose_refuses_what_it_cannot_split(load, error, match):
         decompose(load)
 
 
+def test_a_load_is_decomposed_once_and_a_refusal_is_not_kept():
+    """The same load gives the same Decomposition object, computed once per process."""
+    load = rectangular_pulse(2, 3) + impulse(5, 1)
+    assert decompose(load) is decompose(load)
+    for _ in range(2):
+        with pytest.raises(UnsupportedForcingError, match="is not linear in t"):
+            decompose(H(t**2 - 1))
+
+
 # --- Fourier series --------------------------------------------------------------
 
 
