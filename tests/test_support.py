@@ -1,6 +1,7 @@
 """Support motion m z'' + c z' + k z = −m a(t): symbolic accelerations through SDOF, sampled
 records through the exact piecewise-linear recurrence, and the response spectrum."""
 
+import mpmath
 import numpy as np
 import pytest
 import sympy as sp
@@ -58,16 +59,18 @@ def test_symbolic_response_solves_the_relative_equation(acceleration):
     motion = support_motion(2, 1, 50, acceleration)
     zt = motion.response(sp.Rational(1, 100), 0).rhs
     assert sp.simplify(zt.subs(t, 0) - sp.Rational(1, 100)) == 0
-    # at sample times away from the breaks: the residual vanishes
+    # at sample times away from the breaks (DiracDelta zero there), at 30 digits:
+    # the residual vanishes
+    def at(expr, *sevenths):
+        f = sp.lambdify(t, expr.replace(sp.DiracDelta, lambda *a: 0), "mpmath")
+        with mpmath.workdps(30):
+            return [float(f(mpmath.mpf(n) / 7)) for n in sevenths]
+
     residual = 2 * zt.diff(t, 2) + zt.diff(t) + 50 * zt + 2 * acceleration
-    for when in (sp.Rational(1, 7), sp.Rational(5, 7), sp.Rational(17, 7)):
-        value = residual.subs(t, when).replace(sp.DiracDelta, lambda *a: 0)
-        assert abs(float(value)) < 1e-12
+    assert max(map(abs, at(residual, 1, 5, 17))) < 1e-12
     # the absolute acceleration x'' = z'' + a = −(c z' + k z)/m
     absolute = motion.absolute_acceleration(sp.Rational(1, 100), 0)
-    for when in (sp.Rational(1, 7), sp.Rational(17, 7)):
-        direct = (zt.diff(t, 2) + acceleration).subs(t, when).replace(sp.DiracDelta, lambda *a: 0)
-        assert abs(float(absolute.subs(t, when) - direct)) < 1e-12
+    assert max(map(abs, at(absolute - zt.diff(t, 2) - acceleration, 1, 17))) < 1e-12
 
 
 # --- sampled records: the exact recurrence --------------------------------------------
@@ -141,8 +144,12 @@ def test_record_linear_between_samples_matches_the_exact_response(mm, cc, kk):
     numeric = support_motion(mm, cc, kk, record).response(0, 0)
     exact = support_motion(mm, cc, kk, pulse)
     zt = exact.response(0, 0).rhs
-    expected = np.array([float(zt.subs(t, sp.Rational(i, 20))) for i in range(31)])
-    velocity = np.array([float(zt.diff(t).subs(t, sp.Rational(i, 20))) for i in range(31)])
+    # the exact response at 30 digits (x' holds DiracDelta terms whose factors vanish)
+    position = sp.lambdify(t, zt, "mpmath")
+    speed = sp.lambdify(t, zt.diff(t).replace(sp.DiracDelta, lambda *a: 0), "mpmath")
+    with mpmath.workdps(30):
+        expected = np.array([float(position(mpmath.mpf(i) / 20)) for i in range(31)])
+        velocity = np.array([float(speed(mpmath.mpf(i) / 20)) for i in range(31)])
     scale = np.abs(expected).max()
     assert np.max(np.abs(numeric.displacement - expected)) < 1e-12 * max(scale, 1e-3)
     assert np.max(np.abs(numeric.velocity - velocity)) < 1e-12 * np.abs(velocity).max()
