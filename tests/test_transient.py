@@ -443,11 +443,16 @@ def test_every_piece_is_proved_on_its_coefficients(monkeypatch, model, x0, v0, c
                             sp.sympify(x0), sp.sympify(v0), DampingCase(case))
 
 
-def test_a_cosine_switched_off_against_solve_ivp():
-    """cos t on for 0 <= t < 1 on x'' + 4x: during it x = (cos t - cos 2t)/3; the start of the
-    piece at t = 1 holds sin 1 and cos 1 in a denominator, which the full check of the start
-    once could not evaluate (a TypeError)."""
-    model = SDOF(1, 0, 4, sp.cos(t) * rectangular_pulse(1, 1))
-    x = response(model, 0, 0).rhs
-    assert sp.simplify(on_interval(x, 0) - (sp.cos(t) - sp.cos(2 * t)) / 3) == 0
-    assert_matches_ode(model, 0, 0, 4.0, atol=1e-12)
+def test_a_cosine_switched_off_is_the_textbook_response():
+    """cos t on for 0 <= t < 1 on x'' + 4x: x = (cos t - cos 2t)/3 during it; after it the
+    piece switched on at 1 answers -cos(τ + 1), y = -[cos(τ + 1) - cos 1 cos 2τ
+    + (sin 1/2) sin 2τ]/3 with τ = t - 1 (y(0) = y'(0) = 0). Its start holds sin 1 and cos 1
+    in a denominator, which the full check once could not evaluate (a TypeError)."""
+    x = response(SDOF(1, 0, 4, sp.cos(t) * rectangular_pulse(1, 1)), 0, 0).rhs
+    during = (sp.cos(t) - sp.cos(2 * t)) / 3
+    assert sp.simplify(on_interval(x, 0) - during) == 0
+    tau = t - 1
+    after = during - (sp.cos(tau + 1) - sp.cos(1) * sp.cos(2 * tau)
+                      + sp.sin(1) / 2 * sp.sin(2 * tau)) / 3
+    for when in (sp.Rational(3, 2), sp.Rational(7, 3), 5):
+        assert abs(sp.N((on_interval(x, 1) - after).subs(t, when), 30)) < 1e-25
