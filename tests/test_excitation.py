@@ -572,6 +572,7 @@ def test_duhamel_of_a_pulse_is_the_laplace_response():
 # --- the verification of step, impulse and convolution responses ----------------------
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name, call, off, match", [
     ("_free", lambda: step_response(SDOF(2, 3, 5), 1), t / 1000,
      "underdamped step response in the equation of motion"),
@@ -590,6 +591,7 @@ def test_a_wrong_response_is_refused(monkeypatch, name, call, off, match):
         call()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", CASES)
 def test_responses_are_proved_on_their_coefficients(monkeypatch, name):
     """Step, impulse and convolution responses need no substituted residual (each case)."""

@@ -400,6 +400,7 @@ def test_sdof_response_takes_the_laplace_route_for_switched_loads():
 # --- the verification, piece by piece ----------------------------------------------------
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("wrong, match", [
     (lambda w: t / 1000, "the piece switched on at t = 0: in the equation of motion"),
     (lambda w: sp.cos(w * t) / 1000, "the piece switched on at t = 0: its value at the start"),
@@ -422,6 +423,7 @@ def test_a_wrong_piece_is_refused(monkeypatch, wrong, match):
                                 DampingCase.UNDAMPED)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model, x0, v0, case", [
     (SDOF(1, sp.Rational(1, 5), 4, half_sine_pulse(1, 1)), 0, 0, "underdamped"),
     (SDOF(2, 10, 3, delayed(half_sine_pulse(2, 1), sp.Rational(1, 2)) + impulse(1, 2)), 0, 1,
@@ -443,6 +445,7 @@ def test_every_piece_is_proved_on_its_coefficients(monkeypatch, model, x0, v0, c
                             sp.sympify(x0), sp.sympify(v0), DampingCase(case))
 
 
+@pytest.mark.slow
 def test_a_cosine_switched_off_is_the_textbook_response():
     """cos t on for 0 <= t < 1 on x'' + 4x: x = (cos t - cos 2t)/3 during it; after it the
     piece switched on at 1 answers -cos(τ + 1), y = -[cos(τ + 1) - cos 1 cos 2τ
