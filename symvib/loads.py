@@ -256,7 +256,8 @@ def known_sign(expr: sp.Expr, what: str):
         Naming ``what`` the sign is of, when neither the numbers nor the
         assumptions decide it.
     """
-    for candidate in (expr, sp.simplify(expr)):
+    for simplified in (False, True):            # simplify only what the assumptions leave open
+        candidate = sp.simplify(expr) if simplified else expr
         if candidate.is_zero:
             return None
         if candidate.is_positive:
