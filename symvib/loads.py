@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import mpmath
 import sympy as sp
 
+from ._memo import Memo
 from ._sympify import sympify_strict
 from ._verify import require_zero
 from .errors import ModelError, SymvibTypeError, UnsupportedForcingError
@@ -255,7 +256,8 @@ def known_sign(expr: sp.Expr, what: str):
         Naming ``what`` the sign is of, when neither the numbers nor the
         assumptions decide it.
     """
-    for candidate in (expr, sp.simplify(expr)):
+    for simplified in (False, True):            # simplify only what the assumptions leave open
+        candidate = sp.simplify(expr) if simplified else expr
         if candidate.is_zero:
             return None
         if candidate.is_positive:
@@ -440,7 +442,19 @@ def decompose(forcing) -> Decomposition:
     >>> d.breaks
     (0, 1, 3)
     """
-    forcing = _from_piecewise(sympify_strict(forcing, what="forcing"))
+    forcing = sympify_strict(forcing, what="forcing")
+    return _DECOMPOSED.get_or(forcing, lambda: _decompose_computed(forcing))
+
+
+#: The decompositions of this process, by load: the Laplace route, the peaks, the shock
+#: spectrum and the derivation each ask for the decomposition of the same load, and each
+#: is checked on every interval (seconds for a long one). Bounded.
+_DECOMPOSED = Memo(256)
+
+
+def _decompose_computed(forcing: sp.Expr) -> Decomposition:
+    """:func:`decompose`, computed."""
+    forcing = _from_piecewise(forcing)
     tau = sp.Dummy("tau", real=True)
     steps: dict = {}
     impulses: dict = {}
@@ -581,7 +595,12 @@ def _elementary(expr: sp.Expr) -> bool:
 def _integral(expr: sp.Expr, lo: sp.Expr, hi: sp.Expr) -> tuple[sp.Expr, bool]:
     """∫ expr dt over [lo, hi]: exactly for elementary pieces, else mpmath at 30 digits."""
     if _elementary(expr):
-        value = sp.integrate(sp.expand(expr), (t, lo, hi))
+        expanded = sp.expand(expr)
+        antiderivative = sp.integrate(expanded, t)      # entire: F(hi) - F(lo), no limits
+        if not antiderivative.has(sp.Integral, sp.Piecewise):
+            value = antiderivative.subs(t, hi) - antiderivative.subs(t, lo)
+        else:
+            value = sp.integrate(expanded, (t, lo, hi))
         if not value.has(sp.Integral):
             return sp.simplify(value), True
     if (expr.free_symbols - {t}) or not (lo.is_number and hi.is_number):
