@@ -160,34 +160,112 @@ def _initial(value, what: str) -> sp.Expr:
 
 
 def _vanishes(expr, *, points: int = 6, digits: int = 40) -> bool:
-    """Whether ``expr`` is zero: exactly by expansion, else numerically with mpmath.
+    """Whether ``expr`` is zero: numerically with mpmath, else exactly by expansion.
 
-    The numeric route evaluates ``expr`` (``lambdify`` to mpmath) at
-    ``digits + 20`` working digits at ``points`` random points, every symbol
-    (t included) a positive rational, and asks |value| < 10^-(digits/2); a
-    ``CRootOf`` enters as its 60-digit value. ``simplify`` is skipped: it is
-    slow on the nested radicals and ``CRootOf`` of modal expressions. So is the expansion
-    of an expression holding a ``CRootOf``, and it proves little there (``expand`` knows
-    nothing of the root's minimal polynomial: Φᵀ M Φ = I vanished by expansion in no
-    entry of the chains of 3 and 4 masses), so such an expression goes to the numbers
-    at once; an expression that expands to 0 evaluates to 0 there too.
+    The numeric route evaluates ``expr`` at ``digits + 20`` working digits at
+    ``points`` random points, every symbol (t included) a positive rational,
+    and asks |value| < 10^-(digits/2); a ``CRootOf`` enters as its 60-digit
+    value. It comes first: the residuals of modal expressions (nested radicals,
+    ``CRootOf``) are zero by their numbers and not by expansion, which cost a
+    second a residual to learn. An expression whose numbers do not vanish (an
+    e^t that grows past the digits at the random points) is then expanded: 0
+    that way is zero too. ``simplify`` is skipped: it is slow on the nested
+    radicals and ``CRootOf`` of modal expressions. So is the expansion of an
+    expression holding a ``CRootOf``: it proves little there (``expand`` knows
+    nothing of the root's minimal polynomial: Φᵀ M Φ = I vanished by expansion
+    in no entry of the chains of 3 and 4 masses).
     """
     expr = sp.sympify(expr)
     if expr.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
         return False
-    if expr == 0 or (not expr.has(sp.CRootOf) and sp.expand(expr) == 0):
+    if expr == 0:
         return True
+    try:
+        if _numerically_zero(expr, points, digits):
+            return True
+        failure = None
+    except (ArithmeticError, ValueError, TypeError) as error:   # a pole at a random point
+        failure = error
+    if not expr.has(sp.CRootOf) and sp.expand(expr) == 0:
+        return True
+    if failure is not None:
+        raise failure
+    return False
+
+
+def _numerically_zero(expr, points: int, digits: int) -> bool:
     expr = expr.xreplace({r_: r_.evalf(60) for r_ in expr.atoms(sp.CRootOf)})
     symbols = sorted(expr.free_symbols, key=str)
-    function = sp.lambdify(symbols, expr, "mpmath")
     rng = random.Random(20261216)
     with mpmath.workdps(digits + 20):
         for _ in range(points):
-            value = function(*(mpmath.mpf(rng.randint(1, 400)) / rng.randint(1, 100)
-                               for _ in symbols))
+            point = [mpmath.mpf(rng.randint(1, 400)) / rng.randint(1, 100) for _ in symbols]
+            value = _evaluate(expr, dict(zip(symbols, point)))
             if not mpmath.isfinite(value) or abs(value) > mpmath.mpf(10) ** (-digits // 2):
                 return False
     return True
+
+
+#: The functions :func:`_evaluate` knows, as mpmath spells them.
+_MPMATH = {sp.sin: mpmath.sin, sp.cos: mpmath.cos, sp.exp: mpmath.exp, sp.log: mpmath.log,
+           sp.tan: mpmath.tan, sp.sinh: mpmath.sinh, sp.cosh: mpmath.cosh,
+           sp.atan: mpmath.atan, sp.Abs: abs}
+
+
+def _evaluate(expr, point: dict):
+    """``expr`` at ``point`` (symbol -> mpf) in mpmath, each shared subexpression once.
+
+    What ``lambdify(symbols, expr, "mpmath")`` computes, without printing and
+    compiling the expression first (most of the cost for a residual evaluated
+    at six points); an expression with anything else goes through ``lambdify``.
+    """
+    seen: dict = {}
+
+    def value(node):
+        if node in seen:
+            return seen[node]
+        if node.is_Symbol:
+            out = point[node]
+        elif node.is_Integer:
+            out = mpmath.mpf(int(node))
+        elif node.is_Rational:
+            out = mpmath.mpf(int(node.p)) / mpmath.mpf(int(node.q))
+        elif node.is_Float:
+            out = mpmath.mpf(node._mpf_)
+        elif node is sp.pi:
+            out = +mpmath.pi
+        elif node is sp.E:
+            out = mpmath.e + 0
+        elif node is sp.I:
+            out = mpmath.mpc(0, 1)
+        elif node.is_Add:
+            out = mpmath.fsum(value(a) for a in node.args)
+        elif node.is_Mul:
+            out = mpmath.fprod(value(a) for a in node.args)
+        elif node.is_Pow:
+            base, exponent = value(node.base), node.exp
+            if exponent is sp.S.Half:
+                out = mpmath.sqrt(base)
+            elif exponent.is_Integer:
+                out = base ** int(exponent)
+            else:
+                out = base ** value(exponent)
+        elif node.func in _MPMATH and len(node.args) == 1:
+            out = _MPMATH[node.func](value(node.args[0]))
+        else:
+            raise _Unknown
+        seen[node] = out
+        return out
+
+    try:
+        return value(expr)
+    except _Unknown:
+        symbols = list(point)
+        return sp.lambdify(symbols, expr, "mpmath")(*point.values())
+
+
+class _Unknown(Exception):
+    """A node :func:`_evaluate` leaves to ``lambdify``."""
 
 
 def _require_zero(expr, *, what: str) -> None:
@@ -414,11 +492,12 @@ class MDOF:
             root = sp.sqrt(disc)
             return ((sp.factor_terms((p - root) / (2 * a)), None, 1),
                     (sp.factor_terms((p + root) / (2 * a)), None, 1))
-        poly = sp.Poly((K - _LAM * M).det(method="berkowitz"), _LAM)
-        if self.free_symbols - {t} or M.free_symbols or K.free_symbols:
-            return self._symbolic_eigen(poly)
-        if n > EXACT_LIMIT:
+        symbolic = self.free_symbols - {t} or M.free_symbols or K.free_symbols
+        if not symbolic and n > EXACT_LIMIT:     # before the determinant: 1 s at n = 10
             return None
+        poly = sp.Poly((K - _LAM * M).det(method="berkowitz"), _LAM)
+        if symbolic:
+            return self._symbolic_eigen(poly)
         found = []
         for factor, mult in poly.factor_list()[1]:
             for root in factor.real_roots():
@@ -676,10 +755,13 @@ def _modal_free(frequency, damping, q0, qd0, case) -> sp.Expr:
     """qᵢ(t) of ``SDOF(1, 2ζᵢωᵢ, ωᵢ²)`` from q0, q̇0 (Eqs. 10, 25-28).
 
     Solved (and verified by :class:`SDOF`) with positive symbols for ωᵢ and
-    2ζᵢωᵢ, whose values (radicals, ``CRootOf``) are put in afterwards; the
-    damping case is decided from those values unless ``case`` is given.
+    2ζᵢωᵢ and real ones for q0, q̇0, whose values (radicals, ``CRootOf``) are
+    put in afterwards: verifying the SDOF's response with radical initial
+    values took 0.5 s a mode, and the response x = Φ q is verified whole in
+    the model's equations anyway. The damping case is decided from the values
+    unless ``case`` is given.
     """
-    w_, c_ = sp.Dummy("omega", positive=True), sp.Dummy("c", positive=True)
+    w_, c_, q0_, qd0_ = _MODE_SYMBOLS
     if case is None:
         if damping.is_zero:
             case = "undamped"
@@ -690,7 +772,13 @@ def _modal_free(frequency, damping, q0, qd0, case) -> sp.Expr:
                                                   ("critically_damped", gap.is_zero)) if holds),
                         None)
     mode = SDOF(1, 0 if damping.is_zero else c_, 0 if frequency.is_zero else w_**2)
-    return mode.free_response(q0, qd0, case=case).rhs.xreplace({w_: frequency, c_: damping})
+    return mode.free_response(q0_, qd0_, case=case).rhs.xreplace(
+        {w_: frequency, c_: damping, q0_: q0, qd0_: qd0})
+
+
+#: ωᵢ, 2ζᵢωᵢ, qᵢ(0), qᵢ'(0) of :func:`_modal_free`, the same for every mode.
+_MODE_SYMBOLS = (sp.Dummy("omega", positive=True), sp.Dummy("c", positive=True),
+                 sp.Dummy("q_0", real=True), sp.Dummy("qd_0", real=True))
 
 
 def _less(a, b, i, j) -> bool:
