@@ -287,6 +287,19 @@ def _tidy(expr: sp.Expr) -> sp.Expr:
     return sp.radsimp(expr)
 
 
+def _tidy_quotient(a: sp.Expr, b: sp.Expr) -> sp.Expr:
+    """``_tidy(a / b)``, but with symbols the quotient is cancelled as it stands.
+
+    ``cancel`` of the expanded quotient of a damping and a frequency (a sum of
+    26 terms over nested radicals) took a second; of the quotient itself 0.1 s,
+    to the same result on the models compared.
+    """
+    quotient = a / b
+    if sp.expand(quotient).free_symbols:
+        return sp.factor_terms(sp.cancel(quotient))
+    return _tidy(quotient)
+
+
 # --- the exact model ---------------------------------------------------------
 
 @dataclass(frozen=True)
@@ -624,7 +637,7 @@ class MDOF:
         damping = raw.applyfunc(lambda e: sp.Integer(0) if _vanishes(e) else _tidy(e))
         if proportional and any(damping[i, j] != 0 for i in range(n) for j in range(n) if i != j):
             raise ModelError("the damping is proportional but Φᵀ C Φ is not diagonal")
-        ratios = tuple(_tidy(damping[i, i] / (2 * w)) if not w.is_zero else None
+        ratios = tuple(_tidy_quotient(damping[i, i], 2 * w) if not w.is_zero else None
                        for i, w in enumerate(frequencies)) if proportional else None
         q = tuple(make_coordinate(f"q_{i + 1}") for i in range(n))
         return ModalAnalysis(frequencies, sp.ImmutableMatrix(Phi), sp.ImmutableMatrix(mass),
@@ -669,11 +682,15 @@ class MDOF:
         return [sp.Eq(xi, x[i]) for i, xi in enumerate(self.coordinates)]
 
     def _verify_free(self, x, x0, v0) -> None:
-        residual = self.M * x.diff(t, 2) + self.C * x.diff(t) + self.K * x
+        # x'' as the derivative of x': x.diff(t, 2) also tidies its result (SymPy's
+        # factor_terms(signsimp(...)) of a second derivative), seconds on CRootOf responses
+        velocity = x.diff(t)
+        residual = self.M * velocity.diff(t) + self.C * velocity + self.K * x
         for i in range(self.size):
             _require_zero(residual[i], what=f"free response, equation {i + 1}")
-            _require_zero(x[i].subs(t, 0) - x0[i], what=f"free response, x_{i + 1}(0)")
-            _require_zero(x[i].diff(t).subs(t, 0) - v0[i], what=f"free response, x_{i + 1}'(0)")
+            _require_zero(x[i].xreplace({t: 0}) - x0[i], what=f"free response, x_{i + 1}(0)")
+            _require_zero(velocity[i].xreplace({t: 0}) - v0[i],
+                          what=f"free response, x_{i + 1}'(0)")
 
     def _harmonic(self):
         """(F0 column, ω) of a forcing F0 sin(ω t), one frequency."""
@@ -727,7 +744,8 @@ class MDOF:
                            for nr, ni in numerators)
         phases = tuple(sp.atan2(-b, a) for a, b in zip(re, im))
         x = sp.Matrix([a * sp.sin(w * t) + b * sp.cos(w * t) for a, b in zip(re, im)])
-        residual = self.M * x.diff(t, 2) + self.C * x.diff(t) + self.K * x - F0 * sp.sin(w * t)
+        velocity = x.diff(t)          # not x.diff(t, 2): see _verify_free
+        residual = self.M * velocity.diff(t) + self.C * velocity + self.K * x - F0 * sp.sin(w * t)
         for i in range(self.size):
             _require_zero(residual[i], what=f"steady state, equation {i + 1}")
         return MDOFSteadyState(w, sp.ImmutableMatrix(F0), X, amplitudes, phases,

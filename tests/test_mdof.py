@@ -1,5 +1,6 @@
 """The multi-degree-of-freedom model: frequencies, modes, modal model, responses, absorbers."""
 
+import mpmath
 import numpy as np
 import pytest
 import scipy.linalg
@@ -188,6 +189,13 @@ def _ivp(M, C, K, x0, v0, times):
                      method="DOP853", t_eval=times, rtol=1e-12, atol=1e-14).y[:n]
 
 
+def _at(times, expressions):
+    """Each expression of t at each time, in mpmath at 30 digits (as exact as float(subs))."""
+    functions = [sp.lambdify(t, e, "mpmath") for e in expressions]
+    with mpmath.workdps(30):
+        return np.array([[float(f(tt)) for tt in times] for f in functions])
+
+
 @pytest.mark.parametrize("damping", [None, [[sp.Rational(3, 10), -sp.Rational(1, 10)],
                                             [-sp.Rational(1, 10), sp.Rational(1, 10)]]])
 def test_two_dof_free_response_agrees_with_solve_ivp(damping):
@@ -195,7 +203,7 @@ def test_two_dof_free_response_agrees_with_solve_ivp(damping):
     x0, v0 = [1, 0], [0, sp.Rational(1, 2)]
     response = model.free_response(x0, v0)
     times = np.linspace(0, 20, 41)
-    got = np.array([[float(eq.rhs.subs(t, tt)) for tt in times] for eq in response])
+    got = _at(times, [eq.rhs for eq in response])
     want = _ivp(model.M, model.C, model.K, [1, 0], [0, 0.5], times)
     np.testing.assert_allclose(got, want, rtol=1e-10, atol=1e-10)
     numeric = model.to_numeric().free_response([1, 0], [0, 0.5])
@@ -210,7 +218,7 @@ def test_three_dof_crootof_free_response_agrees_with_solve_ivp():
     times = np.linspace(0, 10, 11)
     values = [eq.rhs.xreplace({r: r.evalf(30) for r in eq.rhs.atoms(sp.CRootOf)})
               for eq in response]
-    got = np.array([[float(sp.lambdify(t, v, "mpmath")(tt)) for tt in times] for v in values])
+    got = _at(times, values)
     want = _ivp(model.M, model.C, model.K, [1, 0, 0], [0, 0, 1], times)
     np.testing.assert_allclose(got, want, rtol=1e-10, atol=1e-10)
 
