@@ -42,14 +42,16 @@ def chain(n, masses=None, springs=None):
 
 def exactly_zero(expr):
     """Zero exactly: each coefficient of the trigonometric/exponential factors is an
-    algebraic number whose minimal polynomial is X (numeric models)."""
+    algebraic number that rationalizing its denominators and expanding makes 0, or else
+    whose minimal polynomial is X (numeric models; the first is a tenth of the cost)."""
     expr = sp.expand(expr)
     groups = {}
     for term in sp.Add.make_args(expr):
         functions = sp.Mul(*[f for f in sp.Mul.make_args(term) if f.has(t)])
         groups[functions] = groups.get(functions, 0) + term / functions
     X = sp.Symbol("X")
-    return all(sp.minimal_polynomial(coefficient, X) == X for coefficient in groups.values())
+    return all(sp.expand(sp.radsimp(sp.expand(coefficient))) == 0
+               or sp.minimal_polynomial(coefficient, X) == X for coefficient in groups.values())
 
 
 # --- frequencies and modes ------------------------------------------------------
