@@ -124,6 +124,7 @@ else:  # pragma: no cover - Python 3.10 reads TOML with the tomli backport
 import sympy as sp
 
 from ._budget import UNTRUSTED_SECONDS, limited, untrusted
+from ._memo import Memo
 from ._sympify import sympify_strict
 from .body import FreeBody
 from .errors import (ModelError, ModelFileError, ParseError, SymvibError, SymvibTypeError,
@@ -153,6 +154,9 @@ ASSUMPTIONS: dict[str, dict[str, bool]] = {
 }
 
 _EXAMPLES = Path(__file__).with_name("examples")
+#: What parse read of a text with the file's symbols and coordinate (a file read again, or
+#: files that share their expressions, parse each once; parse is a fifth of a read).
+_PARSED = Memo(2048)
 _MAX_BYTES = 256 * 1024        # a model file is a page of text, not a data set
 _MAX_ITEMS = 100               # symbols, forces, attached masses, masses
 _MAX_TEXT = 200                # characters of a title, label, unit or description
@@ -391,7 +395,8 @@ class _Reader:
                              f"to 1e{bound} (and 0) are accepted")
         try:
             if isinstance(raw, str):
-                return parse(raw, symbols=table, coordinate=self.x, imaginary_unit=None)
+                return _PARSED.get_or((raw, tuple(table.items()), self.x), lambda: parse(
+                    raw, symbols=table, coordinate=self.x, imaginary_unit=None))
             return sympify_strict(raw, what="the value")
         except ParseError as exc:
             self.fail(where, f"cannot use {raw!r}: {exc}")
