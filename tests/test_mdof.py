@@ -1,5 +1,6 @@
 """The multi-degree-of-freedom model: frequencies, modes, modal model, responses, absorbers."""
 
+import mpmath
 import numpy as np
 import pytest
 import scipy.linalg
@@ -41,14 +42,16 @@ def chain(n, masses=None, springs=None):
 
 def exactly_zero(expr):
     """Zero exactly: each coefficient of the trigonometric/exponential factors is an
-    algebraic number whose minimal polynomial is X (numeric models)."""
+    algebraic number that rationalizing its denominators and expanding makes 0, or else
+    whose minimal polynomial is X (numeric models; the first is a tenth of the cost)."""
     expr = sp.expand(expr)
     groups = {}
     for term in sp.Add.make_args(expr):
         functions = sp.Mul(*[f for f in sp.Mul.make_args(term) if f.has(t)])
         groups[functions] = groups.get(functions, 0) + term / functions
     X = sp.Symbol("X")
-    return all(sp.minimal_polynomial(coefficient, X) == X for coefficient in groups.values())
+    return all(sp.expand(sp.radsimp(sp.expand(coefficient))) == 0
+               or sp.minimal_polynomial(coefficient, X) == X for coefficient in groups.values())
 
 
 # --- frequencies and modes ------------------------------------------------------
@@ -188,6 +191,13 @@ def _ivp(M, C, K, x0, v0, times):
                      method="DOP853", t_eval=times, rtol=1e-12, atol=1e-14).y[:n]
 
 
+def _at(times, expressions):
+    """Each expression of t at each time, in mpmath at 30 digits (as exact as float(subs))."""
+    functions = [sp.lambdify(t, e, "mpmath") for e in expressions]
+    with mpmath.workdps(30):
+        return np.array([[float(f(tt)) for tt in times] for f in functions])
+
+
 @pytest.mark.parametrize("damping", [None, [[sp.Rational(3, 10), -sp.Rational(1, 10)],
                                             [-sp.Rational(1, 10), sp.Rational(1, 10)]]])
 def test_two_dof_free_response_agrees_with_solve_ivp(damping):
@@ -195,7 +205,7 @@ def test_two_dof_free_response_agrees_with_solve_ivp(damping):
     x0, v0 = [1, 0], [0, sp.Rational(1, 2)]
     response = model.free_response(x0, v0)
     times = np.linspace(0, 20, 41)
-    got = np.array([[float(eq.rhs.subs(t, tt)) for tt in times] for eq in response])
+    got = _at(times, [eq.rhs for eq in response])
     want = _ivp(model.M, model.C, model.K, [1, 0], [0, 0.5], times)
     np.testing.assert_allclose(got, want, rtol=1e-10, atol=1e-10)
     numeric = model.to_numeric().free_response([1, 0], [0, 0.5])
@@ -210,7 +220,7 @@ def test_three_dof_crootof_free_response_agrees_with_solve_ivp():
     times = np.linspace(0, 10, 11)
     values = [eq.rhs.xreplace({r: r.evalf(30) for r in eq.rhs.atoms(sp.CRootOf)})
               for eq in response]
-    got = np.array([[float(sp.lambdify(t, v, "mpmath")(tt)) for tt in times] for v in values])
+    got = _at(times, values)
     want = _ivp(model.M, model.C, model.K, [1, 0, 0], [0, 0, 1], times)
     np.testing.assert_allclose(got, want, rtol=1e-10, atol=1e-10)
 
