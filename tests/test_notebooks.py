@@ -20,9 +20,11 @@ import sys
 import time
 from pathlib import Path
 
-import nbformat
 import pytest
-from IPython.core.inputtransformer2 import TransformerManager
+
+# nbformat (through jsonschema, whose rfc3987_syntax builds its Lark parsers on import: 1.6 s
+# of CPU) and IPython are imported by the tests that use them, not at collection, which
+# every xdist worker and every run of any part of the suite pays.
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 LESSONS = [
@@ -76,6 +78,8 @@ def test_the_course_follows_the_lecture_note():
 
 def test_kernel_is_this_python_and_headless():
     """The kernel runs sys.executable whatever kernel specs are installed, with MPLBACKEND=Agg."""
+    import nbformat
+
     nb = nbformat.v4.new_notebook()
     nb.cells.append(nbformat.v4.new_code_cell(
         "import os, sys\nprint(sys.executable)\nprint(os.environ.get('MPLBACKEND'))"))
@@ -102,6 +106,8 @@ def _kernels_of_this_process() -> list[int]:
 def test_a_run_leaves_no_kernel_behind():
     """nbclient keeps alive a kernel whose manager it is given: execute shuts it down (a
     whole-suite run had left one kernel per lesson running until the process ended)."""
+    import nbformat
+
     before = set(_kernels_of_this_process())
     nb = nbformat.v4.new_notebook()
     nb.cells.append(nbformat.v4.new_code_cell("1 + 1"))
@@ -132,6 +138,8 @@ def _both_versions(name: str):
 
 def _names(code: str) -> tuple[set[str], set[str]]:
     """The names a cell binds and the names it reads (IPython's magics turned into Python)."""
+    from IPython.core.inputtransformer2 import TransformerManager
+
     tree = ast.parse(TransformerManager().transform_cell(code))
     bound, read = set(), set()
     for node in ast.walk(tree):
@@ -198,6 +206,8 @@ def test_notebook_runs_top_to_bottom(name):
 @pytest.mark.parametrize("name", LESSONS)
 def test_stored_notebook_is_its_source_freshly_executed(name, version):
     """The stored notebook holds the source's cells, run in order 1..n, with no error."""
+    import nbformat
+
     path = build.target(_source(name), version)
     stored = nbformat.read(path, as_version=4)
     nbformat.validate(stored)
@@ -212,6 +222,8 @@ def test_stored_notebook_is_its_source_freshly_executed(name, version):
 @pytest.mark.parametrize("name", [n for n in LESSONS if not n.startswith("06")])
 def test_stored_notebook_shows_figures_and_latex(name):
     """A student opening a lesson sees its figures (PNG) and its equations (LaTeX)."""
+    import nbformat
+
     stored = nbformat.read(NOTEBOOKS / f"{name}.ipynb", as_version=4)
     kinds = [kind for cell in stored.cells if cell.cell_type == "code"
              for output in cell.outputs for kind in output.get("data", {})]
@@ -221,6 +233,8 @@ def test_stored_notebook_shows_figures_and_latex(name):
 
 def test_problems_finds_errors_and_stale_counts():
     """The freshness check itself: an error output, stderr and counts out of order."""
+    import nbformat
+
     nb = nbformat.v4.new_notebook()
     nb.cells = [nbformat.v4.new_code_cell("1", execution_count=2),
                 nbformat.v4.new_code_cell("2", execution_count=1)]
@@ -248,6 +262,8 @@ def test_parse_reads_the_percent_format(tmp_path):
                                   "05_rotating_unbalance"])
 def test_interactive_figures_are_stored_as_pictures_too(name):
     """A slider figure's output carries the widget and the PNG: without a kernel the picture."""
+    import nbformat
+
     stored = nbformat.read(NOTEBOOKS / f"{name}.ipynb", as_version=4)
     figures = [output["data"] for cell in stored.cells if cell.cell_type == "code"
                and "interactive." in cell.source for output in cell.outputs
