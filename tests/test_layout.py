@@ -1,6 +1,7 @@
 """The house in order: imports run one way, with no circles (module- and function-level)."""
 
 import ast
+import functools
 from pathlib import Path
 
 import pytest
@@ -18,14 +19,25 @@ def _module_name(path: Path) -> str:
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
+@functools.cache
+def _tree(path: Path) -> ast.Module:
+    """The syntax tree of a module of the package, parsed once for all the tests here."""
+    return ast.parse(path.read_text(encoding="utf-8"))
+
+
+@functools.cache
+def _modules() -> frozenset[str]:
+    return frozenset(_module_name(p) for p in PACKAGE.rglob("*.py"))
+
+
 def _imports(path: Path):
     """(imported symvib module, line, at function level) for each import in ``path``."""
     name = _module_name(path)
     package = name if path.name == "__init__.py" else name.rpartition(".")[0]
-    tree = ast.parse(path.read_text(encoding="utf-8"))
+    tree = _tree(path)
     functions = {id(n) for f in ast.walk(tree)
                  if isinstance(f, (ast.FunctionDef, ast.AsyncFunctionDef)) for n in ast.walk(f)}
-    modules = {_module_name(p) for p in PACKAGE.rglob("*.py")}
+    modules = _modules()
     for node in ast.walk(tree):
         targets = []
         if isinstance(node, ast.Import):
@@ -43,7 +55,9 @@ def _imports(path: Path):
                 yield target, node.lineno, id(node) in functions
 
 
-def _graph():
+@functools.cache
+def _graph() -> dict[str, dict[str, tuple[int, bool]]]:
+    """``{module: {imported module: (line, at function level)}}``; callers copy to change it."""
     graph = {}
     for path in sorted(PACKAGE.rglob("*.py")):
         name = _module_name(path)
@@ -55,13 +69,11 @@ def _graph():
 
 def test_the_package_imports_run_one_way():
     """No module reaches itself through the imports of others, function-level ones included."""
-    graph = _graph()
     # a package's __init__ re-exports its modules: an edge from a module to its own
     # package is not a use of them
-    for name, edges in graph.items():
-        for target in list(edges):
-            if name.startswith(target + "."):
-                del edges[target]
+    graph = {name: {target: edge for target, edge in edges.items()
+                    if not name.startswith(target + ".")}
+             for name, edges in _graph().items()}
     state, stack, circles = {}, [], []
 
     def visit(node):
@@ -93,7 +105,7 @@ def test_no_function_level_import_of_a_sibling():
 @pytest.mark.parametrize("path", sorted(PACKAGE.rglob("*.py")), ids=lambda p: p.name)
 def test_module_all_lists_only_public_defined_names(path):
     """A module's ``__all__`` names what it defines or re-exports, and nothing private."""
-    tree = ast.parse(path.read_text(encoding="utf-8"))
+    tree = _tree(path)
     listed = []
     for node in tree.body:
         if isinstance(node, ast.Assign) and any(

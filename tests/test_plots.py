@@ -21,7 +21,6 @@ import sys
 import numpy as np
 import pytest
 import sympy as sp
-from matplotlib.figure import Figure
 from numpy.testing import assert_allclose
 
 import symvib
@@ -102,6 +101,8 @@ STRUCTURE = [
 
 @pytest.mark.parametrize("name, options, n_axes, xlabel, ylabel, n_lines", STRUCTURE)
 def test_figure_structure(name, options, n_axes, xlabel, ylabel, n_lines):
+    from matplotlib.figure import Figure     # here, not at collection: 0.4 s of CPU
+
     fig = FIGURES[name].function(**options)
     assert isinstance(fig, Figure)
     assert len(fig.axes) == n_axes
@@ -346,6 +347,8 @@ def test_fig1_circle_is_round_and_on_the_trace_scale():
 @pytest.mark.parametrize("name", ["free", "underdamped", "overdamped", "critical", "unbalance",
                                   "envelope"])
 def test_draw_into_existing_axes(name):
+    from matplotlib.figure import Figure
+
     fig = Figure()
     ax = fig.add_subplot()
     assert FIGURES[name].function(ax=ax) is fig
@@ -354,6 +357,8 @@ def test_draw_into_existing_axes(name):
 
 @pytest.mark.parametrize("name", ["magnification", "harmonic"])
 def test_draw_into_existing_axes_pair(name):
+    from matplotlib.figure import Figure
+
     fig = Figure()
     pair = fig.subplots(1, 2)
     assert FIGURES[name].function(axes=list(pair)) is fig
