@@ -39,13 +39,16 @@ def outside_math(latex: str) -> str:
     return re.sub(r"\$[^$]*\$", "", latex)
 
 
-MODELS = [models.get_model(name).build() for name in models.MODELS] + [torsional()]
+def _model(name: str):
+    """A shipped model by name, or the torsional body; built in the test, not at collection
+    (some build pint's unit registry, which every xdist worker would pay)."""
+    return torsional() if name == "torsional_body" else models.get_model(name).build()
 
 
-@pytest.mark.parametrize("model", MODELS, ids=[*models.MODELS, "torsional_body"])
-def test_every_justification_is_a_sentence_with_its_math_in_math_mode(model):
+@pytest.mark.parametrize("name", [*models.MODELS, "torsional_body"])
+def test_every_justification_is_a_sentence_with_its_math_in_math_mode(name):
     """Capital first, full stop last; no `_`, `^`, `sqrt(` or "seed" outside math in LaTeX."""
-    for step in derive(model):
+    for step in derive(_model(name)):
         assert step.justification[0].isupper() and step.justification.endswith("."), step.title
         words = outside_math(step.justification_tex)
         for leak in ("_", "^", "sqrt(", "seed", "**"):
