@@ -265,11 +265,16 @@ def _kernel_with_widgets() -> bool:
     """True in a running IPython kernel with ipywidgets installed (not a plain shell)."""
     try:
         from IPython import get_ipython
-        import ipywidgets  # noqa: F401
     except ImportError:
         return False
     shell = get_ipython()
-    return shell is not None and getattr(shell, "kernel", None) is not None
+    if shell is None or getattr(shell, "kernel", None) is None:
+        return False                     # not a kernel: ipywidgets is not even imported
+    try:
+        import ipywidgets  # noqa: F401
+    except ImportError:
+        return False
+    return True
 
 
 # --- figures with sliders ---------------------------------------------------------

@@ -118,6 +118,7 @@ import numpy as np
 import sympy as sp
 
 from . import curves, special
+from ._memo import Memo
 from .errors import EvaluatorError, SymvibError, SymvibTypeError
 from .forced import stable_response, _steady_state
 from .free import stable_free_response
@@ -582,6 +583,12 @@ def evaluator(expr, args, *, name: str | None = None, modules: str = "numpy",
     return _build(body, symbols, names, function_name, modules, cse, {})
 
 
+#: The generated function and its source by their exact inputs: a figure, a slider or a
+#: check builds the evaluator of the same expression again (a curve per redraw, a case per
+#: damping ratio), and sympy's printing and compiling is pure (the numba kernels are left out).
+_LAMBDIFIED = Memo(256)
+
+
 def _build(body, symbols, names, function_name, backend, cse, defaults) -> Evaluator:
     if backend == "numba":
         try:
@@ -600,7 +607,12 @@ def _build(body, symbols, names, function_name, backend, cse, defaults) -> Evalu
                 raise SymvibTypeError(
                     "modules='numexpr' needs numexpr, which is not installed (pip install numexpr)"
                 ) from None
-        function, source = _lambdify(symbols, names, body, backend, cse)
+        if isinstance(cse, bool):
+            key = (tuple(symbols), tuple(names), body, backend, cse)
+            function, source = _LAMBDIFIED.get_or(
+                key, lambda: _lambdify(symbols, names, body, backend, cse))
+        else:                                     # a callable cse: not a key to trust
+            function, source = _lambdify(symbols, names, body, backend, cse)
     return Evaluator(body, tuple(symbols), tuple(names), function_name, backend, source,
                      dict(defaults), function, cse, _domains=tuple(map(_domain, symbols)))
 
