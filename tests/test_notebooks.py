@@ -76,19 +76,6 @@ def test_the_course_follows_the_lecture_note():
     assert [path.stem for path in build.sources()] == LESSONS
 
 
-def test_kernel_is_this_python_and_headless():
-    """The kernel runs sys.executable whatever kernel specs are installed, with MPLBACKEND=Agg."""
-    import nbformat
-
-    nb = nbformat.v4.new_notebook()
-    nb.cells.append(nbformat.v4.new_code_cell(
-        "import os, sys\nprint(sys.executable)\nprint(os.environ.get('MPLBACKEND'))"))
-    build.execute(nb, timeout=60)
-    executable, backend = nb.cells[0].outputs[0].text.splitlines()
-    assert os.path.samefile(executable, sys.executable)
-    assert backend == "Agg"
-
-
 def _kernels_of_this_process() -> list[int]:
     found = []
     for entry in Path("/proc").iterdir():
@@ -102,18 +89,41 @@ def _kernels_of_this_process() -> list[int]:
     return found
 
 
-@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc (Linux)")
-def test_a_run_leaves_no_kernel_behind():
-    """nbclient keeps alive a kernel whose manager it is given: execute shuts it down (a
-    whole-suite run had left one kernel per lesson running until the process ended)."""
+LINUX = Path("/proc/self/stat").exists()
+
+
+@pytest.fixture(scope="module")
+def small_run():
+    """One short notebook run in a fresh kernel, for the tests of the kernel itself (one
+    kernel start for both): the notebook as executed, and this process's kernels before
+    and after the run (Linux: read from /proc)."""
     import nbformat
 
-    before = set(_kernels_of_this_process())
+    before = set(_kernels_of_this_process()) if LINUX else set()
     nb = nbformat.v4.new_notebook()
+    nb.cells.append(nbformat.v4.new_code_cell(
+        "import os, sys\nprint(sys.executable)\nprint(os.environ.get('MPLBACKEND'))"))
     nb.cells.append(nbformat.v4.new_code_cell("1 + 1"))
     build.execute(nb, timeout=60)
-    assert nb.cells[0].outputs[0]["data"]["text/plain"] == "2"
-    assert set(_kernels_of_this_process()) - before == set()
+    after = set(_kernels_of_this_process()) if LINUX else set()
+    return nb, before, after
+
+
+def test_kernel_is_this_python_and_headless(small_run):
+    """The kernel runs sys.executable whatever kernel specs are installed, with MPLBACKEND=Agg."""
+    nb, _, _ = small_run
+    executable, backend = nb.cells[0].outputs[0].text.splitlines()
+    assert os.path.samefile(executable, sys.executable)
+    assert backend == "Agg"
+
+
+@pytest.mark.skipif(not LINUX, reason="reads /proc (Linux)")
+def test_a_run_leaves_no_kernel_behind(small_run):
+    """nbclient keeps alive a kernel whose manager it is given: execute shuts it down (a
+    whole-suite run had left one kernel per lesson running until the process ended)."""
+    nb, before, after = small_run
+    assert nb.cells[1].outputs[0]["data"]["text/plain"] == "2"
+    assert after - before == set()
 
 
 def _is_answer(cell) -> bool:
