@@ -7,6 +7,7 @@ compiles and the tests of :data:`SLOW_TESTS`, slower than :data:`SLOW_SECONDS` i
 run recorded in tests/durations.txt; CI runs everything.
 """
 
+import gc
 import os
 import shutil
 from pathlib import Path
@@ -70,6 +71,22 @@ def pytest_collection_modifyitems(config, items):
     if hasattr(config, "workerinput"):      # an xdist worker: every worker sorts alike
         rank = {key: index for index, key in enumerate(LONGEST)}
         items.sort(key=lambda item: rank.get(_key(item), len(rank)))   # stable: the rest keep
+
+
+# Collection imports sympy, scipy, matplotlib and every module and builds ~5,000 test items,
+# all of which live to the end: CPython's full garbage collections walk them again and
+# again. Collect with fewer full collections, then move what collection built out of the
+# collector's sight (gc.freeze) and restore the usual thresholds for the tests themselves.
+# Measured (CPU): collect-only 11.6 s -> 9.7 s; tests/test_free.py + test_prose.py, not slow,
+# 5.0 s -> 4.2 s. Nothing is kept alive that collection had not kept already.
+_GC_THRESHOLDS = gc.get_threshold()
+gc.set_threshold(_GC_THRESHOLDS[0], _GC_THRESHOLDS[1], 100)
+
+
+def pytest_collection_finish(session):
+    gc.collect()
+    gc.freeze()
+    gc.set_threshold(*_GC_THRESHOLDS)
 
 
 @pytest.fixture
