@@ -331,7 +331,9 @@ class _Fraction:
         return self + other * -1
 
 
-#: trial division of an integer under a square root up to this (the rest is one factor)
+#: trial division of an integer under a square root up to this (the rest is one factor);
+#: trial division only: factorint's rho, p-1 and ECM stages, even with this limit, spent
+#: 8 s on the 600 digits of c² - 4mk for c = 1e300 (0.05 s by trial division alone)
 _TRIAL = 10**5
 
 
@@ -363,9 +365,11 @@ class _Algebra:
                         not b.exp.is_Integer for b in power.base.atoms(sp.Pow)):
                     raise _NotRational(power)
                 if power.base.is_Integer and power.base > 1:    # √(3·19289) = √3 √19289
+                    factors = sp.factorint(power.base, limit=_TRIAL, use_rho=False,
+                                           use_pm1=False, use_ecm=False)
                     self.radicals[power] = sp.Mul(*(
                         roots.setdefault(sp.Integer(prime), sp.Dummy()) ** (times * power.exp.p)
-                        for prime, times in sp.factorint(power.base, limit=_TRIAL).items()))
+                        for prime, times in factors.items()))
                 else:
                     root = roots.setdefault(power.base, sp.Dummy())
                     self.radicals[power] = root**power.exp.p
