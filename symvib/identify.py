@@ -9,7 +9,9 @@ starting from the peak and the half-power points.
 
 The exact formulas are those of :mod:`symvib.identification`; here they are
 applied to noisy numbers. This module needs scipy and is loaded on first use
-(``symvib.identify``), so ``import symvib`` does not import scipy.
+(``symvib.identify``), so ``import symvib`` does not import scipy; scipy.signal
+and scipy.optimize are imported by the functions that use them (0.45 s of
+CPU that a process importing this module for its names need not spend).
 """
 
 from __future__ import annotations
@@ -18,8 +20,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import sympy as sp
-from scipy.optimize import least_squares
-from scipy.signal import find_peaks
 
 from .errors import ModelError, SymvibTypeError
 from .identification import damping_ratio_from_decrement
@@ -152,6 +152,8 @@ def _noise_level(x: np.ndarray) -> float:
 
 def _sample_extrema(x: np.ndarray, noise: float) -> np.ndarray:
     """Indices of the peaks and troughs that stand out of the noise, in time order."""
+    from scipy.signal import find_peaks
+
     span = float(np.ptp(x))
     prominence = max(10 * noise, 1e-9 * span)
     peaks, _ = find_peaks(x, prominence=prominence)
@@ -422,6 +424,8 @@ def _receptance_fit(omega, amplitude, static_compliance):
         if not fixed:
             columns.append(np.ones_like(r2))
         return np.column_stack(columns)
+
+    from scipy.optimize import least_squares
 
     start = [np.log(wn0), np.log(zeta0)] + ([] if fixed else [np.log(scale0)])
     result = least_squares(residual, start, jac=jacobian, method="lm", xtol=1e-15,
