@@ -89,6 +89,16 @@ def pytest_collection_finish(session):
     gc.set_threshold(*_GC_THRESHOLDS)
 
 
+def pytest_unconfigure(config):
+    """Collect once more, then freeze what is left: pytest's cleanup after this hook runs
+    five full collections to bring out unraisable exceptions, and each walked the whole
+    heap the tests leave behind (SymPy's caches, kept results) again. This collection
+    finds the same garbage and runs the same finalizers while pytest's hook still
+    listens; the five that follow find nothing and walk nothing."""
+    gc.collect()
+    gc.freeze()
+
+
 @pytest.fixture
 def pdflatex():
     """The path of pdflatex: skipped when it is missing locally, a failure in CI."""
