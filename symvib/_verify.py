@@ -331,10 +331,29 @@ class _Fraction:
         return self + other * -1
 
 
-#: trial division of an integer under a square root up to this (the rest is one factor);
-#: trial division only: factorint's rho, p-1 and ECM stages, even with this limit, spent
-#: 8 s on the 600 digits of c² - 4mk for c = 1e300 (0.05 s by trial division alone)
+#: trial division of an integer under a square root by the primes below this (the rest is
+#: one factor)
 _TRIAL = 10**5
+
+
+def _split_integer(n: int) -> dict[int, int]:
+    """``{factor: power}`` with product ``n`` > 1: its primes below :data:`_TRIAL`, and the rest.
+
+    Trial division alone, with no primality test of what remains: any split whose
+    product is ``n`` keeps √n = Π √fᵖ an identity, and a finer one only finds more
+    proofs. factorint's rho, p-1 and ECM stages (even with a limit) spent 8 s on the
+    600 digits of c² - 4mk for c = 1e300, its final primality test a second more.
+    """
+    factors: dict[int, int] = defaultdict(int)
+    for prime in sp.sieve.primerange(2, _TRIAL):
+        if prime * prime > n:
+            break
+        while n % prime == 0:
+            factors[prime] += 1
+            n //= prime
+    if n > 1:
+        factors[n] += 1
+    return factors
 
 
 class _Algebra:
@@ -365,8 +384,7 @@ class _Algebra:
                         not b.exp.is_Integer for b in power.base.atoms(sp.Pow)):
                     raise _NotRational(power)
                 if power.base.is_Integer and power.base > 1:    # √(3·19289) = √3 √19289
-                    factors = sp.factorint(power.base, limit=_TRIAL, use_rho=False,
-                                           use_pm1=False, use_ecm=False)
+                    factors = _split_integer(int(power.base))
                     self.radicals[power] = sp.Mul(*(
                         roots.setdefault(sp.Integer(prime), sp.Dummy()) ** (times * power.exp.p)
                         for prime, times in factors.items()))
