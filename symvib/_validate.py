@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from ._memo import Memo
 from ._sympify import sympify_strict
 from .errors import ModelError, SymvibTypeError
 from .symbols import coordinate as make_coordinate
@@ -77,8 +78,18 @@ def _imaginary_part(expr: sp.Expr) -> sp.Expr | None:
     return part
 
 
+#: What :func:`_reality` found for each expression: a pure function of it, asked again for
+#: every force of every model built (a file read again, the same spring in many models),
+#: each time with new dummies, an expansion and a factorization.
+_REALITY = Memo(4096)
+
+
 def _reality(expr: sp.Expr) -> tuple[bool, str]:
     """``(counts as real, why not)`` under the module's policy."""
+    return _REALITY.get_or(expr, lambda: _decide_reality(expr))
+
+
+def _decide_reality(expr: sp.Expr) -> tuple[bool, str]:
     quantities, back = _as_real_quantities(expr)
     if quantities.is_extended_real is False:
         return False, ""
