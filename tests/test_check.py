@@ -10,7 +10,7 @@ import sympy as sp
 
 import symvib
 from symvib import (
-    SDOF, CheckTimeout, DampingCase, ParseError, StepsVerdict, SymvibError, Verdict,
+    SDOF, CheckTimeout, DampingCase, ParseError, StepsVerdict, SymvibError,
     check, check_steps, magnification_factor, models, phase_angle, r, t, unbalance_ratio, zeta,
 )
 from symvib.checking import QUANTITIES, Counterexample, reference_quantity

@@ -32,7 +32,7 @@ from dataclasses import replace
 
 import sympy as sp
 
-from ..errors import SymvibTypeError, UnitError
+from ..errors import SymvibTypeError
 from ..parsing import parse
 from ..units import (Quantity, as_written, conversion_factor, dimension_name, is_cycle_frequency, parse_unit,
                      same_dimension, split_quantity)
