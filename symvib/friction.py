@@ -357,9 +357,10 @@ class CoulombDamped:
                          what="a later half cycle")
             j = sp.Dummy("j", integer=True)
             switch = first.end + j * motion.half_period
-            phase = sp.expand((wn * t - theta).subs(t, switch))      # j π once expanded
-            require_zero(sp.expand_trig(sp.cos(phase)) - (-1) ** j, what="the phase at a switch")
-            require_zero(-wn * sp.sin(phase), what="x' at a switch")
+            # expanded, the phase at the switch is j π (no simplify needed)
+            require_zero(sp.expand_trig(sp.expand(shared.subs(t, switch))) - (-1) ** j,
+                         what="the phase at a switch")
+            require_zero(sp.expand(shared.diff(t).subs(t, switch)), what="x' at a switch")
             # each later half cycle starts at rest where the one before stopped and
             # loses 2F/k: from rest at X about c, x = c + (X - c) cos(ωn τ) stops at 2c - X
             X = sp.Dummy("X")
