@@ -16,8 +16,8 @@ and stdout, and ``["kill", id]``; the launcher answers ``["forked", id, pid]``
 and, when it has reaped the worker, ``["ended", id, returncode]`` (negative: the
 signal that killed it, as in :mod:`subprocess`). A worker dies with its
 launcher (``PR_SET_PDEATHSIG``), and the launcher ends when the parent stops it
-(its last pool shut down) or goes away. :class:`Child` is a worker as its pool sees it, with the part of
-:class:`subprocess.Popen` that the pool uses.
+(its last pool shut down) or goes away. :class:`Child` is a worker as its pool
+sees it, with the part of :class:`subprocess.Popen` that the pool uses.
 """
 
 from __future__ import annotations

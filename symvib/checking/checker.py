@@ -60,9 +60,9 @@ time is up it is killed, even inside SymPy's C code, and
 simplification gets a fifth of the time and each numeric value half a second,
 so a slow simplification gives way to sampling (of the CPU time; a limit set by
 ``SYMVIB_CHECK_TIMEOUT`` for a loaded server is wall time only, the stages
-divide at most the default 5 s of CPU: the same verdict as on an idle machine). Text is refused with
-:class:`~symvib.errors.ParseError` before any work when it is unsafe or
-oversized. A Python function candidate is called in the calling process (it
+divide at most the default 5 s of CPU: the same verdict as on an idle machine).
+Text is refused with :class:`~symvib.errors.ParseError` before any work when it
+is unsafe or oversized. A Python function candidate is called in the calling process (it
 is the caller's own code) to build its expression; only what it returns is
 compared in the worker.
 
@@ -510,9 +510,9 @@ def check(candidate, reference, *, quantity: str | None = None, x0=None, v0=None
     unit : str, optional
         The reference's unit (``"rad/s"``); a :class:`symvib.units.Quantity`
         reference gives it too, and so does a text reference written with its
-        unit (``"24.76 rad/s"``) beside a candidate written with one. A numeric candidate must then carry a
-        unit of the same kind (``"3.94 Hz"``), converted exactly; unit mistakes
-        are named (:mod:`symvib.checking.units`).
+        unit (``"24.76 rad/s"``) beside a candidate written with one. A numeric
+        candidate must then carry a unit of the same kind (``"3.94 Hz"``),
+        converted exactly; unit mistakes are named (:mod:`symvib.checking.units`).
 
     Returns
     -------

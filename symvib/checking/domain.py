@@ -37,7 +37,8 @@ from ..symbols import t as time_symbol
 __all__ = [
     "Job", "Outcome", "Context", "Sides", "Points", "Sampler", "Tolerance", "DIGITS", "EXACT",
     "UNDEFINED", "DIAGNOSIS_POINTS", "DISPLAY", "physical", "substitute", "textbook",
-    "align_definitions", "draw_sample", "evaluate", "Evaluator", "exact_at", "working_digits", "exact_bound",
+    "align_definitions", "draw_sample", "evaluate", "Evaluator", "exact_at", "working_digits",
+    "exact_bound",
     "differs", "is_real", "to_mpf", "show", "brief", "number_text", "numbers_text",
     "point_text", "point_pairs", "as_sympy", "definitions_text",
     "domain_text", "defined_label", "is_monomial", "join", "nested_context",
