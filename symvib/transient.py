@@ -374,9 +374,9 @@ def _spectrum_model(pulse: sp.Expr, zeta: sp.Expr) -> _Spectrum:
     return _Spectrum(float(breaks[-1]), _peak_force(loads), tuple(forced), tuple(resonant))
 
 
-@lru_cache(maxsize=64)
 def _mp_evaluator(expr: sp.Expr):
-    """``expr`` in (t, ωn) evaluated in mpmath: built only for a ratio at a resonant ωn."""
+    """``expr`` in (t, ωn) evaluated in mpmath: built only for a ratio at a resonant ωn
+    (again for each, from the lambdified functions :func:`symvib.numeric.evaluator` keeps)."""
     return evaluator(expr, [t, _W], modules="mpmath")
 
 
