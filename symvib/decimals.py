@@ -21,6 +21,7 @@ Examples
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 
 import sympy as sp
@@ -38,6 +39,8 @@ DEFAULT_DIGITS = 6
 _MAX_DIGITS = 30
 
 #: Results by the name of their symbol: (unit role, whether it is an angle).
+#: The equivalent stiffness of a spring built from elements (symvib.routes): k_eq, k_eq1, ...
+_EQUIVALENT = re.compile(r"k_eq\d*")
 _ROLES = {
     "omega_n": "rad/s", "omega_d": "rad/s", "omega": "rad/s", "f_n": "Hz", "tau_n": "s",
     "c_c": "damping", "zeta": "", "delta": "", "Q": "", "X": "coordinate",
@@ -92,6 +95,8 @@ class _Units:
         # c_c = 2 m ωn: the body's own inertia over a time (the SDOF may be multiplied
         # through, m = W/g giving W ẍ + g c ẋ + g k x = g F)
         self.damping = dimension_of(body.total_mass / t, known)
+        # an equivalent stiffness k_eq: the inertia over a time squared (N/m, N·m/rad)
+        self.stiffness = dimension_of(body.total_mass / t**2, known)
         self.static = {}
         try:
             if body.has_constant_loads():
@@ -115,6 +120,8 @@ class _Units:
         role = _ROLES.get(name)
         if title == "Static equilibrium" and lhs in self.static:
             return self._shown(self.static[lhs])
+        if _EQUIVALENT.fullmatch(name or ""):
+            return self.named(self.stiffness), sp.Integer(1), False
         if role == "coordinate" or role is None:
             return self._coordinate()
         if role == "damping":

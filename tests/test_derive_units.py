@@ -169,6 +169,20 @@ def test_torsional_model_speaks_its_own_units():
     assert steps["Free response, underdamped"].approximation.unit == "rad"
 
 
+@pytest.mark.parametrize("kind, inertia, stiffness, shown", [
+    ("spring", 'mass = "m"\n', "N/m", "= 2400 N/m"),
+    ("torsional_spring", 'angular = true\ninertia = "m"\n', "N·m/rad", "= 2400 N·m/rad"),
+])
+def test_an_equivalent_stiffness_is_shown_in_units_of_stiffness(kind, inertia, stiffness, shown):
+    """k_eq = k + k = 2400 is a stiffness, not a displacement (it was shown as "2400 m")."""
+    mass_unit = "kg m^2" if kind == "torsional_spring" else "kg"
+    text = (f'[model]\n{inertia}[symbols]\nm = {{ value = 3, unit = "{mass_unit}" }}\n'
+            f'k = {{ value = 1200, unit = "{stiffness}" }}\n'
+            f'[[forces]]\nkind = "{kind}"\nstiffness = {{ parallel = ["k", "k"] }}\n')
+    steps = _steps(read_model(text).derive())
+    assert steps["Equivalent stiffness, value"].approximation.text() == shown
+
+
 def test_units_that_do_not_agree_are_refused():
     """lb is a pound of mass: k in lb/in is not a stiffness, and the terms are named."""
     text = _model('m = { value = 1, unit = "kg" }\nk = { value = 10, unit = "lb/in" }\n')
