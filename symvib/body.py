@@ -23,7 +23,7 @@ from .forces import Damper, Force, Friction, Spring, as_force
 from .friction import CoulombDamped
 from .latex import relation_latex
 from .sdof import SDOF, _scaled_to_mass
-from .symbols import is_coordinate, t
+from .symbols import is_coordinate, rate, t
 
 __all__ = ["FreeBody"]
 
@@ -220,7 +220,7 @@ class FreeBody:
         """
         x = self.x
         inertia = sp.Add(
-            self.mass * x.diff(t, 2),
+            self.mass * rate(x, 2),
             *(m * sp.diff(p, t, 2) for m, p in self.attached),
         )
         return sp.Eq(inertia, self.net_force(), evaluate=False)

@@ -39,7 +39,7 @@ from .errors import (
 from .latex import relation_latex
 from .mdof import MDOF
 from .sdof import SDOF, _scaled_to_mass
-from .symbols import is_coordinate, t
+from .symbols import is_coordinate, rate, t
 
 __all__ = ["EnergyModel"]
 
@@ -112,12 +112,12 @@ def _check_energy(expr: sp.Expr, coords: tuple, what: str, *, velocity: bool) ->
 
 
 def _velocity(q: sp.Expr) -> sp.Expr:
-    return q.diff(t)
+    return rate(q)
 
 
 def _rest(expr: sp.Expr, coords: tuple, positions: tuple) -> sp.Expr:
     """``expr`` at rest at ``positions``: accelerations and velocities 0, q -> position."""
-    still = {q.diff(t, 2): 0 for q in coords} | {_velocity(q): 0 for q in coords}
+    still = {rate(q, 2): 0 for q in coords} | {_velocity(q): 0 for q in coords}
     return expr.xreplace(still).xreplace(dict(zip(coords, positions)))
 
 

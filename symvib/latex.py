@@ -18,7 +18,7 @@ from sympy.printing.str import StrPrinter
 
 from .forces import is_torsional
 from .special import damped_cos, damped_sinc
-from .symbols import is_angular, omega_n, t, zeta
+from .symbols import is_angular, omega_n, rate, t, zeta
 
 __all__ = [
     "display", "relation_latex", "relation_text", "inline_text", "text_latex", "unit_latex",
@@ -207,8 +207,8 @@ def display(expr: sp.Basic) -> sp.Basic:
     mapping = {}
     for f in functions:
         name = f.func.__name__
-        mapping[f.diff(t, 2)] = _Dotted(name, 2)
-        mapping[f.diff(t)] = _Dotted(name, 1)
+        mapping[rate(f, 2)] = _Dotted(name, 2)
+        mapping[rate(f)] = _Dotted(name, 1)
     mapping2 = {f: _Coordinate(f.func.__name__) for f in functions}
     return _replaced(_replaced(expr, mapping), mapping2)
 

@@ -69,6 +69,22 @@ def coordinate(name: str = "x", *, angular: bool = False) -> sp.Expr:
     return sp.Function(name)(t)
 
 
+def rate(x: sp.Expr, order: int = 1) -> sp.Derivative:
+    """The ``order``-th time derivative of the coordinate ``x = x(t)``, built as it stands.
+
+    ``x.diff(t, order)`` is the same object, but SymPy's evaluating constructor
+    first tries to differentiate ``x(t)``, asks whether the result is zero and,
+    for a second derivative, runs signsimp and factor_terms over it: about
+    0.2-0.4 ms for nothing, paid every time a derivation or a display names
+    ẋ or ẍ.
+
+    >>> x = coordinate("x")
+    >>> rate(x, 2) == x.diff(t, 2), rate(x) == x.diff(t)
+    (True, True)
+    """
+    return sp.Derivative(x, (t, order), evaluate=False)
+
+
 def is_angular(x) -> bool:
     """Whether the coordinate ``x`` (or an expression of it) is an angle.
 

@@ -34,7 +34,7 @@ from .body import FreeBody
 from .errors import ModelError, NoEquilibriumError, SymvibTypeError
 from .forces import Damper, Force, Spring
 from .mdof import MDOF
-from .symbols import t
+from .symbols import rate, t
 
 __all__ = ["System"]
 
@@ -140,8 +140,8 @@ class System:
         unknowns = [sp.Dummy(str(x.func)) for x in self.coordinates]
         at_rest = {}
         for x in self.coordinates:
-            at_rest[x.diff(t, 2)] = 0
-            at_rest[x.diff(t)] = 0
+            at_rest[rate(x, 2)] = 0
+            at_rest[rate(x)] = 0
         positions = dict(zip(self.coordinates, unknowns))
         balances = []
         for equation in self.equations_of_motion():
@@ -173,8 +173,8 @@ class System:
             shift = {x: x + value for x, value in self.static_equilibrium().items()}
             keep = {}
             for x in self.coordinates:
-                keep[x.diff(t)] = x.diff(t)
-                keep[x.diff(t, 2)] = x.diff(t, 2)
+                keep[rate(x)] = rate(x)
+                keep[rate(x, 2)] = rate(x, 2)
             equations = [sp.Eq(e.lhs, sp.expand(e.rhs.xreplace({**keep, **shift})))
                          for e in equations]
         return MDOF.from_equations(equations, list(self.coordinates))
