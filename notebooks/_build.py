@@ -37,15 +37,32 @@ checks that the stored notebooks are their sources, freshly executed.
 
 from __future__ import annotations
 
+import atexit
+import contextlib
+import importlib.util
 import json
+import os
 import re
+import select
 import shutil
+import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+
+
+def _beside(name: str):
+    """The module ``name``.py of this folder, loaded by its path (this folder is no package)."""
+    spec = importlib.util.spec_from_file_location(f"symvib_notebooks_{name}", HERE / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+_forked_kernel = _beside("_forked_kernel")
 SOURCES = HERE / "src"
 SOLUTIONS = HERE / "solutions"
 VERSIONS = ("student", "teacher")
@@ -155,24 +172,108 @@ def notebook(path: Path, version: str = "student"):
     return nb
 
 
+#: The kernel's environment, added to this process's.
+KERNEL_ENV = {"MPLBACKEND": "Agg", "PYDEVD_DISABLE_FILE_VALIDATION": "1"}
+KERNEL_ARGS = ["-f", "{connection_file}", "--HistoryManager.enabled=False"]
+
+
+class KernelServer:
+    """The process that forks this process's kernels (``_forked_kernel``), started once."""
+
+    def __init__(self) -> None:
+        self.folder = Path(tempfile.mkdtemp(prefix="symvib-kernels-"))
+        self.address = str(self.folder / "server")
+        self.log = self.folder / "server.log"
+        with self.log.open("wb") as log:
+            self.process = subprocess.Popen(
+                [sys.executable, str(HERE / "_forked_kernel.py"), "serve", self.address],
+                stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=log, cwd=HERE,
+                env={**os.environ, **KERNEL_ENV}, start_new_session=True)
+        ready, _, _ = select.select([self.process.stdout], [], [], SERVER_TIMEOUT)
+        if not ready or self.process.stdout.readline() != b"ready\n":
+            self.process.kill()
+            self.process.wait()
+            told = self.log.read_text(errors="replace")[-3000:]
+            self.stop()
+            raise RuntimeError(f"the kernel server did not start:\n{told}")
+
+    def running(self) -> bool:
+        return self.process.poll() is None
+
+    def kernels(self) -> list[int]:
+        """The pids of the kernels it runs: its children (read from /proc)."""
+        found = []
+        for entry in Path("/proc").glob("[0-9]*"):
+            with contextlib.suppress(OSError, ValueError, IndexError):
+                stat = (entry / "stat").read_text().rpartition(")")[2].split()
+                if int(stat[1]) == self.process.pid and stat[0] != "Z":
+                    found.append(int(entry.name))
+        return found
+
+    def wait_for_kernels(self, timeout: float = 10) -> None:
+        """Wait until none of its kernels runs (at most ``timeout`` seconds)."""
+        deadline = time.monotonic() + timeout
+        while self.kernels() and time.monotonic() < deadline:
+            time.sleep(0.005)
+
+    def stop(self) -> None:
+        """Close its stdin (its signal to kill its kernels and end), reap it, remove its folder."""
+        with contextlib.suppress(OSError):
+            self.process.stdin.close()
+        try:
+            self.process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            self.process.wait()
+        self.process.stdout.close()
+        shutil.rmtree(self.folder, ignore_errors=True)
+
+
+#: Seconds the kernel server may take to import what it preloads.
+SERVER_TIMEOUT = 60
+_server: KernelServer | None = None
+
+
+def kernel_server() -> KernelServer | None:
+    """This process's kernel server, started if need be; None where kernels cannot be forked."""
+    global _server
+    if not _forked_kernel.available():
+        return None
+    if _server is None or not _server.running():
+        if _server is None:
+            atexit.register(lambda: _server is not None and _server.stop())
+        else:
+            _server.stop()
+        _server = KernelServer()
+    return _server
+
+
 def kernel_manager(folder: Path):
     """A kernel manager for a kernel of this very Python, headless.
 
     The kernel spec is written to ``folder`` rather than looked up, so that
     the kernel runs ``sys.executable`` whatever kernel specs are installed (a
-    fresh virtual environment, a user-wide "python3" pointing elsewhere).
+    fresh virtual environment, a user-wide "python3" pointing elsewhere). On
+    Linux the kernel is forked from this process's :class:`KernelServer`,
+    which has imported what every lesson imports: the same fresh kernel, 1.8 s
+    of CPU sooner.
     """
     from jupyter_client.kernelspec import KernelSpecManager
     from jupyter_client.manager import KernelManager
 
+    server = kernel_server()
+    if server is None:
+        argv, env = [sys.executable, "-m", "ipykernel_launcher"], KERNEL_ENV
+    else:
+        argv = [sys.executable, "-I", "-S", str(HERE / "_forked_kernel.py")]
+        env = {**KERNEL_ENV, _forked_kernel.ADDRESS: server.address}
     spec = folder / KERNEL_NAME
     spec.mkdir(parents=True, exist_ok=True)
     (spec / "kernel.json").write_text(json.dumps({
-        "argv": [sys.executable, "-m", "ipykernel_launcher", "-f", "{connection_file}",
-                 "--HistoryManager.enabled=False"],
+        "argv": [*argv, *KERNEL_ARGS],
         "display_name": "Python 3 (symvib notebooks)",
         "language": "python",
-        "env": {"MPLBACKEND": "Agg", "PYDEVD_DISABLE_FILE_VALIDATION": "1"},
+        "env": env,
     }))
     specs = KernelSpecManager(kernel_dirs=[str(folder)])
     return KernelManager(kernel_name=KERNEL_NAME, kernel_spec_manager=specs)
@@ -192,6 +293,8 @@ def execute(nb, *, timeout: int = CELL_TIMEOUT):
     finally:
         if manager.has_kernel:       # nbclient keeps alive a kernel whose manager it was given
             manager.shutdown_kernel(now=True)
+            if _server is not None:  # which has killed the kernel of the killed shim, or will
+                _server.wait_for_kernels()
         shutil.rmtree(folder, ignore_errors=True)
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)",
                                  "language": "python"}

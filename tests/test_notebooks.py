@@ -77,6 +77,9 @@ def test_the_course_follows_the_lecture_note():
 
 
 def _kernels_of_this_process() -> list[int]:
+    """The kernels this process started: its children that run ipykernel or a kernel's
+    shim, and the kernels forked by its kernel server (``_build.KernelServer``)."""
+    server = build._server.process.pid if build._server is not None else None
     found = []
     for entry in Path("/proc").iterdir():
         try:
@@ -84,7 +87,8 @@ def _kernels_of_this_process() -> list[int]:
             command = (entry / "cmdline").read_bytes()
         except (OSError, ValueError, IndexError):
             continue
-        if parent == os.getpid() and b"ipykernel" in command:
+        if parent == os.getpid() and (b"ipykernel" in command or b"_forked_kernel" in command) \
+                and int(entry.name) != server or parent == server:
             found.append(int(entry.name))
     return found
 
@@ -95,14 +99,17 @@ LINUX = Path("/proc/self/stat").exists()
 @pytest.fixture(scope="module")
 def small_run():
     """One short notebook run in a fresh kernel, for the tests of the kernel itself (one
-    kernel start for both): the notebook as executed, and this process's kernels before
+    kernel start for all): the notebook as executed, and this process's kernels before
     and after the run (Linux: read from /proc)."""
     import nbformat
 
     before = set(_kernels_of_this_process()) if LINUX else set()
     nb = nbformat.v4.new_notebook()
     nb.cells.append(nbformat.v4.new_code_cell(
-        "import os, sys\nprint(sys.executable)\nprint(os.environ.get('MPLBACKEND'))"))
+        "print(sorted(name for name in dir() if not name.startswith('_')))"))
+    nb.cells.append(nbformat.v4.new_code_cell(
+        "import os, sys\nprint(sys.executable)\nprint(os.environ.get('MPLBACKEND'))\n"
+        "print(os.getpid(), os.getppid(), 'sympy' in sys.modules)"))
     nb.cells.append(nbformat.v4.new_code_cell("1 + 1"))
     build.execute(nb, timeout=60)
     after = set(_kernels_of_this_process()) if LINUX else set()
@@ -112,9 +119,17 @@ def small_run():
 def test_kernel_is_this_python_and_headless(small_run):
     """The kernel runs sys.executable whatever kernel specs are installed, with MPLBACKEND=Agg."""
     nb, _, _ = small_run
-    executable, backend = nb.cells[0].outputs[0].text.splitlines()
+    executable, backend, _ = nb.cells[1].outputs[0].text.splitlines()
     assert os.path.samefile(executable, sys.executable)
     assert backend == "Agg"
+
+
+def test_the_kernel_is_fresh(small_run):
+    """Nothing but IPython's own names before the first cell: no cell ran before it, in
+    particular none of another lesson (a forked kernel is a new process: see below)."""
+    nb, _, _ = small_run
+    assert nb.cells[0].outputs[0].text == "['In', 'Out', 'exit', 'get_ipython', 'open', 'quit']\n"
+    assert nb.cells[0].execution_count == 1
 
 
 @pytest.mark.skipif(not LINUX, reason="reads /proc (Linux)")
@@ -122,8 +137,51 @@ def test_a_run_leaves_no_kernel_behind(small_run):
     """nbclient keeps alive a kernel whose manager it is given: execute shuts it down (a
     whole-suite run had left one kernel per lesson running until the process ended)."""
     nb, before, after = small_run
-    assert nb.cells[1].outputs[0]["data"]["text/plain"] == "2"
+    assert nb.cells[2].outputs[0]["data"]["text/plain"] == "2"
     assert after - before == set()
+    pid = int(nb.cells[1].outputs[0].text.splitlines()[2].split()[0])
+    assert not Path(f"/proc/{pid}").exists(), "the kernel that ran the notebook still runs"
+
+
+@pytest.mark.skipif(not build._forked_kernel.available(), reason="forks kernels (Linux)")
+def test_kernels_are_forked_from_the_kernel_server(small_run):
+    """On Linux the kernel is a child of this process's kernel server, which has imported
+    what the lessons import (SymPy among them) before forking it."""
+    nb, _, _ = small_run
+    _, parent, preloaded = nb.cells[1].outputs[0].text.splitlines()[2].split()
+    assert int(parent) == build._server.process.pid
+    assert preloaded == "True"
+
+
+@pytest.mark.skipif(not build._forked_kernel.available(), reason="forks kernels (Linux)")
+def test_an_immediate_shutdown_kills_the_forked_kernel(tmp_path):
+    """jupyter_client's immediate shutdown kills the kernel it started, here the shim:
+    the kernel server then kills the shim's kernel, which must not outlive it."""
+    manager = build.kernel_manager(tmp_path)
+    manager.start_kernel(cwd=str(tmp_path))
+    client = manager.client()
+    try:
+        client.start_channels()
+        client.wait_for_ready(timeout=60)
+        reply = client.execute_interactive("import os; print(os.getpid())", timeout=60,
+                                           output_hook=_collect(printed := []))
+        assert reply["content"]["status"] == "ok"
+    finally:
+        client.stop_channels()
+        manager.shutdown_kernel(now=True)
+    pid = int("".join(printed))
+    deadline = time.monotonic() + 10
+    while Path(f"/proc/{pid}").exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not Path(f"/proc/{pid}").exists()
+    assert build._server.running()
+
+
+def _collect(into: list):
+    def hook(message):
+        if message["msg_type"] == "stream":
+            into.append(message["content"]["text"])
+    return hook
 
 
 def _is_answer(cell) -> bool:
