@@ -7,6 +7,7 @@ symbols. Documents are complete LaTeX articles that compile with pdflatex.
 
 from __future__ import annotations
 
+import functools
 import re
 import shutil
 
@@ -160,6 +161,18 @@ def _coordinates(expr: sp.Basic) -> set:
     return {f for f in expr.atoms(sp.core.function.AppliedUndef) if f.args == (t,)}
 
 
+@functools.lru_cache(maxsize=1024)
+def _dotted_name(base: str, order: int) -> str:
+    """The text form of ẋ or θ̈ (two runs of SymPy's pretty printer: kept per name)."""
+    head = base.split("_", 1)[0]
+    mark = "\u0308" if order == 2 else "\u0307"
+    shown_head = sp.pretty(sp.Symbol(head), use_unicode=True)
+    shown = sp.pretty(sp.Symbol(base), use_unicode=True)
+    if not shown.startswith(shown_head):        # SymPy left the name as it is
+        shown_head = shown
+    return shown_head + mark + shown[len(shown_head):]
+
+
 class _Dotted(sp.Symbol):
     """A displayed derivative such as ẋ or θ̈: prints as the textbook does.
 
@@ -168,13 +181,7 @@ class _Dotted(sp.Symbol):
     """
 
     def __new__(cls, base: str, order: int):
-        head = base.split("_", 1)[0]
-        mark = "\u0308" if order == 2 else "\u0307"
-        shown_head = sp.pretty(sp.Symbol(head), use_unicode=True)
-        shown = sp.pretty(sp.Symbol(base), use_unicode=True)
-        if not shown.startswith(shown_head):        # SymPy left the name as it is
-            shown_head = shown
-        obj = super().__new__(cls, shown_head + mark + shown[len(shown_head):])
+        obj = super().__new__(cls, _dotted_name(base, order))
         obj._base, obj._order = base, order
         return obj
 
