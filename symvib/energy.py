@@ -125,13 +125,21 @@ def _rest(expr: sp.Expr, coords: tuple, positions: tuple) -> sp.Expr:
 
 
 def _lagrange_terms(T, V, D, coords: tuple) -> tuple:
-    """For each coordinate, (∂L/∂q̇, d/dt ∂L/∂q̇, ∂L/∂q, ∂D/∂q̇) with L = T − V."""
-    lagrangian = T - V
+    """For each coordinate, (∂L/∂q̇, d/dt ∂L/∂q̇, ∂L/∂q, ∂D/∂q̇) with L = T − V.
+
+    The partial derivatives are taken with each q̇ and q as a plain dummy, as
+    L(q, q̇, t) is defined: SymPy's own derivative by q̇ or q(t) swaps in a
+    dummy, differentiates and substitutes back for each one, several times
+    the cost.
+    """
+    lagrangian, positions, rates = _plain(T - V, coords)
+    dissipation = _plain(D, coords, positions, rates)[0]
+    back = {**{v: _velocity(q) for q, v in zip(coords, rates)}, **dict(zip(positions, coords))}
     rows = []
-    for q in coords:
-        momentum = sp.diff(lagrangian, _velocity(q))
-        rows.append((momentum, sp.diff(momentum, t), sp.diff(lagrangian, q),
-                     sp.diff(D, _velocity(q))))
+    for u, v in zip(positions, rates):
+        momentum = sp.diff(lagrangian, v).xreplace(back)
+        rows.append((momentum, sp.diff(momentum, t), sp.diff(lagrangian, u).xreplace(back),
+                     sp.diff(dissipation, v).xreplace(back)))
     return tuple(rows)
 
 
@@ -143,10 +151,11 @@ def _lagrange_equations(T, V, D, forces: tuple, coords: tuple) -> tuple:
     )
 
 
-def _plain(expr: sp.Expr, coords: tuple) -> tuple:
-    """``expr`` with each q̇ and q as plain dummies (so that t shows only where explicit)."""
-    positions = tuple(sp.Dummy(f"u{i}") for i in range(len(coords)))
-    rates = tuple(sp.Dummy(f"v{i}") for i in range(len(coords)))
+def _plain(expr: sp.Expr, coords: tuple, positions: tuple = (), rates: tuple = ()) -> tuple:
+    """``expr`` with each q̇ and q as plain dummies (so that t shows only where explicit):
+    ``positions`` and ``rates`` if given, else new ones."""
+    positions = positions or tuple(sp.Dummy(f"u{i}") for i in range(len(coords)))
+    rates = rates or tuple(sp.Dummy(f"v{i}") for i in range(len(coords)))
     plain = expr.xreplace({_velocity(q): v for q, v in zip(coords, rates)})
     return plain.xreplace(dict(zip(coords, positions))), positions, rates
 
