@@ -123,15 +123,16 @@ def test_a_student_moves_a_slider_and_gets_a_verdict_in_voila(voila, screenshots
             figure.scroll_into_view_if_needed()
             page.screenshot(path=str(screenshots / "voila-1-loaded.png"))
 
-            # a slider moves: ζ up by ten steps from the keyboard, and the picture redraws
+            # a slider moves: ζ up by ten steps from the keyboard (PageUp: five), and the
+            # picture redraws
             image = figure.locator("img").first
             before = image.get_attribute("src")
             readout = figure.locator(".widget-readout").first
             assert readout.inner_text().strip() == "0.10"
             handle = figure.locator(".noUi-handle").first
             handle.focus()
-            for _ in range(10):
-                handle.press("ArrowRight")
+            for _ in range(2):
+                handle.press("PageUp")
             page.wait_for_function(
                 "([img, before]) => img.getAttribute('src') !== before",
                 arg=[image.element_handle(), before], timeout=30_000)
