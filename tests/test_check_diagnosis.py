@@ -61,3 +61,31 @@ def test_a_truncated_decimal_is_not_a_factor_mistake():
     verdict = check("9.16", "2*sqrt(21)")
     assert verdict.equivalent is False and verdict.diagnosis is None
     assert "more than the rounding of the decimals you typed allows" in verdict.explanation
+
+
+def test_the_residual_shown_does_not_depend_on_the_machine_speed(monkeypatch):
+    """Eq. 26 written with ωn for ωd leaves a residual in the equation of motion. SymPy's
+    simplify has half a second for it; where it does not finish (a busy machine: lesson 6
+    showed the residual in some runs and not in others), the tidied form is shown, and for
+    this residual it is the same text."""
+    import sympy as sp
+
+    from symvib import omega_n, t, zeta
+    from symvib.checking import diagnose
+    from symvib.checking.budget import OutOfTime
+
+    x0 = sp.Symbol("x_0", real=True)
+    wrong = sp.exp(-zeta * omega_n * t) * (x0 * sp.cos(omega_n * t)
+                                           + zeta * x0 / sp.sqrt(1 - zeta**2) * sp.sin(omega_n * t))
+    residual = wrong.diff(t, 2) + 2 * zeta * omega_n * wrong.diff(t) + omega_n**2 * wrong
+    simplified = diagnose._short(residual)
+    assert simplified == ("-ωn^2 x0 ζ^2 (ζ sin(ωn t) + √(1 - ζ^2) cos(ωn t)) exp(-ωn t ζ)"
+                          "/√(1 - ζ^2)")
+
+    def out_of_time(expr):
+        raise OutOfTime
+
+    monkeypatch.setattr(sp, "simplify", out_of_time)
+    assert diagnose._short(residual) == simplified
+    monkeypatch.undo()
+    assert sp.expand(residual - diagnose._tidied(residual)) == 0     # an identity, exactly

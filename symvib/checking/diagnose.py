@@ -690,15 +690,30 @@ _SHORT_OPS = 150
 
 
 def _short(expr, limit=80) -> str | None:
+    """``expr`` simplified for display, if it is short; None otherwise.
+
+    SymPy's simplify has half a second of CPU; when it does not finish (a slower
+    or busier machine), :func:`_tidied` has a fifth of one, so that the text a
+    student reads does not depend on the machine's speed.
+    """
     if sp.count_ops(expr) > _SHORT_OPS:
         return None
-    try:
-        with budget(0.5):
-            simple = sp.simplify(expr)
-    except (OutOfTime, Exception):
-        simple = expr
+    simple = expr
+    for tidy, seconds in ((sp.simplify, 0.5), (_tidied, 0.2)):
+        try:
+            with budget(seconds):
+                simple = tidy(expr)
+            break
+        except (OutOfTime, Exception):
+            continue
     text = show(simple, limit=1000)
     return text if len(text) <= limit else None
+
+
+def _tidied(expr):
+    """The terms over one denominator, common factors taken out: simplify's own result for
+    most residuals (Eq. 26 with ωn for ωd: the same text, in 30 ms rather than 0.3 s)."""
+    return sp.factor_terms(sp.cancel(sp.expand(expr)))
 
 
 def _extra_symbols(sides, ctx):
