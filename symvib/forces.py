@@ -14,7 +14,7 @@ import sympy as sp
 from ._sympify import sympify_strict
 from ._validate import constant, real
 from .errors import SymvibTypeError
-from .symbols import g, is_coordinate, t
+from .symbols import g, is_coordinate, rate, t
 
 __all__ = ["Force", "Spring", "Damper", "TorsionalSpring", "TorsionalDamper", "as_force",
            "spring", "damper", "torsional_spring", "torsional_damper", "is_torsional", "weight",
@@ -245,7 +245,7 @@ def damper(c, x) -> Damper:
     """
     _require_coordinate(x, "damper")
     c = constant(c, "damping coefficient c", sign="nonnegative", hint=_AS_EXPRESSION)
-    return Damper("damper", -c * x.diff(t), coefficient=c)
+    return Damper("damper", -c * rate(x), coefficient=c)
 
 
 def torsional_spring(k_t, theta, offset=0) -> Spring:
@@ -307,7 +307,7 @@ def torsional_damper(c_t, theta) -> Damper:
     _require_coordinate(theta, "torsional_damper")
     c_t = constant(c_t, "torsional damping coefficient c_t", sign="nonnegative",
                    hint=_AS_EXPRESSION)
-    return TorsionalDamper("torsional damper", -c_t * theta.diff(t), coefficient=c_t)
+    return TorsionalDamper("torsional damper", -c_t * rate(theta), coefficient=c_t)
 
 
 @dataclass(frozen=True)
@@ -354,7 +354,7 @@ def dry_friction(F, x) -> Friction:
     """
     _require_coordinate(x, "dry_friction")
     F = constant(F, "friction force F", sign="positive", hint=_AS_EXPRESSION)
-    return Friction("friction", -F * sp.sign(x.diff(t)), friction_force=F)
+    return Friction("friction", -F * sp.sign(rate(x)), friction_force=F)
 
 
 def is_torsional(force) -> bool:
