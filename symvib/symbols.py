@@ -69,20 +69,22 @@ def coordinate(name: str = "x", *, angular: bool = False) -> sp.Expr:
     return sp.Function(name)(t)
 
 
-def rate(x: sp.Expr, order: int = 1) -> sp.Derivative:
-    """The ``order``-th time derivative of the coordinate ``x = x(t)``, built as it stands.
+def rate(x: sp.Expr, order: int = 1) -> sp.Expr:
+    """``x.diff(t, order)``; for a coordinate ``x = x(t)``, built as it stands.
 
-    ``x.diff(t, order)`` is the same object, but SymPy's evaluating constructor
-    first tries to differentiate ``x(t)``, asks whether the result is zero and,
-    for a second derivative, runs signsimp and factor_terms over it: about
-    0.2-0.4 ms for nothing, paid every time a derivation or a display names
-    ẋ or ẍ.
+    For a coordinate the derivative is the same object, but SymPy's evaluating
+    constructor first tries to differentiate ``x(t)``, asks whether the result
+    is zero and, for a second derivative, runs signsimp and factor_terms over
+    it: about 0.2-0.4 ms for nothing, paid every time a derivation or a display
+    names ẋ or ẍ. Anything else (a deformation x₁ − x₂) is differentiated.
 
-    >>> x = coordinate("x")
-    >>> rate(x, 2) == x.diff(t, 2), rate(x) == x.diff(t)
-    (True, True)
+    >>> x, y = coordinate("x"), coordinate("y")
+    >>> rate(x, 2) == x.diff(t, 2), rate(x) == x.diff(t), rate(x - y) == x.diff(t) - y.diff(t)
+    (True, True, True)
     """
-    return sp.Derivative(x, (t, order), evaluate=False)
+    if isinstance(x, sp.core.function.AppliedUndef) and x.args == (t,):
+        return sp.Derivative(x, (t, order), evaluate=False)
+    return x.diff(t, order)
 
 
 def is_angular(x) -> bool:
