@@ -5,10 +5,11 @@ import json
 import pytest
 import sympy as sp
 
+import _shipped
+
 from symvib import SDOF, DampingCase, models, omega_n, spring, t, zeta
 from symvib.derivation import Derivation, Step, derive
 from symvib.errors import SymvibTypeError
-from symvib.modelfile import example_path, load_model
 from symvib.srepr import from_srepr
 
 m, c, k, g, Delta = models.m, models.c, models.k, models.g, models.Delta
@@ -132,5 +133,5 @@ def test_each_step_is_verified_before_it_is_recorded(monkeypatch):
 def test_every_shipped_model_fits_80_columns(name):
     """The text of every shipped model at 80 columns, matrices of several coordinates included
     (SymPy's own line wrap leaves a matrix row two columns past its limit)."""
-    text = load_model(example_path(name)).derive().to_text(width=80)
+    text = _shipped.file_derivation(name).to_text(width=80)
     assert max(len(line) for line in text.splitlines()) <= 80

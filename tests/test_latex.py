@@ -5,6 +5,8 @@ import subprocess
 import pytest
 import sympy as sp
 
+import _shipped
+
 from symvib import SDOF, coordinate, models, t
 from symvib.derivation import derive
 from symvib.latex import display, relation_latex, text_latex
@@ -42,7 +44,7 @@ def test_text_latex_escapes_and_maps_greek(text, expected):
 @pytest.mark.parametrize("name", sorted(models.MODELS))
 def test_document_of_each_seed_model_compiles(name, tmp_path, pdflatex):
     """to_document() of every shipped model compiles with pdflatex, without errors."""
-    source = derive(models.get_model(name).build()).to_document()
+    source = _shipped.derivation(name).to_document()
     assert source.startswith(r"\documentclass") and source.rstrip().endswith(r"\end{document}")
     (tmp_path / "doc.tex").write_text(source)
     done = subprocess.run([pdflatex, "-interaction=nonstopmode", "-halt-on-error", "doc.tex"],

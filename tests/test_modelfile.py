@@ -6,6 +6,8 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
+import _shipped
+
 from symvib import (SDOF, BaseExcitation, Force, FreeBody, ModelError, NonlinearModelError,
                     SymvibError, coordinate, damper, harmonic_force, models, spring, t, weight)
 from symvib.errors import ModelFileError
@@ -84,8 +86,8 @@ def test_examples_are_listed_in_figure_order_and_installed_as_package_data():
 @pytest.fixture(scope="module")
 def shipped_derivations():
     # one coordinate: parse and from_srepr do not read the matrices of several (test_mdof_*)
-    return [(name, model.derive()) for name, path in examples().items()
-            for model in [load_model(path)] if not isinstance(model.body, System)]
+    return [(name, _shipped.file_derivation(name)) for name, path in examples().items()
+            if not isinstance(load_model(path).body, System)]
 
 
 def _coordinate(derivation):

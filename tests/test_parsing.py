@@ -6,8 +6,9 @@ import time
 import pytest
 import sympy as sp
 
+import _shipped
+
 from symvib import ParseError, SymvibError, coordinate, models, omega, omega_d, omega_n, t, zeta
-from symvib.derivation import derive
 from symvib.errors import SymvibTypeError
 from symvib.latex import relation_latex
 from symvib.parsing import Limits, _check_tree, parse
@@ -230,9 +231,9 @@ def test_latex_detection_and_override():
 
 @pytest.fixture(scope="module")
 def derivation_steps():
-    return [(name, step, body.x) for name in models.MODELS      # one coordinate: no matrices
-            for body in [models.get_model(name).build()] if hasattr(body, "x")
-            for step in derive(body)]
+    return [(name, step, derivation.model.x) for name in models.MODELS   # one coordinate only
+            for derivation in [_shipped.derivation(name)] if hasattr(derivation.model, "x")
+            for step in derivation]
 
 
 def test_every_derivation_step_parses_back_from_its_latex(derivation_steps):
