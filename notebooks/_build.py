@@ -63,6 +63,7 @@ def _beside(name: str):
 
 
 _forked_kernel = _beside("_forked_kernel")
+
 SOURCES = HERE / "src"
 SOLUTIONS = HERE / "solutions"
 VERSIONS = ("student", "teacher")
