@@ -127,12 +127,19 @@ def serve(address: str) -> None:
                     break
             _reap(kernels)
         if listener in readable:
-            conn, _ = listener.accept()
-            pid = _fork(conn, listener, [wake_read, wake_write], kernels, libc)
+            try:
+                conn, _ = listener.accept()
+            except OSError:
+                conn = None
+            pid = conn and _fork(conn, listener, [wake_read, wake_write], kernels, libc)
             if pid is not None:
                 kernels[conn] = pid
         for conn in [c for c in readable if c in kernels]:
-            if not conn.recv(1):                          # the shim was killed: so is its kernel
+            try:
+                gone = not conn.recv(1)
+            except OSError:
+                gone = True
+            if gone:                                      # the shim was killed: so is its kernel
                 _kill(kernels[conn])
 
 
@@ -181,8 +188,11 @@ def _fork(conn, listener, pipes, kernels, libc) -> int | None:
     if pid:
         for fd in fds:
             os.close(fd)
-        conn.sendall(struct.pack("!i", pid))
-        return pid
+        try:
+            conn.sendall(struct.pack("!i", pid))
+        except OSError:                                   # the shim is gone already
+            _kill(pid)
+        return pid                                        # reaped as any other
     code = 1                                              # the kernel, from here on
     try:
         libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
