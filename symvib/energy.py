@@ -111,13 +111,9 @@ def _check_energy(expr: sp.Expr, coords: tuple, what: str, *, velocity: bool) ->
         )
 
 
-def _velocity(q: sp.Expr) -> sp.Expr:
-    return rate(q)
-
-
 def _rest(expr: sp.Expr, coords: tuple, positions: tuple) -> sp.Expr:
     """``expr`` at rest at ``positions``: accelerations and velocities 0, q -> position."""
-    still = {rate(q, 2): 0 for q in coords} | {_velocity(q): 0 for q in coords}
+    still = {rate(q, 2): 0 for q in coords} | {rate(q): 0 for q in coords}
     return expr.xreplace(still).xreplace(dict(zip(coords, positions)))
 
 
@@ -134,7 +130,7 @@ def _lagrange_terms(T, V, D, coords: tuple) -> tuple:
     """
     lagrangian, positions, rates = _plain(T - V, coords)
     dissipation = _plain(D, coords, positions, rates)[0]
-    back = {**{v: _velocity(q) for q, v in zip(coords, rates)}, **dict(zip(positions, coords))}
+    back = {**{v: rate(q) for q, v in zip(coords, rates)}, **dict(zip(positions, coords))}
     rows = []
     for u, v in zip(positions, rates):
         momentum = sp.diff(lagrangian, v).xreplace(back)
@@ -146,8 +142,8 @@ def _lagrange_terms(T, V, D, coords: tuple) -> tuple:
 def _lagrange_equations(T, V, D, forces: tuple, coords: tuple) -> tuple:
     """``Eq(d/dt ∂T/∂q̇ − ∂T/∂q + ∂V/∂q + ∂D/∂q̇, Q)`` for each coordinate q."""
     return tuple(
-        sp.Eq(rate - dl_dq + dd_dv, force, evaluate=False)
-        for (_, rate, dl_dq, dd_dv), force in zip(_lagrange_terms(T, V, D, coords), forces)
+        sp.Eq(change - dl_dq + dd_dv, force, evaluate=False)
+        for (_, change, dl_dq, dd_dv), force in zip(_lagrange_terms(T, V, D, coords), forces)
     )
 
 
@@ -156,7 +152,7 @@ def _plain(expr: sp.Expr, coords: tuple, positions: tuple = (), rates: tuple = (
     ``positions`` and ``rates`` if given, else new ones."""
     positions = positions or tuple(sp.Dummy(f"u{i}") for i in range(len(coords)))
     rates = rates or tuple(sp.Dummy(f"v{i}") for i in range(len(coords)))
-    plain = expr.xreplace({_velocity(q): v for q, v in zip(coords, rates)})
+    plain = expr.xreplace({rate(q): v for q, v in zip(coords, rates)})
     return plain.xreplace(dict(zip(coords, positions))), positions, rates
 
 
@@ -177,7 +173,7 @@ def _second_order(expr: sp.Expr, coords: tuple, about: tuple) -> sp.Expr:
             wj = variables[j]
             weight = sp.Rational(1, 2) if i == j else 1
             polynomial += weight * sp.simplify(sp.diff(gradient[i], wj).subs(origin)) * wi * wj
-    back = {v: _velocity(q) for q, v in zip(coords, rates)}
+    back = {v: rate(q) for q, v in zip(coords, rates)}
     return sp.expand(polynomial).xreplace(back).xreplace(dict(zip(shifted, coords)))
 
 
@@ -436,11 +432,11 @@ class EnergyModel:
             evaluated[name] = done
         object.__setattr__(self, "forcing", _generalized_forces(self.forcing, coords))
         for q in coords:
-            mass = sp.diff(evaluated["kinetic"], _velocity(q), 2)
+            mass = sp.diff(evaluated["kinetic"], rate(q), 2)
             if mass == 0:
                 raise ModelError(
                     f"the kinetic energy {evaluated['kinetic']} does not hold the square of the "
-                    f"velocity {_velocity(q)}, so the model has no inertia"
+                    f"velocity {rate(q)}, so the model has no inertia"
                 )
             if mass.is_nonpositive:
                 raise ModelError(f"the kinetic energy must be positive, but d²T/d{q}'² is {mass}")
@@ -714,7 +710,7 @@ class EnergyModel:
         m + m_s/3
         """
         T2 = self.linearized(about).energies[0]
-        return sp.expand(sp.diff(T2, _velocity(self.coordinate), 2))
+        return sp.expand(sp.diff(T2, rate(self.coordinate), 2))
 
     def effective_stiffness(self, about=0) -> sp.Expr:
         """Return k_eff = ∂²V/∂q² of the model linearized about ``about`` (m g l for a pendulum)."""
@@ -756,7 +752,7 @@ class EnergyModel:
                 f"after linearization, got T = {T2} and V = {V2}"
             )
         amplitude = sp.Dummy("A", positive=True)
-        t_max = T2.xreplace({_velocity(q): amplitude})        # T at q = 0, q' = A ωn, per ωn²
+        t_max = T2.xreplace({rate(q): amplitude})        # T at q = 0, q' = A ωn, per ωn²
         v_max = V2.xreplace({q: amplitude})
         if v_max.is_nonpositive:
             raise ModelError(
@@ -777,10 +773,10 @@ class EnergyModel:
         left). ``Step(*row)`` of :mod:`symvib.derivation` builds each step.
         """
         self._single("steps()")
-        q, v = self.coordinate, _velocity(self.coordinate)
+        q, v = self.coordinate, rate(self.coordinate)
         T, V, D = self.energies
         lagrangian = T - V
-        momentum, rate, dl_dq, dd_dv = self._terms()
+        momentum, change, dl_dq, dd_dv = self._terms()
         rows = [("Kinetic energy", sp.Eq(_T, self.kinetic, evaluate=False),
                  "the kinetic energy of the moving masses", None)]
         if T != self.kinetic:
@@ -795,7 +791,7 @@ class EnergyModel:
             ("Generalized momentum ∂L/∂q̇", sp.Eq(sp.Derivative(lagrangian, v), momentum,
                                                         evaluate=False),
              "differentiate L by the velocity", None),
-            ("Its rate d/dt ∂L/∂q̇", sp.Eq(sp.Derivative(momentum, t), rate,
+            ("Its rate d/dt ∂L/∂q̇", sp.Eq(sp.Derivative(momentum, t), change,
                                                    evaluate=False),
              "differentiate in time", None),
             ("Derivative ∂L/∂q", sp.Eq(sp.Derivative(lagrangian, q), dl_dq, evaluate=False),
