@@ -29,6 +29,7 @@ import sympy as sp
 from sympy.polys.domains import QQ
 from sympy.polys.rings import PolyRing
 
+from ._budget import OutOfTime, budget, expired
 from .errors import VerificationError
 from .special import damped_cos, damped_sinc
 from .symbols import t
@@ -36,6 +37,10 @@ from .symbols import t
 __all__ = ["is_identically_zero", "require_solution", "require_zero", "solves", "starts_at"]
 
 _UNDEFINED = (sp.nan, sp.zoo, sp.oo, -sp.oo)
+#: CPU seconds :func:`_clearly_nonzero` gives one evaluation. A witness is only a shortcut: an
+#: expression that slow to evaluate at a point (``exp(exp(exp(exp(x))))`` at 40 digits) is
+#: left to the stages after it, instead of holding the whole check's time here.
+_WITNESS_SECONDS = 0.2
 
 
 def _numeric_zero(expr: sp.Expr, *, points: int = 6, digits: int = 40) -> bool:
@@ -67,7 +72,8 @@ def _clearly_nonzero(expr: sp.Expr, *, digits: int = 40) -> bool:
     :func:`_numeric_zero` where it is a number: a witness that it is not zero.
 
     Only where every symbol may take that positive rational value (none known
-    to be an integer, irrational or not positive); False is inconclusive.
+    to be an integer, irrational or not positive); False is inconclusive, and so
+    is an evaluation that runs out of :data:`_WITNESS_SECONDS`.
     """
     symbols = sorted(expr.free_symbols, key=str)
     if any(s.is_positive is False or s.is_integer or s.is_rational is False for s in symbols):
@@ -76,7 +82,13 @@ def _clearly_nonzero(expr: sp.Expr, *, digits: int = 40) -> bool:
     with mpmath.workdps(digits + 10):
         for _ in range(4):
             point = {s_: sp.Rational(rng.randint(1, 400), rng.randint(1, 100)) for s_ in symbols}
-            value = sp.N(expr.xreplace(point), digits)
+            try:
+                with budget(_WITNESS_SECONDS):
+                    value = sp.N(expr.xreplace(point), digits)
+            except OutOfTime:
+                if expired():                   # the caller's budget ran out, not this one
+                    raise
+                return False
             if value.has(*_UNDEFINED):
                 continue
             return value.is_number and abs(complex(value)) > 10 ** (-digits // 2)

@@ -52,6 +52,29 @@ def test_undefined_is_never_zero(expr):
         require_zero(expr, what="this")
 
 
+#: exp(exp(exp(exp(exp(exp(u)))))): at 40 digits, seconds of CPU at any positive point.
+TOWER = sp.exp(sp.exp(sp.exp(sp.exp(sp.exp(sp.exp(u))))))
+
+
+def test_a_witness_too_slow_to_evaluate_is_no_witness():
+    """The nonzero witness gives an evaluation its own budget: the tower, which would hold a
+    check's whole exact stage, is inconclusive there (False) instead."""
+    from symvib._budget import budget
+
+    assert verify._clearly_nonzero(u + 1)
+    with budget(verify._WITNESS_SECONDS * 10):        # returns well within ten times its own
+        assert not verify._clearly_nonzero(TOWER - u)
+
+
+def test_the_caller_s_budget_still_stops_the_witness():
+    """A caller's budget that runs out during the witness's evaluation is the caller's."""
+    from symvib._budget import OutOfTime, budget
+
+    with pytest.raises(OutOfTime):
+        with budget(verify._WITNESS_SECONDS / 4):
+            verify._clearly_nonzero(TOWER - u)
+
+
 def test_require_zero_names_the_residual():
     """require_zero raises VerificationError naming what failed and the residual."""
     message = r"x\(0\) of the thing: the residual u \+ 1 is not zero"
