@@ -397,7 +397,7 @@ DUHAMEL = [  # (case, forcing); resonant ones included
 def dsolve_general(name, forcing):
     """sympy.dsolve's general solution of a case's ODE (the oracle; once per input)."""
     hint = "nth_linear_constant_coeff_undetermined_coefficients"     # not 'factorable'
-    return sp.dsolve(ode(CASES[name], forcing), x, hint=hint).rhs
+    return sp.dsolve(ode(CASES[name], forcing), x, hint=hint, simplify=False).rhs
 
 
 def dsolve_from(name, forcing, x0, v0):
