@@ -23,6 +23,7 @@ from .domain import (
 )
 from .budget import OutOfTime, budget
 from .factors import named_factor
+from .._verify import _clearly_nonzero
 from ..symbols import t as time_symbol
 
 __all__ = ["Finding", "diagnose", "explain"]
@@ -479,7 +480,11 @@ def _precedence(quotient, reference) -> sp.Expr | None:
     factors = sp.Mul.make_args(denominator)
     symbolic = sp.Mul(*[f for f in factors if not f.is_number])
     for factor in (*factors, symbolic):
-        if not factor.is_number and sp.simplify(root - factor) == 0:
+        # √quotient = d needs quotient = d² everywhere: a point where they differ rules d
+        # out without simplify (most factors of a denominator are not d)
+        if factor.is_number or _clearly_nonzero(quotient - factor**2):
+            continue
+        if sp.simplify(root - factor) == 0:
             return factor
     return None
 
