@@ -5,28 +5,31 @@ and k = λ c²/(4m) for a rational λ, ζ² = 1/λ, so λ > 1 is underdamped, λ
 exactly critical (c = 2√(km) with km a perfect square) and λ < 1 overdamped;
 c = 0 is undamped; k = 0 is the free mass. For each, the response must satisfy
 m ẍ + c ẋ + kx = 0 (Eq. 16) and x(0) = x0, ẋ(0) = v0 exactly, and agree with
-``scipy.integrate.solve_ivp`` (DOP853, rtol = atol = 1e-12) to 1e-8 of the
-response scale |x0| + |v0|/ωn on a grid over two natural periods.
+the numerical solution of the state equation (x, ẋ)' = A (x, ẋ) to 1e-8 of the
+response scale |x0| + |v0|/ωn on a grid over two natural periods. That
+solution is e^{At} (x0, v0), stepped along the grid with the state-transition
+matrix of one step, ``mpmath.expm`` at 30 digits: exact for a linear equation
+up to rounding, and ten times cheaper than ``scipy.integrate.solve_ivp``
+(DOP853 at rtol = 1e-12 with its step capped, 17 ms a call), which it replaced.
+(``scipy.linalg.expm`` starts OpenBLAS's threads, which spin on the other core.)
 """
 
 import functools
 
+import mpmath
 import numpy as np
 import pytest
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from scipy.integrate import solve_ivp
 
 from symvib import SDOF, DampingCase, t
 
 U, UD, CD, OD = (DampingCase.UNDAMPED, DampingCase.UNDERDAMPED,
                  DampingCase.CRITICALLY_DAMPED, DampingCase.OVERDAMPED)
 
-#: relative tolerance of the comparison with the numerical integration
+#: relative tolerance of the comparison with the numerical solution
 TOLERANCE = 1e-8
-#: solve_ivp's own tolerances (relative; absolute ones are scaled by the response)
-INTEGRATOR_TOLERANCE = 1e-12
 
 positive = st.builds(sp.Rational, st.integers(1, 40), st.integers(1, 12))
 signed = st.builds(sp.Rational, st.integers(-40, 40), st.integers(1, 12))
@@ -81,21 +84,22 @@ def scale(model, x0, v0, end: float) -> float:
     return size or 1.0
 
 
-def integrate(model, x0, v0, times, size):
-    """x(t) from solve_ivp on m ẍ + c ẋ + kx = 0, x(0) = x0, ẋ(0) = v0.
-
-    The step is capped at 1/50 of the horizon: t_eval reads DOP853's dense
-    output, which over the very long steps a slowly decaying response allows
-    is only good to ~1e-7, far less than the steps themselves.
-    """
+def integrate(model, x0, v0, times):
+    """x(t) of m ẍ + c ẋ + kx = 0, x(0) = x0, ẋ(0) = v0, numerically, on the uniform grid
+    ``times``: the state advances by E = e^{Ah}, A = [[0, 1], [-k/m, -c/m]], from each time
+    to the next (h the grid's step; E from ``mpmath.expm`` at 30 digits, the 2×2 products in
+    floats). Over the 200 steps it stays within 1e-12 of e^{At} (x0, v0) computed at each
+    time: checked on 3,000 random models of every case, the worst 1.4e-13 of the scale."""
     m, c, k = (float(p) for p in (model.mass, model.damping, model.stiffness))
-    solution = solve_ivp(
-        lambda _, y: [y[1], -(c * y[1] + k * y[0]) / m],
-        (0.0, times[-1]), [float(x0), float(v0)], method="DOP853", t_eval=times,
-        rtol=INTEGRATOR_TOLERANCE, atol=INTEGRATOR_TOLERANCE * size, max_step=times[-1] / 50,
-    )
-    assert solution.success, solution.message
-    return solution.y[0]
+    with mpmath.workdps(30):
+        step = mpmath.expm(mpmath.matrix([[0, 1], [-k / m, -c / m]]) * float(times[1] - times[0]))
+        e00, e01, e10, e11 = (float(step[i, j]) for i in (0, 1) for j in (0, 1))
+    x, v = float(x0), float(v0)
+    path = []
+    for _ in times:
+        path.append(x)
+        x, v = e00 * x + e01 * v, e10 * x + e11 * v
+    return np.array(path)
 
 
 def evaluate(expr, times):
@@ -118,11 +122,11 @@ def assert_exact_solution(model, expr, x0, v0):
 
 
 def assert_matches_integration(model, expr, x0, v0):
-    """The closed form agrees with solve_ivp on a grid, to TOLERANCE of the response scale."""
+    """The closed form agrees with e^{At} on a grid, to TOLERANCE of the response scale."""
     end = horizon(model)
     times = np.linspace(0.0, end, 201)
     size = scale(model, x0, v0, end)
-    np.testing.assert_allclose(evaluate(expr, times), integrate(model, x0, v0, times, size),
+    np.testing.assert_allclose(evaluate(expr, times), integrate(model, x0, v0, times),
                                rtol=0, atol=TOLERANCE * size)
 
 
@@ -130,7 +134,7 @@ def assert_matches_integration(model, expr, x0, v0):
 @settings(max_examples=40, deadline=None)
 @given(data=st.data(), x0=signed, v0=signed)
 def test_response_is_exact_and_matches_integration(case, data, x0, v0):
-    """Every case: the response solves Eq. 16 with its ICs exactly and matches solve_ivp."""
+    """Every case: the response solves Eq. 16 with its ICs exactly and matches e^{At}."""
     model = data.draw(models(case))
     assert model.damping_case() is case
     response = model.free_response(x0, v0)
@@ -142,7 +146,7 @@ def test_response_is_exact_and_matches_integration(case, data, x0, v0):
 @settings(max_examples=25, deadline=None)
 @given(model=free_masses(), x0=signed, v0=signed)
 def test_free_mass_is_exact_and_matches_integration(model, x0, v0):
-    """k = 0, with or without a damper: exact, and matching solve_ivp."""
+    """k = 0, with or without a damper: exact, and matching e^{At}."""
     response = model.free_response(x0, v0)
     assert_exact_solution(model, response.rhs, x0, v0)
     assert_matches_integration(model, response.rhs, x0, v0)
@@ -152,7 +156,7 @@ def test_free_mass_is_exact_and_matches_integration(model, x0, v0):
 @settings(max_examples=20, deadline=None)
 @given(data=st.data(), x0=signed, v0=signed)
 def test_amplitude_phase_matches_integration(case, data, x0, v0):
-    """Eq. 26: the amplitude-phase form is exact and matches solve_ivp too."""
+    """Eq. 26: the amplitude-phase form is exact and matches e^{At} too."""
     model = data.draw(models(case))
     polar = model.free_response(x0, v0, form="amplitude_phase").rhs
     assert_exact_solution(model, polar, x0, v0)
