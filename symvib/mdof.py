@@ -633,7 +633,11 @@ class MDOF:
         mass = _checked(Phi.T * self.M * Phi, expected_mass, "Φᵀ M Φ = I")
         stiffness = _checked(Phi.T * self.K * Phi, expected_stiffness, "Φᵀ K Φ = diag(ω²)")
         proportional = self.is_proportionally_damped()
-        raw = Phi.T * self.C * Phi
+        rayleigh = _rayleigh(self.M, self.C, self.K)
+        if rayleigh is not None:        # Φᵀ (αM + βK) Φ = α I + β diag(ω²), by the two above
+            raw = rayleigh[0] * expected_mass + rayleigh[1] * expected_stiffness
+        else:
+            raw = Phi.T * self.C * Phi
         damping = raw.applyfunc(lambda e: sp.Integer(0) if _vanishes(e) else _tidy(e))
         if proportional and any(damping[i, j] != 0 for i in range(n) for j in range(n) if i != j):
             raise ModelError("the damping is proportional but Φᵀ C Φ is not diagonal")
@@ -821,6 +825,33 @@ def _signed(v: sp.Matrix) -> sp.Matrix:
             return -v
         return v
     return v
+
+
+_NOT_FINITE = (sp.nan, sp.zoo, sp.oo, -sp.oo)
+
+
+def _rayleigh(M, C, K) -> tuple | None:
+    """``(α, β)`` when C = α M + β K exactly (Rayleigh damping), else None.
+
+    Then Φᵀ C Φ = α I + β diag(ωᵢ²) follows from Φᵀ M Φ = I and Φᵀ K Φ = diag(ωᵢ²)
+    without multiplying the mode shapes out: 2ζᵢωᵢ = α + β ωᵢ², in a line rather than
+    a page of nested radicals (and 0.1 s rather than 2 s for the symbolic 2-DOF chain).
+    α and β are taken only when unique and when C - αM - βK cancels to 0 exactly.
+    """
+    alpha, beta = sp.Dummy("alpha"), sp.Dummy("beta")
+    try:
+        solutions = sp.linsolve(list(C - alpha * M - beta * K), [alpha, beta])
+    except Exception:                   # SymPy failing on an odd entry: no shortcut
+        return None
+    if not isinstance(solutions, sp.FiniteSet) or len(solutions) != 1:
+        return None
+    a, b = next(iter(solutions))
+    if (a.free_symbols | b.free_symbols) & {alpha, beta} or a.has(*_NOT_FINITE) \
+            or b.has(*_NOT_FINITE):
+        return None                     # M ∝ K: no unique pair
+    if any(sp.cancel(sp.expand(e)) != 0 for e in C - a * M - b * K):
+        return None
+    return a, b
 
 
 def _checked(got, expected, what: str) -> sp.Matrix:

@@ -257,10 +257,27 @@ def test_modal_model_decouples_proportional_damping():
     for i, wi in enumerate(modal.frequencies):
         want = (sp.Rational(1, 10) + sp.Rational(1, 50) * wi**2) / (2 * wi)
         assert abs(complex(sp.N((modal.damping_ratios[i] - want).subs(VALUES[0]), 30))) < 1e-25
+    for i, wi in enumerate(modal.frequencies):       # 2ζω = α + βω² exactly, in a line
+        assert sp.expand(modal.damping[i, i] - (sp.Rational(1, 10)
+                                                + sp.Rational(1, 50) * wi**2)) == 0
+        assert sp.count_ops(modal.damping[i, i]) <= 40, modal.damping[i, i]    # it was 379
     q1, q2 = modal.modal_coordinates
     assert modal.transformation()[0].rhs == modal.shapes[0, 0] * q1 + modal.shapes[0, 1] * q2
     assert modal.equations()[0].lhs == (q1.diff(t, 2) + modal.damping[0, 0] * q1.diff(t)
                                         + modal.stiffness[0, 0] * q1)
+
+
+def test_rayleigh_damping_is_recognised_only_when_exact_and_unique():
+    """C = αM + βK is read off exactly; other damping, or M ∝ K, takes Φᵀ C Φ as it stands."""
+    from symvib.mdof import _rayleigh
+
+    alpha, beta = sp.Symbol("alpha", positive=True), sp.Rational(1, 50)
+    assert _rayleigh(CHAIN.M, alpha * CHAIN.M + beta * CHAIN.K, CHAIN.K) == (alpha, beta)
+    assert _rayleigh(CHAIN.M, sp.zeros(2), CHAIN.K) == (0, 0)
+    assert _rayleigh(CHAIN.M, sp.Matrix([[c, -c], [-c, c]]), CHAIN.K) is None
+    assert _rayleigh(sp.eye(2), sp.eye(2), 2 * sp.eye(2)) is None          # M ∝ K
+    model = MDOF(CHAIN.M, sp.Matrix([[c, -c], [-c, c]]), CHAIN.K)
+    assert not model.modal().proportional
 
 
 # --- forced response -------------------------------------------------------------------
