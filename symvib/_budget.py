@@ -30,6 +30,7 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import functools
+import gc
 import math
 import os
 import signal
@@ -65,6 +66,7 @@ class _State:
         self.limits: list[float] = []
         self.leaving = False
         self.fired: float | None = None          # the clock when OutOfTime was last raised
+        self.postponed = 0                       # signals put off in a row (main thread)
         self.previous = None                     # the SIGPROF handler before the first budget
         self.clockid = None
         if self.main:
@@ -109,12 +111,38 @@ def expired() -> bool:
 
 # --------------------------------------------------------------------------- the main thread
 
-def _alarm(_signum, _frame):
+#: Signals in a row that land in a finalizer (:func:`_finalizing`) and are put off by a
+#: millisecond each; the next one raises wherever it lands.
+_POSTPONED = 100
+
+
+def _alarm(_signum, frame):
     """SIGPROF: raise OutOfTime once the process's CPU clock has passed the deadline (a
-    signal that comes early, by the kernel's accounting, is left to the next one)."""
+    signal that comes early, by the kernel's accounting, is left to the next one).
+
+    A signal that lands in a garbage collector's callback or a ``__del__`` is put off by a
+    millisecond of CPU: raised there, OutOfTime would not reach the block -- Python prints
+    it ("Exception ignored in ...") and goes on -- and the block would run another
+    :data:`REFIRE` seconds."""
     state = _state()
     if state.deadlines and not state.leaving and state.deadlines[-1] <= state.clock():
+        if state.postponed < _POSTPONED and _finalizing(frame):
+            state.postponed += 1
+            _arm(0.001)
+            return
+        state.postponed = 0
         raise OutOfTime
+
+
+def _finalizing(frame) -> bool:
+    """Whether ``frame`` runs inside one of ``gc.callbacks`` or a ``__del__`` method."""
+    callbacks = {getattr(getattr(callback, "__func__", callback), "__code__", None)
+                 for callback in gc.callbacks}
+    while frame is not None:
+        if frame.f_code in callbacks or frame.f_code.co_name == "__del__":
+            return True
+        frame = frame.f_back
+    return False
 
 
 def _arm(seconds: float) -> None:

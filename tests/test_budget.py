@@ -6,7 +6,9 @@ thread, the thread's own CPU time, read by a watcher thread that raises OutOfTim
 it. Each test runs its spinning block on the main thread and in a thread of its own.
 """
 
+import gc
 import signal
+import sys
 import threading
 import time
 
@@ -76,6 +78,62 @@ def _stopped_after(seconds, work=_spin):
 def test_a_budget_stops_a_spinning_block_in_any_thread(run):
     spent = run(lambda: _stopped_after(0.3))
     assert 0.29 <= spent < 0.3 + SLACK
+
+
+def _slow_gc_callback(phase, info):
+    """A garbage collector's callback that holds each collection for a millisecond."""
+    if phase == "start":
+        end = time.process_time() + 0.001
+        while time.process_time() < end:
+            pass
+
+
+def _allocate():
+    """Containers without end (a collection every 700), for at most 2 s of CPU."""
+    end = time.process_time() + 2
+    while time.process_time() < end:
+        [[] for _ in range(50)]
+
+
+def test_a_budget_that_runs_out_in_a_gc_callback_still_stops_its_block():
+    """Most of the block's time is in the callback, where OutOfTime would be printed and
+    dropped ("Exception ignored in ...", hypothesis installs such a callback): the signal
+    is put off until it lands outside, and the block stops at its deadline."""
+    dropped = []
+    hook, sys.unraisablehook = sys.unraisablehook, dropped.append
+    gc.callbacks.append(_slow_gc_callback)
+    try:
+        spent = _stopped_after(0.2, _allocate)
+    finally:
+        gc.callbacks.remove(_slow_gc_callback)
+        sys.unraisablehook = hook
+    assert [type(d.exc_value) for d in dropped] == []
+    assert 0.19 <= spent < 0.2 + SLACK
+
+
+def test_finalizing_knows_a_gc_callback_and_a_finalizer_from_other_code():
+    frames = {}
+
+    def callback(phase, info):
+        frames.setdefault("callback", sys._getframe())
+
+    class Finalized:
+        def __del__(self):
+            frames["__del__"] = sys._getframe()
+
+    gc.callbacks.append(callback)
+    try:
+        gc.collect()
+    finally:
+        gc.callbacks.remove(callback)
+    Finalized()
+    assert _budget._finalizing(frames["__del__"])
+    gc.callbacks.append(callback)       # a frame is in one while its code is a callback's
+    try:
+        assert _budget._finalizing(frames["callback"])
+    finally:
+        gc.callbacks.remove(callback)
+    assert not _budget._finalizing(sys._getframe())
 
 
 def test_two_threads_with_different_budgets_each_stop_at_their_own():
