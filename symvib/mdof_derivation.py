@@ -214,6 +214,8 @@ def _response_rows(model: MDOF, x0, v0) -> list:
     v0 = v0 if v0 is not None else [sp.Symbol(f"v_{i + 1},0") for i in range(n)]
     if any(sp.sympify(v).has(sp.CRootOf) for v in model.natural_frequencies()):
         return []
+    # each modal coordinate is Eq. 10's undamped response, or a damped one of Eqs. 25-28
+    cited = "Eq. 10" if all(c == 0 for c in model.C) else "Eqs. 25-28"
     rows = []
     for i, equation in enumerate(model.free_response(x0, v0), 1):
         rows.append(_row(f"Free response, coordinate {i}", equation,
@@ -221,7 +223,7 @@ def _response_rows(model: MDOF, x0, v0) -> list:
                                ("q(0) = Φᵀ M x(0)", r"q(0) = \Phi^{T} M x(0)"), " and ",
                                ("q̇(0) = Φᵀ M ẋ(0)", r"\dot{q}(0) = \Phi^{T} M \dot{x}(0)"),
                                ", then ", _MODAL, "; substituted into ", _FREE, " and the "
-                               "initial conditions (verified)."), "Eq. 10"))
+                               "initial conditions (verified)."), cited))
     return rows
 
 

@@ -10,7 +10,7 @@ import pytest
 import sympy as sp
 
 from symvib import (
-    MDOF, EnergyModel, FreeBody, ModelError, System, SymvibTypeError, coordinate, derive,
+    MDOF, EnergyModel, FreeBody, ModelError, System, SymvibTypeError, coordinate, damper, derive,
     harmonic_force, omega, spring, t,
 )
 from symvib import models
@@ -63,6 +63,24 @@ def test_the_free_response_step_satisfies_the_equations_and_initial_conditions()
     assert residual.applyfunc(sp.simplify) == sp.zeros(2, 1)
     assert x.subs(t, 0) == sp.Matrix([sp.Rational(1, 100), 0])
     assert x.diff(t).subs(t, 0).applyfunc(sp.simplify) == sp.zeros(2, 1)
+
+
+def test_a_damped_chain_cites_the_damped_free_responses():
+    """Rayleigh dampers beside the springs (C = 0.02 K): each modal coordinate is a damped
+    free response (Eqs. 25-28), 2ζᵢωᵢ = 0.02 ωᵢ²; without dampers it is Eq. 10's."""
+    c = sp.Rational(2)
+    damped = System([FreeBody(1, x1, [spring(100, x1), spring(100, x1 - x2), damper(c, x1),
+                                      damper(c, x1 - x2)]),
+                     FreeBody(1, x2, [spring(100, x2), damper(c, x2)])])
+    d = steps(damped, x0=[sp.Rational(1, 100), 0], v0=[0, 0])
+    assert {d[f"Free response, coordinate {i}"].equation for i in (1, 2)} == {"Eqs. 25-28"}
+    first = d["Modal equation 1"].relation.lhs
+    q1 = first.atoms(sp.Function).pop()
+    assert sp.expand(first - (q1.diff(t, 2) + 2 * q1.diff(t) + 100 * q1)) == 0
+    undamped = System([FreeBody(1, x1, [spring(100, x1), spring(100, x1 - x2)]),
+                       FreeBody(1, x2, [spring(100, x2)])])
+    d = steps(undamped, x0=[sp.Rational(1, 100), 0], v0=[0, 0])
+    assert {d[f"Free response, coordinate {i}"].equation for i in (1, 2)} == {"Eq. 10"}
 
 
 def test_the_absorber_derivation_finds_the_anti_resonance_by_hand():
