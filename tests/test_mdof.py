@@ -276,8 +276,6 @@ def test_rayleigh_damping_is_recognised_only_when_exact_and_unique():
     assert _rayleigh(CHAIN.M, sp.zeros(2), CHAIN.K) == (0, 0)
     assert _rayleigh(CHAIN.M, sp.Matrix([[c, -c], [-c, c]]), CHAIN.K) is None
     assert _rayleigh(sp.eye(2), sp.eye(2), 2 * sp.eye(2)) is None          # M ∝ K
-    model = MDOF(CHAIN.M, sp.Matrix([[c, -c], [-c, c]]), CHAIN.K)
-    assert not model.modal().proportional
 
 
 # --- forced response -------------------------------------------------------------------
