@@ -28,6 +28,7 @@ import mpmath
 import numpy as np
 import sympy as sp
 
+from ._budget import OutOfTime
 from ._sympify import sympify_strict
 from .errors import (
     ModelError,
@@ -827,30 +828,28 @@ def _signed(v: sp.Matrix) -> sp.Matrix:
     return v
 
 
-_NOT_FINITE = (sp.nan, sp.zoo, sp.oo, -sp.oo)
-
-
 def _rayleigh(M, C, K) -> tuple | None:
     """``(α, β)`` when C = α M + β K exactly (Rayleigh damping), else None.
 
     Then Φᵀ C Φ = α I + β diag(ωᵢ²) follows from Φᵀ M Φ = I and Φᵀ K Φ = diag(ωᵢ²)
     without multiplying the mode shapes out: 2ζᵢωᵢ = α + β ωᵢ², in a line rather than
-    a page of nested radicals (and 0.1 s rather than 2 s for the symbolic 2-DOF chain).
+    a page of nested radicals (and 0.4 s rather than 2 s for the symbolic 2-DOF chain).
     α and β are taken only when unique and when C - αM - βK cancels to 0 exactly.
     """
     alpha, beta = sp.Dummy("alpha"), sp.Dummy("beta")
     try:
         solutions = sp.linsolve(list(C - alpha * M - beta * K), [alpha, beta])
+    except OutOfTime:                   # the caller's time limit: not a failure of SymPy's
+        raise
     except Exception:                   # SymPy failing on an odd entry: no shortcut
         return None
     if not isinstance(solutions, sp.FiniteSet) or len(solutions) != 1:
         return None
     a, b = next(iter(solutions))
-    if (a.free_symbols | b.free_symbols) & {alpha, beta} or a.has(*_NOT_FINITE) \
-            or b.has(*_NOT_FINITE):
+    if (a.free_symbols | b.free_symbols) & {alpha, beta}:
         return None                     # M ∝ K: no unique pair
     if any(sp.cancel(sp.expand(e)) != 0 for e in C - a * M - b * K):
-        return None
+        return None                     # not exactly Rayleigh (a nan or zoo included)
     return a, b
 
 
